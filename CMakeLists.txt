@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(singscope VERSION 0.1.0
+        DESCRIPTION "Symbolic genericity and singularity analyzer for robot manipulators"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SINGSCOPE_BUILD_TESTS "Build the Boost.Test suite" ON)
+option(SINGSCOPE_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SingscopeDependencies)
+include(SingscopeWarnings)
+
+# One library per stage of the data flow (DESIGN.md); the link graph enforces its direction:
+# manipulators -> symbolic -> reports, manipulators(numeric view) -> numeric; cli uses them all.
+add_subdirectory(manipulators)
+# symbolic/ joins with its first sources.
+# numeric/ and reports/ join as their stages land.
+add_subdirectory(cli)
+
+if(SINGSCOPE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SINGSCOPE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

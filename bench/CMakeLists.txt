@@ -1,0 +1,1 @@
+# Google Benchmark programs (figures go to BENCHMARKS.md, with the command that produced them).

@@ -1,0 +1,7 @@
+# cli/: the singscope program (CONTRACT 1-3). The only place besides manipulators/ that does I/O.
+add_executable(singscope
+  main.cpp
+)
+set_target_properties(singscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(singscope PRIVATE SINGSCOPE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(singscope PRIVATE singscope::manipulators CLI11::CLI11 fmt::fmt singscope::warnings)

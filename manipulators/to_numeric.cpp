@@ -1,0 +1,52 @@
+#include "manipulators/to_numeric.hpp"
+
+#include <cmath>
+
+#include "manipulators/errors.hpp"
+
+namespace singscope {
+
+double to_double(const GiNaC::ex& e, const Chain& chain) {
+  GiNaC::ex v = GiNaC::evalf(e.subs(chain.parameter_values()));
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
+    std::ostringstream os;
+    os << "cannot evaluate " << e << " numerically; give every parameter it uses a value";
+    throw InputError(os.str());
+  }
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+NumericChain to_numeric(const Chain& chain, const std::vector<TaskRow>& rows) {
+  std::vector<Diagnostic> missing;
+  for (const Parameter& p : chain.parameters)
+    if (!p.value)
+      missing.push_back({p.where, "parameter '" + p.name +
+                                      "' has no value, so the arm cannot be sampled numerically; "
+                                      "give it a value or use --no-numeric"});
+  if (!missing.empty()) throw InputError(std::move(missing));
+
+  auto row = [&](const DhRow& r) {
+    return NumericDhRow{to_double(r.a, chain), to_double(r.alpha, chain), to_double(r.d, chain),
+                        to_double(r.theta, chain)};
+  };
+  NumericChain out;
+  out.name = chain.name;
+  out.convention = chain.convention;
+  out.rows = rows;
+  double reach = 0;
+  for (const Joint& j : chain.joints) {
+    NumericJoint nj{j.type, row(j.dh), to_double(j.limits.lo, chain), to_double(j.limits.hi, chain)};
+    reach += std::abs(nj.dh.a) + std::abs(nj.dh.d);
+    if (j.type == JointType::prismatic) reach += std::max(std::abs(nj.lo), std::abs(nj.hi));
+    out.variables.push_back(j.variable);
+    out.joints.push_back(nj);
+  }
+  if (chain.tool) {
+    out.tool = row(*chain.tool);
+    reach += std::abs(out.tool->a) + std::abs(out.tool->d);
+  }
+  out.reach = reach > 0 ? reach : 1.0;
+  return out;
+}
+
+}  // namespace singscope
