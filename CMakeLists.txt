@@ -20,7 +20,7 @@ include(SingscopeWarnings)
 # One library per stage of the data flow (DESIGN.md); the link graph enforces its direction:
 # manipulators -> symbolic -> reports, manipulators(numeric view) -> numeric; cli uses them all.
 add_subdirectory(manipulators)
-# symbolic/ joins with its first sources.
+add_subdirectory(symbolic)
 # numeric/ and reports/ join as their stages land.
 add_subdirectory(cli)
 
