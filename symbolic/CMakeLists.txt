@@ -1,6 +1,7 @@
 # symbolic/: trig polynomial ring, kinematics and Jacobian, determinant, singularity functions,
 # classification, genericity (DESIGN.md items 1-7).
 add_library(singscope_symbolic
+  ideal_singular.cpp
   trig_ring.cpp
   kinematics.cpp
   jacobian.cpp
@@ -13,3 +14,8 @@ add_library(singscope::symbolic ALIAS singscope_symbolic)
 target_link_libraries(singscope_symbolic
   PUBLIC singscope::manipulators
   PRIVATE singscope::warnings singscope::flint)
+# ideal_singular.cpp is the one translation unit that sees libSingular (ideal.hpp); siInit needs
+# the path of libsingular-Singular.so at run time.
+target_link_libraries(singscope_symbolic PRIVATE PkgConfig::SINGULAR)
+set_source_files_properties(ideal_singular.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SINGSCOPE_SINGULAR_LIBRARY=\"${SINGULAR_MAIN_LIBRARY}\"")

@@ -1,0 +1,386 @@
+// The only translation unit that sees libSingular (ideal.hpp explains why): converts GiNaC
+// polynomials to Singular polynomials exactly, runs kStd under a mutex and an optional deadline,
+// and converts the basis back.
+#include "symbolic/ideal.hpp"
+
+#include <atomic>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gmp.h>
+
+#include "manipulators/errors.hpp"
+
+// Singular's headers define many short macros: include them last, and nowhere else.
+#include <Singular/libsingular.h>
+#include <kernel/GBEngine/kstd1.h>
+#include <kernel/combinatorics/stairc.h>
+
+#ifndef SINGSCOPE_SINGULAR_LIBRARY
+#error "SINGSCOPE_SINGULAR_LIBRARY (path of libsingular-Singular.so) must be defined by CMake"
+#endif
+
+namespace singscope::symbolic {
+namespace {
+
+/// One term of a polynomial: exponent per variable and an integer coefficient in decimal.
+struct Term {
+  std::vector<int> exponents;
+  std::string coefficient;
+};
+
+std::string describe(const GiNaC::ex& e) {
+  std::ostringstream out;
+  out << e;
+  return out.str();
+}
+
+/// Expanded `e` times the lcm of its coefficients' denominators, as integer terms over `index`.
+std::vector<Term> to_terms(const GiNaC::ex& e, const std::map<GiNaC::ex, int, GiNaC::ex_is_less>& index) {
+  const GiNaC::ex expanded = e.expand();
+  std::vector<GiNaC::ex> summands;
+  if (GiNaC::is_a<GiNaC::add>(expanded)) {
+    for (const auto& op : expanded) summands.push_back(op);
+  } else if (!expanded.is_zero()) {
+    summands.push_back(expanded);
+  }
+  std::vector<std::pair<std::vector<int>, GiNaC::numeric>> raw;
+  GiNaC::numeric denominator_lcm = 1;
+  for (const auto& summand : summands) {
+    std::vector<int> exponents(index.size(), 0);
+    GiNaC::numeric coefficient = 1;
+    auto absorb = [&](const GiNaC::ex& factor) {
+      if (GiNaC::is_a<GiNaC::numeric>(factor)) {
+        const auto& n = GiNaC::ex_to<GiNaC::numeric>(factor);
+        if (!n.is_rational()) {
+          throw std::invalid_argument("ideal: coefficient " + describe(factor) + " of " + describe(e) +
+                                      " is not rational; expected a polynomial over Q");
+        }
+        coefficient *= n;
+        return;
+      }
+      GiNaC::ex base = factor;
+      int power = 1;
+      if (GiNaC::is_a<GiNaC::power>(factor)) {
+        base = factor.op(0);
+        const GiNaC::ex exponent = factor.op(1);
+        if (!exponent.info(GiNaC::info_flags::posint)) {
+          throw std::invalid_argument("ideal: " + describe(factor) + " in " + describe(e) +
+                                      " is not a monomial with a positive integer exponent");
+        }
+        power = GiNaC::ex_to<GiNaC::numeric>(exponent).to_int();
+      }
+      const auto found = index.find(base);
+      if (found == index.end()) {
+        throw std::invalid_argument("ideal: " + describe(base) + " in " + describe(e) +
+                                    " is not one of the ring variables");
+      }
+      exponents[static_cast<std::size_t>(found->second)] += power;
+    };
+    if (GiNaC::is_a<GiNaC::mul>(summand)) {
+      for (const auto& factor : summand) absorb(factor);
+    } else {
+      absorb(summand);
+    }
+    denominator_lcm = GiNaC::lcm(denominator_lcm, coefficient.denom());
+    raw.emplace_back(std::move(exponents), coefficient);
+  }
+  std::vector<Term> terms;
+  terms.reserve(raw.size());
+  for (auto& [exponents, coefficient] : raw) {
+    terms.push_back(Term{std::move(exponents), describe(coefficient * denominator_lcm)});
+  }
+  return terms;
+}
+
+/// libSingular's process state: initialised once, used under `mutex` only.
+std::mutex singular_mutex;
+bool singular_ready = false;
+
+void ensure_singular() {
+  if (singular_ready) return;
+  std::string path = SINGSCOPE_SINGULAR_LIBRARY;
+  siInit(path.data());
+  singular_ready = true;
+}
+
+/// A ring Q[x1..xN] with the order asked for; deleted on scope exit, leaving currRing null.
+class ScopedRing {
+ public:
+  ScopedRing(std::size_t variables, MonomialOrder order, std::size_t eliminated) {
+    const int n = static_cast<int>(variables);
+    std::vector<std::string> names;
+    std::vector<char*> name_pointers;
+    for (int i = 0; i < n; ++i) {
+      std::string name = std::to_string(i + 1);
+      name.insert(name.begin(), 'x');
+      names.push_back(std::move(name));
+    }
+    for (auto& name : names) name_pointers.push_back(name.data());
+    const int blocks = order == MonomialOrder::elimination ? 4 : 3;  // incl. C and terminator
+    auto* ord = static_cast<rRingOrder_t*>(omAlloc0(static_cast<size_t>(blocks) * sizeof(rRingOrder_t)));
+    auto* block0 = static_cast<int*>(omAlloc0(static_cast<size_t>(blocks) * sizeof(int)));
+    auto* block1 = static_cast<int*>(omAlloc0(static_cast<size_t>(blocks) * sizeof(int)));
+    if (order == MonomialOrder::elimination) {
+      const int k = static_cast<int>(eliminated);
+      ord[0] = ringorder_dp;
+      block0[0] = 1;
+      block1[0] = k;
+      ord[1] = ringorder_dp;
+      block0[1] = k + 1;
+      block1[1] = n;
+      ord[2] = ringorder_C;
+    } else {
+      ord[0] = order == MonomialOrder::lex ? ringorder_lp : ringorder_dp;
+      block0[0] = 1;
+      block1[0] = n;
+      ord[1] = ringorder_C;
+    }
+    // rDelete releases one reference to the coefficient domain: take one for this ring.
+    ring_ = rDefault(nInitChar(n_Q, nullptr), n, name_pointers.data(), blocks, ord, block0, block1);
+    if (ring_ == nullptr) throw std::runtime_error("ideal: libSingular could not create the ring");
+    rChangeCurrRing(ring_);
+  }
+  ~ScopedRing() {
+    rChangeCurrRing(nullptr);
+    rDelete(ring_);
+  }
+  ScopedRing(const ScopedRing&) = delete;
+  ScopedRing& operator=(const ScopedRing&) = delete;
+  ring get() const { return ring_; }
+
+ private:
+  ring ring_ = nullptr;
+};
+
+poly to_singular(const std::vector<Term>& terms, ring r) {
+  poly result = nullptr;
+  mpz_t value;
+  mpz_init(value);
+  for (const auto& term : terms) {
+    poly monomial = p_Init(r);
+    for (std::size_t i = 0; i < term.exponents.size(); ++i) {
+      if (term.exponents[i] != 0) p_SetExp(monomial, static_cast<int>(i + 1), term.exponents[i], r);
+    }
+    p_Setm(monomial, r);
+    mpz_set_str(value, term.coefficient.c_str(), 10);
+    p_SetCoeff(monomial, n_InitMPZ(value, r->cf), r);
+    result = p_Add_q(result, monomial, r);
+  }
+  mpz_clear(value);
+  return result;
+}
+
+GiNaC::numeric to_numeric(number n, coeffs cf) {
+  mpz_t value;
+  mpz_init(value);
+  number numerator = n_GetNumerator(n, cf);
+  number denominator = n_GetDenom(n, cf);
+  n_MPZ(value, numerator, cf);
+  std::string text = mpz_get_str(nullptr, 10, value);
+  n_MPZ(value, denominator, cf);
+  char* den_text = mpz_get_str(nullptr, 10, value);
+  text += "/";
+  text += den_text;
+  void (*free_function)(void*, size_t);
+  mp_get_memory_functions(nullptr, nullptr, &free_function);
+  free_function(den_text, std::char_traits<char>::length(den_text) + 1);
+  n_Delete(&numerator, cf);
+  n_Delete(&denominator, cf);
+  mpz_clear(value);
+  return GiNaC::numeric(text.c_str());
+}
+
+/// Back to GiNaC, scaled to coprime integer coefficients with a positive leading coefficient
+/// (Singular keeps terms sorted by the ring's order, leading term first).
+GiNaC::ex to_ginac(poly p, ring r, const std::vector<GiNaC::symbol>& variables) {
+  std::vector<std::pair<GiNaC::numeric, GiNaC::ex>> terms;
+  for (poly t = p; t != nullptr; t = pNext(t)) {
+    GiNaC::ex monomial = 1;
+    for (std::size_t i = 0; i < variables.size(); ++i) {
+      const long e = p_GetExp(t, static_cast<int>(i + 1), r);
+      if (e != 0) monomial *= GiNaC::pow(variables[i], static_cast<int>(e));
+    }
+    terms.emplace_back(to_numeric(pGetCoeff(t), r->cf), monomial);
+  }
+  if (terms.empty()) return 0;
+  GiNaC::numeric numerator_gcd = 0;
+  GiNaC::numeric denominator_lcm = 1;
+  for (const auto& term : terms) {
+    numerator_gcd = GiNaC::gcd(numerator_gcd, term.first.numer());
+    denominator_lcm = GiNaC::lcm(denominator_lcm, term.first.denom());
+  }
+  GiNaC::numeric scale = denominator_lcm / numerator_gcd;
+  if (terms.front().first.is_negative()) scale = -scale;
+  GiNaC::ex result = 0;
+  for (const auto& term : terms) result += (term.first * scale) * term.second;
+  return result;
+}
+
+/// Stops Singular's Buchberger loop when the deadline passes, until destroyed. The loop in bba()
+/// honours a degree bound (option degBound, variable Kstd1_deg) by dropping every pending
+/// S-pair above it and leaving the loop; the watchdog lowers the bound from "never reached" to -1.
+/// (Singular's interrupt flag siCntrlc is not usable here: in 4.3.1 bba() reads L[-1] after it.)
+class Watchdog {
+ public:
+  explicit Watchdog(Deadline deadline) : saved_bound_(Kstd1_deg) {
+    if (!deadline) return;
+    si_opt_1 |= Sy_bit(OPT_DEGBOUND);
+    Kstd1_deg = never_reached;
+    thread_ = std::thread([this, when = *deadline] {
+      std::unique_lock lock(mutex_);
+      if (!cv_.wait_until(lock, when, [this] { return done_; })) {
+        fired_.store(true);
+        std::atomic_ref<int>(Kstd1_deg).store(-1);
+      }
+    });
+  }
+  ~Watchdog() {
+    if (thread_.joinable()) {
+      {
+        std::lock_guard lock(mutex_);
+        done_ = true;
+      }
+      cv_.notify_one();
+      thread_.join();
+    }
+    Kstd1_deg = saved_bound_;
+  }
+  Watchdog(const Watchdog&) = delete;
+  Watchdog& operator=(const Watchdog&) = delete;
+  bool fired() const { return fired_.load(); }
+
+ private:
+  static constexpr int never_reached = 1 << 28;
+  int saved_bound_;
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool done_ = false;
+  std::atomic<bool> fired_{false};
+};
+
+/// The reduced basis in the ring's order, as GiNaC expressions, plus the dimension if asked.
+IdealSummary compute(const std::vector<GiNaC::ex>& generators, const std::vector<GiNaC::symbol>& variables,
+                     MonomialOrder order, std::size_t eliminated, Deadline deadline, bool want_dimension) {
+  if (variables.empty()) throw std::invalid_argument("ideal: the ring needs at least one variable");
+  if (order == MonomialOrder::elimination && (eliminated == 0 || eliminated >= variables.size())) {
+    throw std::invalid_argument("ideal: an elimination order needs 0 < eliminated < number of variables");
+  }
+  std::map<GiNaC::ex, int, GiNaC::ex_is_less> index;
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    if (!index.emplace(variables[i], static_cast<int>(i)).second) {
+      throw std::invalid_argument("ideal: variable " + describe(variables[i]) + " is listed twice");
+    }
+  }
+  std::vector<std::vector<Term>> polynomials;
+  for (const auto& g : generators) {
+    auto terms = to_terms(g, index);
+    if (!terms.empty()) polynomials.push_back(std::move(terms));
+  }
+  if (deadline && std::chrono::steady_clock::now() >= *deadline) {
+    throw LimitError("time limit reached before a Groebner basis computation");
+  }
+
+  std::lock_guard lock(singular_mutex);
+  ensure_singular();
+  IdealSummary summary;
+  if (polynomials.empty()) {
+    summary.dimension = static_cast<int>(variables.size());
+    return summary;
+  }
+  ScopedRing scoped(variables.size(), order, eliminated);
+  const ring r = scoped.get();
+  ideal input = idInit(static_cast<int>(polynomials.size()), 1);
+  for (std::size_t i = 0; i < polynomials.size(); ++i) input->m[i] = to_singular(polynomials[i], r);
+
+  unsigned saved_1 = 0, saved_2 = 0;
+  SI_SAVE_OPT(saved_1, saved_2);
+  si_opt_1 |= Sy_bit(OPT_REDSB) | Sy_bit(OPT_REDTAIL);
+  errorreported = 0;
+  ideal basis = nullptr;
+  bool interrupted = false;
+  {
+    Watchdog watchdog(deadline);
+    basis = kStd(input, nullptr, testHomog, nullptr);
+    interrupted = watchdog.fired();
+  }
+  SI_RESTORE_OPT(saved_1, saved_2);
+  id_Delete(&input, r);
+  const bool failed = errorreported != 0;
+  errorreported = 0;
+  if (interrupted || failed || basis == nullptr) {
+    if (basis != nullptr) id_Delete(&basis, r);
+    if (interrupted) throw LimitError("time limit reached during a Groebner basis computation");
+    throw std::runtime_error("ideal: libSingular reported an error during kStd");
+  }
+  idSkipZeroes(basis);
+  bool unit = false;
+  for (int i = 0; i < IDELEMS(basis); ++i) {
+    poly p = basis->m[i];
+    if (p != nullptr && p_IsConstant(p, r)) unit = true;
+  }
+  if (unit) {
+    summary.basis = {GiNaC::ex(1)};
+    summary.dimension = -1;
+  } else {
+    for (int i = 0; i < IDELEMS(basis); ++i) {
+      if (basis->m[i] != nullptr) summary.basis.push_back(to_ginac(basis->m[i], r, variables));
+    }
+    if (want_dimension) summary.dimension = scDimInt(basis, nullptr);
+  }
+  id_Delete(&basis, r);
+  return summary;
+}
+
+}  // namespace
+
+std::vector<GiNaC::ex> groebner_basis(const std::vector<GiNaC::ex>& generators,
+                                      const std::vector<GiNaC::symbol>& variables, MonomialOrder order,
+                                      std::size_t eliminated, Deadline deadline) {
+  return compute(generators, variables, order, eliminated, deadline, false).basis;
+}
+
+std::vector<GiNaC::ex> eliminate(const std::vector<GiNaC::ex>& generators,
+                                 const std::vector<GiNaC::symbol>& eliminate,
+                                 const std::vector<GiNaC::symbol>& keep, Deadline deadline) {
+  if (keep.empty()) {
+    return is_unit_ideal(generators, eliminate, deadline) ? std::vector<GiNaC::ex>{1}
+                                                           : std::vector<GiNaC::ex>{};
+  }
+  if (eliminate.empty()) return groebner_basis(generators, keep, MonomialOrder::degrevlex, 0, deadline);
+  std::vector<GiNaC::symbol> variables = eliminate;
+  variables.insert(variables.end(), keep.begin(), keep.end());
+  const auto basis = groebner_basis(generators, variables, MonomialOrder::elimination, eliminate.size(), deadline);
+  std::vector<GiNaC::ex> result;
+  for (const auto& b : basis) {
+    bool free = true;
+    for (const auto& x : eliminate) free = free && !b.has(x);
+    if (free) result.push_back(b);
+  }
+  return result;
+}
+
+IdealSummary summarize_ideal(const std::vector<GiNaC::ex>& generators,
+                             const std::vector<GiNaC::symbol>& variables, Deadline deadline) {
+  return compute(generators, variables, MonomialOrder::degrevlex, 0, deadline, true);
+}
+
+int dimension(const std::vector<GiNaC::ex>& generators, const std::vector<GiNaC::symbol>& variables,
+              Deadline deadline) {
+  return summarize_ideal(generators, variables, deadline).dimension;
+}
+
+bool is_unit_ideal(const std::vector<GiNaC::ex>& generators, const std::vector<GiNaC::symbol>& variables,
+                   Deadline deadline) {
+  const auto basis = groebner_basis(generators, variables, MonomialOrder::degrevlex, 0, deadline);
+  return basis.size() == 1 && basis.front().is_equal(1);
+}
+
+}  // namespace singscope::symbolic

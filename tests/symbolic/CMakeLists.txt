@@ -1,0 +1,4 @@
+# Tests of symbolic/ (one file per algorithm).
+if(TARGET singscope::symbolic)
+  singscope_add_test(ideal SOURCES test_ideal.cpp LIBS singscope::symbolic)
+endif()
