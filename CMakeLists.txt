@@ -21,7 +21,8 @@ include(SingscopeWarnings)
 # manipulators -> symbolic -> reports, manipulators(numeric view) -> numeric; cli uses them all.
 add_subdirectory(manipulators)
 add_subdirectory(symbolic)
-# numeric/ and reports/ join as their stages land.
+add_subdirectory(numeric)
+# reports/ joins as its stage lands.
 add_subdirectory(cli)
 
 if(SINGSCOPE_BUILD_TESTS)

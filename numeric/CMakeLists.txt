@@ -1,7 +1,17 @@
 # numeric/: compiled J(q), SVD sampling, agreement checks. Never depends on GiNaC.
 add_library(singscope_numeric
+  chain_evaluator.cpp
+  singular_values.cpp
+  batch_kernel.cpp
+  svd_sampling.cpp
+  trig_polynomial_eval.cpp
+  agreement.cpp
 )
 add_library(singscope::numeric ALIAS singscope_numeric)
 target_link_libraries(singscope_numeric
   PUBLIC singscope::vocabulary Eigen3::Eigen
   PRIVATE singscope::warnings)
+# sqrt without errno lets the lane loops vectorise; the kernels never take sqrt of a negative.
+target_compile_options(singscope_numeric PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
+find_package(Threads REQUIRED)
+target_link_libraries(singscope_numeric PRIVATE Threads::Threads)

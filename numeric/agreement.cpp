@@ -1,0 +1,239 @@
+// Two-way agreement between singularity functions and the SVD, and the witness search.
+#include "numeric/agreement.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Cholesky>
+
+#include "numeric/singular_values.hpp"
+#include "numeric/trig_polynomial_eval.hpp"
+
+namespace singscope::numeric {
+
+void AgreementOptions::validate(std::size_t factor_count) const {
+  if (!(explained_distance > 0)) throw std::invalid_argument("numeric: explained_distance must be > 0");
+  if (!(rank_drop > 0 && rank_drop < 1)) throw std::invalid_argument("numeric: rank_drop must lie in (0, 1)");
+  if (projection_starts < 1 || newton_iterations < 1 || witness_starts < 0 || witness_iterations < 0)
+    throw std::invalid_argument("numeric: agreement iteration counts must be positive");
+  if (!multiplicities.empty() && multiplicities.size() != factor_count)
+    throw std::invalid_argument("numeric: " + std::to_string(multiplicities.size()) +
+                                " multiplicities for " + std::to_string(factor_count) + " factors");
+  for (int m : multiplicities)
+    if (m < 1) throw std::invalid_argument("numeric: multiplicities must be at least 1");
+}
+
+double product_with_gradient(std::span<const NumericTrigPolynomial> factors,
+                             std::span<const int> multiplicities, std::span<const double> q,
+                             std::span<double> gradient) {
+  const std::size_t k = factors.size(), n = gradient.size();
+  std::vector<double> value(k), power(k), dpower_scale(k), prefix(k + 1), suffix(k + 1);
+  std::vector<std::vector<double>> grads(k, std::vector<double>(n, 0.0));
+  for (std::size_t i = 0; i < k; ++i) {
+    const int m = multiplicities.empty() ? 1 : multiplicities[i];
+    value[i] = evaluate(factors[i], q, grads[i]);
+    power[i] = std::pow(value[i], m);
+    dpower_scale[i] = m * std::pow(value[i], m - 1);  // d(s^m)/ds
+  }
+  prefix[0] = 1;
+  for (std::size_t i = 0; i < k; ++i) prefix[i + 1] = prefix[i] * power[i];
+  suffix[k] = 1;
+  for (std::size_t i = k; i-- > 0;) suffix[i] = suffix[i + 1] * power[i];
+  std::fill(gradient.begin(), gradient.end(), 0.0);
+  for (std::size_t i = 0; i < k; ++i) {
+    const double others = prefix[i] * suffix[i + 1];
+    for (std::size_t j = 0; j < n; ++j) gradient[j] += dpower_scale[i] * others * grads[i][j];
+  }
+  return prefix[k];
+}
+
+namespace {
+
+double norm(std::span<const double> v) {
+  double s = 0;
+  for (double x : v) s += x * x;
+  return std::sqrt(s);
+}
+
+/// Minimum-norm Newton iteration onto s = 0; true when |s| <= projection_residual * scale.
+bool project(const NumericTrigPolynomial& s, std::vector<double>& q, int iterations) {
+  const double tolerance = thresholds::projection_residual * std::max(coefficient_scale(s), 1e-300);
+  std::vector<double> g(q.size());
+  for (int it = 0; it < iterations; ++it) {
+    const double v = evaluate(s, q, g);
+    if (!std::isfinite(v)) return false;
+    if (std::fabs(v) <= tolerance) return true;
+    const double g2 = std::inner_product(g.begin(), g.end(), g.begin(), 0.0);
+    if (!(g2 > 0)) return false;
+    double step = v / g2;
+    const double length = std::fabs(step) * std::sqrt(g2);
+    if (length > 0.5) step *= 0.5 / length;  // keep far starts from jumping across the space
+    for (std::size_t j = 0; j < q.size(); ++j) q[j] -= step * g[j];
+  }
+  return std::fabs(evaluate(s, q)) <= tolerance;
+}
+
+bool inside(const CompiledChain& chain, std::span<const double> q) {
+  for (int j = 0; j < chain.joint_count(); ++j)
+    if (q[j] < chain.lower[j] || q[j] > chain.upper[j]) return false;
+  return true;
+}
+
+/// F(q) = (det, grad det) / scale, n + 1 entries.
+Eigen::VectorXd witness_residual(std::span<const NumericTrigPolynomial> factors,
+                                 std::span<const int> mult, const std::vector<double>& q,
+                                 double scale) {
+  const std::size_t n = q.size();
+  std::vector<double> g(n);
+  const double det = product_with_gradient(factors, mult, q, g);
+  Eigen::VectorXd f(n + 1);
+  f(0) = det / scale;
+  for (std::size_t j = 0; j < n; ++j) f(static_cast<Eigen::Index>(j + 1)) = g[j] / scale;
+  return f;
+}
+
+/// Levenberg-Marquardt-damped Gauss-Newton on F = 0 with a central-difference Jacobian.
+double witness_search(std::span<const NumericTrigPolynomial> factors, std::span<const int> mult,
+                      std::vector<double>& q, double scale, int iterations) {
+  const std::size_t n = q.size();
+  constexpr double h = 1e-6;
+  Eigen::VectorXd f = witness_residual(factors, mult, q, scale);
+  double lambda = 1e-6;
+  for (int it = 0; it < iterations && f.norm() > thresholds::witness_residual * 1e-3; ++it) {
+    Eigen::MatrixXd jac(n + 1, n);
+    for (std::size_t j = 0; j < n; ++j) {
+      std::vector<double> qp = q, qm = q;
+      qp[j] += h;
+      qm[j] -= h;
+      jac.col(static_cast<Eigen::Index>(j)) =
+          (witness_residual(factors, mult, qp, scale) - witness_residual(factors, mult, qm, scale)) / (2 * h);
+    }
+    const Eigen::MatrixXd normal = jac.transpose() * jac;
+    const Eigen::VectorXd rhs = -jac.transpose() * f;
+    bool improved = false;
+    for (int tries = 0; tries < 8 && !improved; ++tries) {
+      Eigen::MatrixXd damped = normal;
+      damped.diagonal().array() += lambda * (1.0 + normal.diagonal().array());
+      const Eigen::VectorXd delta = damped.ldlt().solve(rhs);
+      std::vector<double> trial = q;
+      for (std::size_t j = 0; j < n; ++j) trial[j] += delta(static_cast<Eigen::Index>(j));
+      const Eigen::VectorXd ft = witness_residual(factors, mult, trial, scale);
+      if (ft.allFinite() && ft.norm() < f.norm()) {
+        q = trial;
+        f = ft;
+        lambda = std::max(lambda * 0.1, 1e-12);
+        improved = true;
+      } else {
+        lambda *= 10;
+      }
+    }
+    if (!improved) break;
+  }
+  return f.norm();
+}
+
+}  // namespace
+
+AgreementResult check_agreement(const CompiledChain& chain,
+                                std::span<const NumericTrigPolynomial> factors,
+                                const SamplingResult& samples, const AgreementOptions& options) {
+  options.validate(factors.size());
+  const int n = chain.joint_count();
+  for (const NumericTrigPolynomial& f : factors)
+    if (f.joints != n)
+      throw std::invalid_argument("numeric: a singularity function over " + std::to_string(f.joints) +
+                                  " joints for a chain of " + std::to_string(n));
+  if (samples.near_singular_points.size() % static_cast<std::size_t>(std::max(n, 1)) != 0)
+    throw std::invalid_argument("numeric: the samples come from a chain of another size");
+  AgreementResult r;
+  std::vector<double> g(n);
+
+  // (a) near-singular samples against the first-order distance to each zero set.
+  const std::size_t points = samples.near_singular_points.size() / static_cast<std::size_t>(n);
+  r.near_singular_checked = points;
+  for (std::size_t p = 0; p < points; ++p) {
+    const std::span<const double> q(samples.near_singular_points.data() + p * n, static_cast<std::size_t>(n));
+    double best = std::numeric_limits<double>::infinity();
+    for (const NumericTrigPolynomial& f : factors) {
+      const double v = std::fabs(evaluate(f, q, g));
+      const double gn = norm(g);
+      const double distance = gn > 0 ? v / gn : (v == 0 ? 0.0 : std::numeric_limits<double>::infinity());
+      best = std::min(best, distance);
+    }
+    if (best <= options.explained_distance) {
+      r.max_explained_distance = std::max(r.max_explained_distance, best);
+    } else {
+      if (r.unexplained_near_singular == 0) r.first_unexplained.assign(q.begin(), q.end());
+      ++r.unexplained_near_singular;
+    }
+  }
+
+  // (b) every factor's zero set must be singular; (c) |grad det| there.
+  std::vector<int> mult = options.multiplicities;
+  if (mult.empty()) mult.assign(factors.size(), 1);
+  double scale = 1;
+  for (std::size_t i = 0; i < factors.size(); ++i)
+    scale *= std::pow(std::max(coefficient_scale(factors[i]), 1e-300), mult[i]);
+  JacobianWorkspace ws(chain);
+  Eigen::MatrixXd jac(chain.row_count(), n);
+  std::vector<std::vector<double>> projected_points;
+  r.min_gradient_scaled = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < factors.size(); ++i) {
+    FactorCheck fc;
+    fc.min_gradient_scaled = std::numeric_limits<double>::infinity();
+    const ScrambledHalton starts(n, options.seed * 7919 + i + 1);
+    std::vector<double> unit(n);
+    for (int s = 0; s < options.projection_starts; ++s) {
+      ++fc.starts;
+      starts.point(static_cast<std::uint64_t>(s), unit);
+      std::vector<double> q(n);
+      for (int j = 0; j < n; ++j) q[j] = chain.lower[j] + (chain.upper[j] - chain.lower[j]) * unit[j];
+      if (!project(factors[i], q, options.newton_iterations)) continue;
+      ++fc.projected;
+      jacobian(chain, q, ws, jac);
+      const SmallestSingular ss = smallest_singular(jac);
+      const double normalised = ss.sigma_max > 0 ? ss.sigma / ss.sigma_max : 0.0;
+      fc.max_normalised_sigma = std::max(fc.max_normalised_sigma, normalised);
+      if (normalised < options.rank_drop) ++fc.rank_drops;
+      if (fc.representative.empty()) {
+        fc.representative = q;
+        fc.representative_sigma = normalised;
+        fc.degenerate_direction = ss.left;
+        fc.self_motion = ss.right;
+      }
+      product_with_gradient(factors, mult, q, g);
+      fc.min_gradient_scaled = std::min(fc.min_gradient_scaled, norm(g) / scale);
+      projected_points.push_back(q);
+    }
+    fc.no_real_zeros = fc.projected == 0;
+    fc.spurious = fc.rank_drops < fc.projected;
+    if (fc.spurious) ++r.spurious_factors;
+    if (fc.no_real_zeros) fc.min_gradient_scaled = 0;
+    else r.min_gradient_scaled = std::min(r.min_gradient_scaled, fc.min_gradient_scaled);
+    r.factors.push_back(std::move(fc));
+  }
+  if (!std::isfinite(r.min_gradient_scaled)) r.min_gradient_scaled = 0;
+
+  // (c) witness search from the projected points, spread over the factors.
+  const std::size_t starts = std::min<std::size_t>(projected_points.size(), static_cast<std::size_t>(options.witness_starts));
+  for (std::size_t s = 0; s < starts && r.witnesses.size() < options.max_witnesses; ++s) {
+    std::vector<double> q = projected_points[s * projected_points.size() / std::max<std::size_t>(starts, 1)];
+    const double residual = witness_search(factors, mult, q, scale, options.witness_iterations);
+    if (!(residual <= thresholds::witness_residual)) continue;
+    bool duplicate = false;
+    for (const Witness& w : r.witnesses) {
+      double d = 0;
+      for (int j = 0; j < n; ++j) d = std::max(d, std::fabs(w.q[j] - q[j]));
+      duplicate |= d < thresholds::witness_merge_distance;
+    }
+    if (duplicate) continue;
+    r.witnesses.push_back(Witness{q, residual, inside(chain, q)});
+  }
+  return r;
+}
+
+}  // namespace singscope::numeric

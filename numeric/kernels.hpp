@@ -1,0 +1,190 @@
+// The arithmetic of J(q) and of the one-sided Jacobi SVD written once, generic over the lane type
+// (double, or detail::Lanes<W> for W configurations at a time), shared by the scalar API
+// (chain_evaluator.cpp, singular_values.cpp) and the batch kernel of the sampler.
+#pragma once
+
+#include <limits>
+
+#include "numeric/chain_evaluator.hpp"
+#include "numeric/lanes.hpp"
+#include "numeric/thresholds.hpp"
+
+namespace singscope::numeric::detail {
+
+/// A frame during the recursion: rotation columns x, y, z and origin p, each 3 lanes.
+template <class V>
+struct Frame {
+  V x[3], y[3], z[3], p[3];
+};
+
+template <class V>
+SINGSCOPE_INLINE void identity_frame(Frame<V>& f, const V& like) {
+  const V zero = broadcast_as(like, 0.0), one = broadcast_as(like, 1.0);
+  for (int k = 0; k < 3; ++k) f.x[k] = f.y[k] = f.z[k] = f.p[k] = zero;
+  f.x[0] = one;
+  f.y[1] = one;
+  f.z[2] = one;
+}
+
+/// f <- f * Rot_z(theta) Trans_z(d) Trans_x(a) Rot_x(alpha), with ct, st = cos, sin of theta.
+template <class V>
+SINGSCOPE_INLINE void apply_standard(Frame<V>& f, const V& ct, const V& st, const V& d, double a,
+                                     double ca, double sa) {
+  for (int k = 0; k < 3; ++k) {
+    const V u = ct * f.x[k] + st * f.y[k];   // x after Rot_z
+    const V w = ct * f.y[k] - st * f.x[k];   // y after Rot_z
+    f.p[k] = f.p[k] + d * f.z[k] + a * u;
+    const V z = f.z[k];
+    f.x[k] = u;
+    f.y[k] = ca * w + sa * z;
+    f.z[k] = ca * z - sa * w;
+  }
+}
+
+/// f <- f * Rot_x(alpha) Trans_x(a) Rot_z(theta) Trans_z(d).
+template <class V>
+SINGSCOPE_INLINE void apply_modified(Frame<V>& f, const V& ct, const V& st, const V& d, double a,
+                                     double ca, double sa) {
+  for (int k = 0; k < 3; ++k) {
+    const V y1 = ca * f.y[k] + sa * f.z[k];
+    const V z1 = ca * f.z[k] - sa * f.y[k];
+    const V x = f.x[k];
+    f.p[k] = f.p[k] + a * x + d * z1;
+    f.x[k] = ct * x + st * y1;
+    f.y[k] = ct * y1 - st * x;
+    f.z[k] = z1;
+  }
+}
+
+/// Forward recursion. ct[i], st[i]: cos, sin of the joint's full theta; q[i]: the joint variable
+/// (used for prismatic joints). Writes each joint's axis and axis point into axes[6 i .. 6 i + 5]
+/// when axes is not null, and the end frame (after the tool) into `end`.
+template <class V>
+SINGSCOPE_INLINE void forward_kernel(const CompiledChain& c, const V* ct, const V* st, const V* q,
+                                     V* axes, Frame<V>& end) {
+  identity_frame(end, q[0]);
+  const bool modified = c.convention == Convention::modified;
+  const int n = c.joint_count();
+  for (int i = 0; i < n; ++i) {
+    const CompiledJoint& j = c.joints[i];
+    const V d = j.type == JointType::prismatic ? q[i] + j.d : broadcast_as(q[0], j.d);
+    if (!modified && axes != nullptr)
+      for (int k = 0; k < 3; ++k) axes[6 * i + k] = end.z[k], axes[6 * i + 3 + k] = end.p[k];
+    if (modified)
+      apply_modified(end, ct[i], st[i], d, j.a, j.cos_alpha, j.sin_alpha);
+    else
+      apply_standard(end, ct[i], st[i], d, j.a, j.cos_alpha, j.sin_alpha);
+    if (modified && axes != nullptr)
+      for (int k = 0; k < 3; ++k) axes[6 * i + k] = end.z[k], axes[6 * i + 3 + k] = end.p[k];
+  }
+  if (c.has_tool) {
+    const CompiledJoint& t = c.tool;
+    apply_standard(end, broadcast_as(q[0], t.cos_theta), broadcast_as(q[0], t.sin_theta),
+                   broadcast_as(q[0], t.d), t.a, t.cos_alpha, t.sin_alpha);
+  }
+}
+
+/// Selected, scaled Jacobian rows into jac (column-major, row_count() x joint_count()).
+template <class V>
+SINGSCOPE_INLINE void jacobian_kernel(const CompiledChain& c, const V* ct, const V* st, const V* q,
+                                      V* axes, V* jac) {
+  Frame<V> end;
+  forward_kernel(c, ct, st, q, axes, end);
+  const int n = c.joint_count(), m = c.row_count();
+  const double inv_reach = 1.0 / c.reach;
+  const V zero = broadcast_as(q[0], 0.0);
+  for (int i = 0; i < n; ++i) {
+    const V* z = axes + 6 * i;
+    const V* o = axes + 6 * i + 3;
+    V col[6];
+    if (c.joints[i].type == JointType::revolute) {
+      const V r0 = end.p[0] - o[0], r1 = end.p[1] - o[1], r2 = end.p[2] - o[2];
+      col[0] = (z[1] * r2 - z[2] * r1) * inv_reach;
+      col[1] = (z[2] * r0 - z[0] * r2) * inv_reach;
+      col[2] = (z[0] * r1 - z[1] * r0) * inv_reach;
+      col[3] = z[0];
+      col[4] = z[1];
+      col[5] = z[2];
+    } else {
+      col[0] = z[0] * inv_reach;
+      col[1] = z[1] * inv_reach;
+      col[2] = z[2] * inv_reach;
+      col[3] = col[4] = col[5] = zero;
+    }
+    for (int r = 0; r < m; ++r) jac[i * m + r] = col[c.rows[r]];
+  }
+}
+
+/// One-sided (Hestenes) Jacobi on the columns of A (`length` x `count`, column-major, count <=
+/// length): cyclic sweeps of plane rotations making every column pair orthogonal; afterwards the
+/// column norms are the singular values of A (Demmel & Veselic 1992: high relative accuracy;
+/// backward error O(epsilon) |A| in any case). Per pair: alpha = |a_p|^2, beta = |a_q|^2,
+/// gamma = a_p . a_q, zeta = (beta - alpha) / (2 gamma), t = sign(zeta) / (|zeta| + sqrt(1 +
+/// zeta^2)), c = 1 / sqrt(1 + t^2), s = c t; a pair already orthogonal to working precision
+/// gets the exact identity (c = 1, s = 0), so the result of one lane does not depend on the others.
+/// If v is not null, the rotations are accumulated into v (count x count, column-major, which the
+/// caller initialises, normally to the identity). Returns the number of sweeps.
+template <class V>
+SINGSCOPE_INLINE int hestenes_kernel(V* a, int length, int count, V* v) {
+  const double tol = thresholds::jacobi_orthogonality_factor * length *
+                     std::numeric_limits<double>::epsilon();
+  const V one = broadcast_as(a[0], 1.0), zero = broadcast_as(a[0], 0.0);
+  int sweep = 0;
+  for (; sweep < thresholds::jacobi_max_sweeps; ++sweep) {
+    bool rotated = false;
+    for (int p = 0; p < count - 1; ++p) {
+      for (int qc = p + 1; qc < count; ++qc) {
+        V* ap = a + p * length;
+        V* aq = a + qc * length;
+        V alpha = zero, beta = zero, gamma = zero;
+        for (int r = 0; r < length; ++r) {
+          alpha = alpha + ap[r] * ap[r];
+          beta = beta + aq[r] * aq[r];
+          gamma = gamma + ap[r] * aq[r];
+        }
+        const V bound = tol * vsqrt(alpha) * vsqrt(beta);
+        const V agamma = vabs(gamma);
+        if (!any_gt(agamma, bound)) continue;
+        rotated = true;
+        const V safe_gamma = select_gt(agamma, bound, gamma, one);
+        const V zeta = (beta - alpha) / (2.0 * safe_gamma);
+        const V azeta = vabs(zeta);
+        // For |zeta| > 1e150, zeta^2 would overflow; there t = 1 / (2 zeta) to full precision.
+        const V big = broadcast_as(a[0], 1e150);
+        const V tmag = select_gt(azeta, big, 0.5 / azeta, one / (azeta + vsqrt(one + zeta * zeta)));
+        const V t = vcopysign(tmag, zeta);
+        const V cr = one / vsqrt(one + t * t);
+        const V c = select_gt(agamma, bound, cr, one);
+        const V s = select_gt(agamma, bound, cr * t, zero);
+        for (int r = 0; r < length; ++r) {
+          const V x = ap[r], y = aq[r];
+          ap[r] = c * x - s * y;
+          aq[r] = s * x + c * y;
+        }
+        if (v != nullptr) {
+          V* vp = v + p * count;
+          V* vq = v + qc * count;
+          for (int r = 0; r < count; ++r) {
+            const V x = vp[r], y = vq[r];
+            vp[r] = c * x - s * y;
+            vq[r] = s * x + c * y;
+          }
+        }
+      }
+    }
+    if (!rotated) break;
+  }
+  return sweep;
+}
+
+/// Column norms of a (`length` x `count`), i.e. the singular values after hestenes_kernel().
+template <class V>
+SINGSCOPE_INLINE void column_norms(const V* a, int length, int count, V* norms) {
+  for (int p = 0; p < count; ++p) {
+    V s = broadcast_as(a[0], 0.0);
+    for (int r = 0; r < length; ++r) s = s + a[p * length + r] * a[p * length + r];
+    norms[p] = vsqrt(s);
+  }
+}
+
+}  // namespace singscope::numeric::detail
