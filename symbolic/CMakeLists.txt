@@ -2,6 +2,7 @@
 # classification, genericity (DESIGN.md items 1-7).
 add_library(singscope_symbolic
   ideal_singular.cpp
+  real_roots.cpp
   trig_ring.cpp
   kinematics.cpp
   jacobian.cpp
