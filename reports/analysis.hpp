@@ -1,0 +1,154 @@
+// The result of one analysis as plain data: the twin of the JSON report (CONTRACT 5). cli/
+// fills it from the symbolic and numeric stages; every renderer in reports/ reads only this
+// value and returns a string. Expressions are kept as text in the DH-file expression syntax
+// (CONTRACT 4.2, readable back by the parser) and as LaTeX.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace singscope {
+
+/// One expression, as parser-readable text and as LaTeX (textbook notation: c_{23}, s_5, a_2).
+struct ExprText {
+  std::string text;
+  std::string tex;
+};
+
+struct ParameterReport {
+  std::string name;
+  std::optional<std::string> value;  ///< exact, in expression syntax; nullopt: purely symbolic
+};
+
+/// One row of the joint table as given (constant parts; the variable is implicit).
+struct JointReport {
+  std::string type;      ///< "R" | "P"
+  std::string variable;  ///< q1 ...
+  ExprText a, alpha, d, theta;
+  std::string lo, hi;    ///< limits, expression syntax
+};
+
+struct ManipulatorReport {
+  std::string name, description, source;
+  std::string convention;  ///< "standard" | "modified"
+  std::vector<std::string> variables;
+  std::vector<ParameterReport> parameters;
+  std::vector<JointReport> joints;
+  std::optional<JointReport> tool;  ///< type/variable/limits empty
+};
+
+/// Numeric evidence at a representative point of one singularity function.
+struct DirectionReport {
+  std::map<std::string, double> configuration;  ///< joint variable -> value (rad or length)
+  std::vector<double> degenerate_direction;     ///< left singular vector of sigma_min (task rows)
+  std::vector<double> self_motion;              ///< right singular vector of sigma_min (joints)
+  double sigma_min = 0;                         ///< normalised sigma_min / sigma_max there
+  std::string description;                      ///< in words
+};
+
+struct FactorReport {
+  ExprText expression;  ///< display form (compound angles where shorter)
+  int multiplicity = 1;
+  std::vector<std::string> variables;
+  std::string klass;    ///< wrist | elbow | shoulder | coupled | prismatic
+  std::string meaning;  ///< one sentence
+  std::vector<std::string> components;  ///< irreducible components (half-angle form)
+  std::optional<DirectionReport> direction;
+};
+
+struct DeterminantReport {
+  bool square = true;
+  bool degenerate = false;             ///< det J (all maximal minors) identically zero
+  std::optional<ExprText> expression;  ///< square only
+  ExprText constant;
+  std::vector<FactorReport> factors;
+  std::vector<std::string> degenerate_if;  ///< parameter conditions making det vanish identically
+  std::vector<std::string> loose_components;
+  int frame = 0;                ///< frame the determinant was computed in
+  std::string reference_point;  ///< reference point used for it
+  std::string method;           ///< how it was computed, one sentence
+};
+
+/// Predicted dimension of the rank-r singular set of a generic j-joint, k-dimensional map.
+struct RankStratum {
+  int rank = 0;
+  int codimension = 0;  ///< (j - r)(k - r), Pai & Leu Prop. 1
+  int dimension = 0;    ///< j - codimension (negative: must be empty)
+  bool must_be_empty = false;
+  std::string found;    ///< what the analysis found there ("witness of rank 1", "", ...)
+};
+
+struct GenericityReport {
+  std::vector<std::string> joints;  ///< the sub-manipulator's variables
+  std::string task;                 ///< "position", "orientation", ...
+  std::string part;                 ///< "whole arm", "positioning", "orienting"
+  std::string verdict;              ///< generic | non-generic | conditional | undecided
+  std::vector<std::string> conditions;     ///< parameter equations under which non-generic
+  std::vector<std::string> degenerate_if;  ///< parameter equations making det vanish identically
+  std::map<std::string, std::string> witness;  ///< variable -> exact value (expression syntax)
+  std::optional<int> witness_rank;
+  std::optional<bool> witness_inside_limits;
+  std::string method;       ///< how the verdict was reached
+  std::string certificate;  ///< e.g. "Groebner basis {1}"
+  std::string explanation;  ///< one sentence for people
+  std::vector<RankStratum> strata;
+};
+
+struct HistogramBin {
+  double lo = 0, hi = 0;  ///< range of normalised sigma_min (log10 bins)
+  long long count = 0;
+};
+
+struct NumericReport {
+  long long samples = 0;
+  unsigned long long seed = 1;
+  int threads = 1;
+  double seconds = 0;
+  double min_sigma = 0;               ///< smallest normalised sigma_min sampled
+  double near_singular_threshold = 0; ///< normalised sigma_min below this is near-singular
+  double distance_tolerance = 0;      ///< first-order distance counted as "near a factor"
+  double length_scale = 1;            ///< the translational rows were divided by this
+  long long near_singular = 0;
+  long long unexplained_near_singular = 0;
+  long long spurious_factors = 0;
+  double manipulability_mean = 0, manipulability_max = 0;
+  double condition_median = 0;
+  std::vector<HistogramBin> sigma_histogram;
+  std::vector<std::string> notes;  ///< loud messages (unexplained samples, spurious factors)
+};
+
+/// A 2-D slice of joint space for one singularity function's picture.
+struct SlicePicture {
+  int factor = 0;                     ///< index into determinant.factors
+  std::string x_variable, y_variable;
+  double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
+  std::map<std::string, double> fixed;  ///< the other joints' values
+  int resolution = 0;                   ///< grid is resolution x resolution
+  std::vector<double> sigma;            ///< normalised sigma_min, row-major from (x_lo, y_lo)
+  std::vector<double> factor_values;    ///< the factor on the same grid (zero set = sign change)
+  std::vector<std::pair<double, double>> witnesses;  ///< in (x, y)
+};
+
+struct TimingReport {
+  double jacobian_seconds = 0, determinant_seconds = 0, factor_seconds = 0;
+  double genericity_seconds = 0, numeric_seconds = 0, total_seconds = 0;
+};
+
+struct Analysis {
+  std::string schema = "singscope.report/1";
+  std::string version;  ///< singscope version
+  ManipulatorReport manipulator;
+  std::vector<std::string> task_rows;  ///< vx vy ...
+  std::string task_name;               ///< position, spatial, ... or the rows joined
+  DeterminantReport determinant;
+  std::vector<GenericityReport> genericity;
+  std::optional<NumericReport> numeric;
+  std::vector<SlicePicture> pictures;
+  TimingReport timings;
+  bool complete = true;            ///< false when a limit stopped part of the analysis
+  std::vector<std::string> notes;  ///< what could not be done, and why
+};
+
+}  // namespace singscope
