@@ -182,4 +182,17 @@ ex TrigRing::to_functions(const ex& e) const {
   return e.subs(m);
 }
 
+ex TrigRing::from_functions(const ex& e) {
+  struct Replace : GiNaC::map_function {
+    TrigRing& ring;
+    explicit Replace(TrigRing& r) : ring(r) {}
+    ex operator()(const ex& x) override {
+      if (GiNaC::is_the_function<GiNaC::cos_SERIAL>(x)) return ring.cos_sin(x.op(0).map(*this)).first;
+      if (GiNaC::is_the_function<GiNaC::sin_SERIAL>(x)) return ring.cos_sin(x.op(0).map(*this)).second;
+      return x.map(*this);
+    }
+  } replace(*this);
+  return normal_form(replace(e));
+}
+
 }  // namespace singscope::symbolic

@@ -59,6 +59,9 @@ class TrigRing {
   GiNaC::lst ring_symbols() const;
   /// Replaces every pair by cos(angle), sin(angle) as GiNaC functions (for numeric evaluation).
   GiNaC::ex to_functions(const GiNaC::ex& e) const;
+  /// The inverse: every cos(x), sin(x) (x as in cos_sin) becomes a ring element; normal form.
+  /// Throws std::invalid_argument for other functions of joint variables.
+  GiNaC::ex from_functions(const GiNaC::ex& e);
 
  private:
   std::vector<TrigVariable> trig_;
