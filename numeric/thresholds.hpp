@@ -16,11 +16,13 @@ inline constexpr double near_singular = 1e-3;
 inline constexpr double rank_drop = 1e-8;
 
 /// A near-singular sample is explained by a singularity function s when its first-order distance
-/// |s(q)| / |grad s(q)| to the zero set of s is below this (joint-space units: rad or m). A sample
-/// with sigma_min / sigma_max < 1e-3 lies within ~1e-3 .. 1e-2 of the singular set for the
-/// catalogue's arms; 0.05 leaves margin without explaining random points (quasi-random samples are
-/// typically ~0.5 away from a given surface).
-inline constexpr double explained_distance = 0.05;
+/// |s(q)| / |grad s(q)| to the zero set of s is below this (joint-space units: rad or m). Away
+/// from other factors sigma_min grows linearly with that distance, but near the intersection of
+/// two factors' zero sets it grows with the product of the two distances, so a sample with
+/// sigma_min / sigma_max < 1e-3 can lie 0.2 rad from both (measured: PUMA 560, 1e6 samples,
+/// worst 0.20). 0.3 leaves margin and still leaves most samples near a dropped factor
+/// unexplained (quasi-random samples lie ~1 rad from an unrelated surface).
+inline constexpr double explained_distance = 0.3;
 
 /// Newton projection onto s = 0 has converged when |s| <= this * (sum of |coefficients| of s).
 inline constexpr double projection_residual = 1e-14;

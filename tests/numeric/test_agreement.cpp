@@ -1,0 +1,166 @@
+// Agreement both ways for PUMA 560 with its published factors (hand-written here as
+// NumericTrigPolynomial), and deliberately wrong factor lists that must be caught.
+#define BOOST_TEST_MODULE numeric_agreement
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+
+#include "numeric/agreement.hpp"
+#include "numeric/trig_polynomial_eval.hpp"
+#include "tests/numeric/arms.hpp"
+
+namespace sn = singscope::numeric;
+using singscope::NumericTrigPolynomial;
+using singscope::NumericTrigTerm;
+
+namespace {
+
+/// One term: coefficient times cos/sin powers, given as {joint (0-based), 'c' or 's', power}.
+struct Power {
+  int joint;
+  char kind;
+  int power;
+};
+NumericTrigTerm term(int joints, double coefficient, std::initializer_list<Power> powers) {
+  NumericTrigTerm t;
+  t.coefficient = coefficient;
+  t.cos_power.assign(joints, 0);
+  t.sin_power.assign(joints, 0);
+  t.plain_power.assign(joints, 0);
+  for (const Power& p : powers) {
+    auto& v = p.kind == 'c' ? t.cos_power : p.kind == 's' ? t.sin_power : t.plain_power;
+    v[p.joint] = static_cast<std::uint8_t>(p.power);
+  }
+  return t;
+}
+
+constexpr double a2 = 0.4318, a3 = 0.0203, d4 = 0.4318;
+
+/// sin(q5)
+NumericTrigPolynomial wrist() { return {6, {term(6, 1, {{4, 's', 1}})}}; }
+/// a3 sin(q3) + d4 cos(q3)
+NumericTrigPolynomial elbow() { return {6, {term(6, a3, {{2, 's', 1}}), term(6, d4, {{2, 'c', 1}})}}; }
+/// a2 c2 + a3 c23 - d4 s23, with c23 = c2 c3 - s2 s3, s23 = s2 c3 + c2 s3
+NumericTrigPolynomial shoulder() {
+  return {6,
+          {term(6, a2, {{1, 'c', 1}}), term(6, a3, {{1, 'c', 1}, {2, 'c', 1}}),
+           term(6, -a3, {{1, 's', 1}, {2, 's', 1}}), term(6, -d4, {{1, 's', 1}, {2, 'c', 1}}),
+           term(6, -d4, {{1, 'c', 1}, {2, 's', 1}})}};
+}
+
+sn::SamplingResult puma_samples() {
+  sn::SamplingOptions o;
+  o.samples = 40000;
+  o.seed = 1;
+  o.threads = 2;
+  return sn::sample_singular_values(sn::compile(singscope::test_arms::puma560()), o);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(gradient_matches_finite_differences) {
+  const NumericTrigPolynomial s = shoulder();
+  std::vector<double> q{0.3, -0.8, 1.2, 0.1, 0.5, -2.0}, g(6);
+  const double v = sn::evaluate(s, q, g);
+  BOOST_TEST(std::fabs(v - sn::evaluate(s, q)) < 1e-15);
+  BOOST_TEST(std::fabs(v - (a2 * std::cos(q[1]) + a3 * std::cos(q[1] + q[2]) - d4 * std::sin(q[1] + q[2]))) < 1e-15);
+  for (int j = 0; j < 6; ++j) {
+    std::vector<double> qp = q, qm = q;
+    qp[j] += 1e-6;
+    qm[j] -= 1e-6;
+    BOOST_TEST(std::fabs(g[j] - (sn::evaluate(s, qp) - sn::evaluate(s, qm)) / 2e-6) < 1e-8);
+  }
+  // Powers and prismatic variables: s = 3 q1^2 cos(q2)^2 sin(q2).
+  const NumericTrigPolynomial p{2, {term(2, 3, {{0, 'q', 2}, {1, 'c', 2}, {1, 's', 1}})}};
+  std::vector<double> x{0.7, 0.4}, gx(2);
+  sn::evaluate(p, x, gx);
+  BOOST_TEST(std::fabs(gx[0] - 6 * 0.7 * std::pow(std::cos(0.4), 2) * std::sin(0.4)) < 1e-14);
+  BOOST_TEST(std::fabs(gx[1] - 3 * 0.49 * (std::pow(std::cos(0.4), 3) - 2 * std::cos(0.4) * std::pow(std::sin(0.4), 2))) < 1e-14);
+}
+
+BOOST_AUTO_TEST_CASE(puma_factors_agree_both_ways) {
+  const sn::CompiledChain c = sn::compile(singscope::test_arms::puma560());
+  const sn::SamplingResult samples = puma_samples();
+  const std::vector<NumericTrigPolynomial> factors{wrist(), elbow(), shoulder()};
+  const sn::AgreementResult r = sn::check_agreement(c, factors, samples, {});
+  BOOST_TEST_MESSAGE("near-singular " << r.near_singular_checked << ", worst explained distance "
+                                      << r.max_explained_distance << ", min |grad det| scaled "
+                                      << r.min_gradient_scaled << ", witnesses " << r.witnesses.size());
+  BOOST_TEST(r.near_singular_checked > 0u);
+  BOOST_TEST(r.unexplained_near_singular == 0u);
+  BOOST_TEST(r.spurious_factors == 0);
+  BOOST_TEST_REQUIRE(r.factors.size() == 3u);
+  for (const sn::FactorCheck& f : r.factors) {
+    BOOST_TEST(f.projected > 0);
+    BOOST_TEST(f.rank_drops == f.projected);
+    BOOST_TEST(f.max_normalised_sigma < 1e-8);
+    BOOST_TEST(f.degenerate_direction.size() == 6);
+    BOOST_TEST(f.self_motion.size() == 6);
+  }
+  // Wrist factor: the self-motion turns joints 4 and 6 against each other.
+  const Eigen::VectorXd& v = r.factors[0].self_motion;
+  BOOST_TEST(std::fabs(std::fabs(v(3)) - std::sqrt(0.5)) < 1e-6);
+  BOOST_TEST(std::fabs(std::fabs(v(5)) - std::sqrt(0.5)) < 1e-6);
+  // PUMA is non-generic: factors meet (e.g. sin(q5) = 0 with the elbow factor), so det = 0 and
+  // grad det = 0 have real solutions, which the witness search must find.
+  BOOST_TEST(!r.witnesses.empty());
+  for (const sn::Witness& w : r.witnesses) {
+    BOOST_TEST(w.residual <= sn::thresholds::witness_residual);
+    int zero = 0;
+    zero += std::fabs(sn::evaluate(wrist(), w.q)) < 1e-6;
+    zero += std::fabs(sn::evaluate(elbow(), w.q)) < 1e-6;
+    zero += std::fabs(sn::evaluate(shoulder(), w.q)) < 1e-6;
+    BOOST_TEST(zero >= 2);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(dropped_factor_leaves_unexplained_samples) {
+  const sn::CompiledChain c = sn::compile(singscope::test_arms::puma560());
+  const sn::SamplingResult samples = puma_samples();
+  for (int drop = 0; drop < 3; ++drop) {
+    std::vector<NumericTrigPolynomial> factors{wrist(), elbow(), shoulder()};
+    factors.erase(factors.begin() + drop);
+    const sn::AgreementResult r = sn::check_agreement(c, factors, samples, {});
+    BOOST_TEST_INFO("dropped factor " << drop);
+    BOOST_TEST(r.unexplained_near_singular > 0u);
+    BOOST_TEST(r.first_unexplained.size() == 6u);
+    BOOST_TEST(r.spurious_factors == 0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(fake_factor_is_spurious) {
+  const sn::CompiledChain c = sn::compile(singscope::test_arms::puma560());
+  const sn::SamplingResult samples = puma_samples();
+  // sin(q1) and cos(q4) - 0.3 sin(q6) vanish on sets where PUMA is not singular.
+  const NumericTrigPolynomial fake1{6, {term(6, 1, {{0, 's', 1}})}};
+  const NumericTrigPolynomial fake2{6, {term(6, 1, {{3, 'c', 1}}), term(6, -0.3, {{5, 's', 1}})}};
+  const std::vector<NumericTrigPolynomial> factors{wrist(), elbow(), shoulder(), fake1, fake2};
+  const sn::AgreementResult r = sn::check_agreement(c, factors, samples, {});
+  BOOST_TEST(r.unexplained_near_singular == 0u);
+  BOOST_TEST(r.spurious_factors == 2);
+  BOOST_TEST(r.factors[3].spurious);
+  BOOST_TEST(r.factors[4].spurious);
+  BOOST_TEST(!r.factors[0].spurious);
+}
+
+BOOST_AUTO_TEST_CASE(factor_without_real_zeros_is_reported_not_spurious) {
+  const sn::CompiledChain c = sn::compile(singscope::test_arms::puma560());
+  const sn::SamplingResult samples = puma_samples();
+  const NumericTrigPolynomial positive{6, {term(6, 2, {}), term(6, 1, {{1, 's', 1}})}};
+  const std::vector<NumericTrigPolynomial> factors{wrist(), elbow(), shoulder(), positive};
+  const sn::AgreementResult r = sn::check_agreement(c, factors, samples, {});
+  BOOST_TEST(r.factors[3].no_real_zeros);
+  BOOST_TEST(!r.factors[3].spurious);
+  BOOST_TEST(r.spurious_factors == 0);
+}
+
+BOOST_AUTO_TEST_CASE(wrong_inputs_are_rejected) {
+  const sn::CompiledChain c = sn::compile(singscope::test_arms::puma560());
+  const sn::SamplingResult samples = puma_samples();
+  const std::vector<NumericTrigPolynomial> bad{{3, {}}};
+  BOOST_CHECK_THROW(sn::check_agreement(c, bad, samples, {}), std::invalid_argument);
+  sn::AgreementOptions o;
+  o.multiplicities = {1, 1};
+  const std::vector<NumericTrigPolynomial> factors{wrist(), elbow(), shoulder()};
+  BOOST_CHECK_THROW(sn::check_agreement(c, factors, samples, o), std::invalid_argument);
+}
