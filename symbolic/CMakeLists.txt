@@ -10,6 +10,7 @@ add_library(singscope_symbolic
   trig_factorization.cpp
   compound_angles.cpp
   singularity_functions.cpp
+  numeric_form.cpp
 )
 add_library(singscope::symbolic ALIAS singscope_symbolic)
 target_link_libraries(singscope_symbolic

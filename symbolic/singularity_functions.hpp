@@ -5,6 +5,7 @@
 #include <ginac/ginac.h>
 
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@ namespace singscope::symbolic {
 
 enum class SingularityClass { wrist, elbow, shoulder, coupled, prismatic_stroke };
 std::string_view to_string(SingularityClass c);
+inline std::ostream& operator<<(std::ostream& os, SingularityClass c) { return os << to_string(c); }
 
 struct SingularityFunction {
   GiNaC::ex expression;  ///< ring normal form (pairs cos(qi), sin(qi)), canonical

@@ -1,0 +1,58 @@
+#include "symbolic/numeric_form.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "manipulators/errors.hpp"
+#include "manipulators/to_numeric.hpp"
+
+namespace singscope::symbolic {
+
+NumericTrigPolynomial to_numeric_polynomial(const GiNaC::ex& f, const TrigRing& ring, const Chain& chain) {
+  // Constant angles get their numeric cos/sin; parameters their values.
+  GiNaC::exmap values = chain.parameter_values();
+  for (const TrigVariable& t : ring.trig_variables())
+    if (t.joint < 0) {
+      const double a = to_double(t.angle, chain);
+      values[t.cos] = std::cos(a);
+      values[t.sin] = std::sin(a);
+    }
+  const GiNaC::ex e = ring.normal_form(f).subs(values).expand();
+  const int n = ring.joints();
+  NumericTrigPolynomial out;
+  out.joints = n;
+  GiNaC::exvector terms;
+  if (GiNaC::is_a<GiNaC::add>(e)) terms.assign(e.begin(), e.end());
+  else if (!e.is_zero()) terms.push_back(e);
+  for (const GiNaC::ex& t : terms) {
+    NumericTrigTerm term;
+    term.cos_power.assign(static_cast<std::size_t>(n), 0);
+    term.sin_power.assign(static_cast<std::size_t>(n), 0);
+    term.plain_power.assign(static_cast<std::size_t>(n), 0);
+    GiNaC::ex rest = t;
+    for (int j = 0; j < n; ++j) {
+      const auto uj = static_cast<std::size_t>(j);
+      if (const TrigVariable* p = ring.joint_pair(j)) {
+        term.cos_power[uj] = static_cast<std::uint8_t>(t.degree(p->cos));
+        term.sin_power[uj] = static_cast<std::uint8_t>(t.degree(p->sin));
+        rest = rest.subs(GiNaC::exmap{{p->cos, 1}, {p->sin, 1}});
+      } else {
+        const GiNaC::symbol q = *ring.joint_plain(j);
+        term.plain_power[uj] = static_cast<std::uint8_t>(t.degree(q));
+        rest = rest.subs(GiNaC::exmap{{q, 1}});
+      }
+    }
+    const GiNaC::ex c = GiNaC::evalf(rest);
+    if (!GiNaC::is_a<GiNaC::numeric>(c))
+      throw InputError("cannot evaluate the singularity function " + [&] {
+        std::ostringstream os;
+        os << f;
+        return os.str();
+      }() + " numerically; give every parameter a value");
+    term.coefficient = GiNaC::ex_to<GiNaC::numeric>(c).to_double();
+    out.terms.push_back(std::move(term));
+  }
+  return out;
+}
+
+}  // namespace singscope::symbolic

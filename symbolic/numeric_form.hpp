@@ -1,0 +1,18 @@
+// Singularity functions handed to numeric/ (which never sees GiNaC): parameters and constant
+// angles replaced by their values, terms as exponent vectors over the joints' cos, sin and
+// prismatic variables.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include "manipulators/chain.hpp"
+#include "manipulators/numeric_trig_polynomial.hpp"
+#include "symbolic/trig_ring.hpp"
+
+namespace singscope::symbolic {
+
+/// f (a ring element) with every parameter at its value. Throws InputError if a parameter
+/// without value remains.
+NumericTrigPolynomial to_numeric_polynomial(const GiNaC::ex& f, const TrigRing& ring, const Chain& chain);
+
+}  // namespace singscope::symbolic
