@@ -7,11 +7,33 @@ target_include_directories(singscope_vocabulary PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/singscope>)
 target_link_libraries(singscope_vocabulary PRIVATE singscope::warnings)
 
+# The built-in arms: one YAML file each, in catalogue order, compiled in by embed_catalogue.cmake.
+set(singscope_catalogue_arms
+  planar2r planar3r scara scara-rrpr ppr elbow wrist cylindrical spherical cartesian
+  puma560 puma560-craig stanford ur5 ur10 kr6 irb120 panda orthogonal3r)
+set(catalogue_yaml_files "")
+foreach(arm IN LISTS singscope_catalogue_arms)
+  list(APPEND catalogue_yaml_files ${CMAKE_CURRENT_SOURCE_DIR}/catalogue/${arm}.yaml)
+endforeach()
+string(REPLACE ";" "|" catalogue_yaml_arg "${catalogue_yaml_files}")
+set(catalogue_cpp ${CMAKE_CURRENT_BINARY_DIR}/catalogue_files.cpp)
+add_custom_command(OUTPUT ${catalogue_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${catalogue_cpp} -DFILES=${catalogue_yaml_arg}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_catalogue.cmake
+  DEPENDS ${catalogue_yaml_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_catalogue.cmake
+  COMMENT "Embedding the built-in catalogue (manipulators/catalogue/*.yaml)"
+  VERBATIM)
+
 add_library(singscope_manipulators
   errors.cpp
   symbols.cpp
   chain.cpp
   to_numeric.cpp
+  suggest.cpp
+  expression.cpp
+  dh_file.cpp
+  catalogue.cpp
+  ${catalogue_cpp}
 )
 add_library(singscope::manipulators ALIAS singscope_manipulators)
 target_link_libraries(singscope_manipulators

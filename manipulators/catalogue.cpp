@@ -1,0 +1,91 @@
+// The catalogue parses the embedded YAML files (catalogue_files.hpp) with the same reader as user
+// files, so a built-in arm is exactly what its YAML file says.
+#include "manipulators/catalogue.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+#include "manipulators/catalogue_files.hpp"
+#include "manipulators/dh_file.hpp"
+#include "manipulators/errors.hpp"
+#include "manipulators/suggest.hpp"
+
+namespace singscope {
+
+namespace {
+
+std::string builtin_file_name(std::string_view name) { return "builtin:" + std::string(name); }
+
+std::string unknown_robot_message(const std::string& spec) {
+  std::string message = "unknown robot '" + spec + "'; expected a DH file, '-' for standard input or a built-in name";
+  const std::vector<std::string> close = close_names(spec, builtin_names());
+  if (!close.empty()) {
+    message += " such as ";
+    for (std::size_t i = 0; i < close.size(); ++i) message += (i ? ", " : "") + close[i];
+  }
+  return message + " (singscope list shows them all)";
+}
+
+std::string read_stdin() {
+  std::string text;
+  char buffer[65536];
+  while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
+    if (text.size() > max_dh_file_bytes)
+      throw LimitError("<stdin>: the input is larger than " + std::to_string(max_dh_file_bytes) +
+                       " bytes, the limit for a DH file");
+  }
+  return text;
+}
+
+}  // namespace
+
+const std::vector<CatalogueEntry>& catalogue() {
+  static const std::vector<CatalogueEntry> entries = [] {
+    std::vector<CatalogueEntry> out;
+    for (std::size_t i = 0; i < detail::embedded_catalogue_size; ++i) {
+      const detail::EmbeddedFile& f = detail::embedded_catalogue[i];
+      const Chain chain = parse_dh(f.text, builtin_file_name(f.name));
+      out.push_back({f.name, chain.name, chain.size(), chain.description, chain.source, f.text});
+    }
+    return out;
+  }();
+  return entries;
+}
+
+std::vector<std::string> builtin_names() {
+  std::vector<std::string> out;
+  for (const CatalogueEntry& e : catalogue()) out.push_back(e.name);
+  return out;
+}
+
+const CatalogueEntry* find_builtin(std::string_view name) {
+  for (const CatalogueEntry& e : catalogue())
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+Chain builtin(std::string_view name) {
+  const CatalogueEntry* e = find_builtin(name);
+  if (!e) throw InputError(unknown_robot_message(std::string(name)));
+  return parse_dh(e->yaml, builtin_file_name(e->name));
+}
+
+Chain load_robot(const std::string& spec) {
+  if (spec == "-") return parse_dh(read_stdin(), "<stdin>");
+  std::error_code ec;
+  const std::filesystem::path path(spec);
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError("'" + spec + "' is a directory; expected a DH file or a built-in name");
+  if (std::filesystem::exists(path, ec)) {
+    if (path.extension() == ".urdf")
+      throw InputError("'" + spec + "': URDF input is not supported by this version; expected a DH file (CONTRACT 4)");
+    return load_dh_file(spec);
+  }
+  if (find_builtin(spec)) return builtin(spec);
+  const bool looks_like_path = spec.find('/') != std::string::npos || path.has_extension();
+  if (looks_like_path) throw InputError("no such file '" + spec + "'; expected a DH file or a built-in name");
+  throw InputError(unknown_robot_message(spec));
+}
+
+}  // namespace singscope

@@ -1,0 +1,40 @@
+// The built-in manipulators (library code shared by the CLI, tests, benchmarks and docs) and the
+// one way every verb turns a ROBOT argument into a Chain (CONTRACT 2).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "manipulators/chain.hpp"
+
+namespace singscope {
+
+/// One built-in arm, as `singscope list` shows it.
+struct CatalogueEntry {
+  std::string name;         ///< built-in name, e.g. "puma560" (the YAML file's stem)
+  std::string title;        ///< the arm's `name:`, e.g. "PUMA 560"
+  std::size_t joints = 0;
+  std::string description;  ///< one line
+  std::string source;       ///< where the numbers come from
+  std::string_view yaml;    ///< the DH file, verbatim
+};
+
+/// Every built-in arm, in catalogue order (parsed once, on first use).
+const std::vector<CatalogueEntry>& catalogue();
+
+/// The built-in names, in catalogue order.
+std::vector<std::string> builtin_names();
+
+/// The entry called `name`, or nullptr.
+const CatalogueEntry* find_builtin(std::string_view name);
+
+/// The built-in arm called `name`; an unknown name is an InputError listing close names.
+Chain builtin(std::string_view name);
+
+/// ROBOT of CONTRACT 2: `-` reads a DH file from standard input; an existing path is read as a DH
+/// file (a path wins over a built-in name); otherwise a built-in name. A missing file or an
+/// unknown name is an InputError (exit 2) naming the close built-in names.
+Chain load_robot(const std::string& spec);
+
+}  // namespace singscope
