@@ -1,17 +1,49 @@
-// singscope: the command-line program (CONTRACT 1-3).
+// singscope: the command-line program (CONTRACT 1-3). Registers the verbs (verbs.hpp) and maps
+// every exception onto the contract's exit codes, here and nowhere else.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <new>
+#include <vector>
+
+#include "cli/verbs.hpp"
+#include "manipulators/errors.hpp"
+
+namespace {
+
+constexpr int exit_usage = 2;     ///< usage error or invalid input
+constexpr int exit_limit = 3;     ///< a resource limit was reached
+constexpr int exit_internal = 70; ///< a bug in singscope (EX_SOFTWARE)
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"singscope: symbolic singularity and genericity analysis of robot manipulators"};
   app.set_version_flag("--version", std::string("singscope ") + SINGSCOPE_VERSION);
   app.require_subcommand(0, 1);
+  std::vector<singscope::cli::Verb> verbs;
+  verbs.push_back(singscope::cli::add_list_verb(app));
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return app.exit(e) == 0 ? 0 : exit_usage;
+    }
+    for (const auto& verb : verbs)
+      if (verb.command->parsed()) return verb.run();
+    std::cout << app.help();
+    return 0;
+  } catch (const singscope::InputError& e) {
+    for (const auto& d : e.diagnostics()) std::cerr << d.format() << '\n';
+    return exit_usage;
+  } catch (const singscope::LimitError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return exit_limit;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory; try a smaller model or fewer samples\n";
+    return exit_limit;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << " (please report this with the input that caused it)\n";
+    return exit_internal;
   }
-  if (app.get_subcommands().empty()) std::cout << app.help();
-  return 0;
 }

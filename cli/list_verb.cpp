@@ -1,0 +1,24 @@
+// `singscope list` (CONTRACT 2): the built-in manipulators, one per line, in aligned columns:
+// name, number of joints, description.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <iostream>
+
+#include "cli/verbs.hpp"
+#include "manipulators/catalogue.hpp"
+
+namespace singscope::cli {
+
+Verb add_list_verb(CLI::App& app) {
+  CLI::App* command = app.add_subcommand("list", "list the built-in manipulators: name, joints, description");
+  return {command, [] {
+            std::size_t width = 0;
+            for (const CatalogueEntry& e : catalogue()) width = std::max(width, e.name.size());
+            for (const CatalogueEntry& e : catalogue())
+              std::cout << fmt::format("{:<{}}  {:>2}  {}\n", e.name, width, e.joints, e.description);
+            return 0;
+          }};
+}
+
+}  // namespace singscope::cli

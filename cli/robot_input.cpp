@@ -1,0 +1,52 @@
+// Loading ROBOT for the verbs: one place, so every verb accepts the same paths, names and --task.
+#include "cli/robot_input.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "manipulators/catalogue.hpp"
+#include "manipulators/errors.hpp"
+#include "manipulators/suggest.hpp"
+
+namespace singscope::cli {
+
+namespace {
+
+std::vector<TaskRow> parse_task(const std::string& text) {
+  if (auto rows = named_task(text)) return *rows;
+  std::string spaced = text;
+  std::replace(spaced.begin(), spaced.end(), ',', ' ');
+  std::istringstream words(spaced);
+  std::vector<TaskRow> rows;
+  std::vector<std::string> choices = task_names();
+  for (TaskRow r : all_task_rows) choices.emplace_back(to_string(r));
+  for (std::string word; words >> word;) {
+    const auto row = task_row_from_string(word);
+    if (!row.has_value() || std::find(rows.begin(), rows.end(), *row) != rows.end()) {
+      std::string names;
+      for (const std::string& n : task_names()) names += (names.empty() ? "" : ", ") + n;
+      throw InputError("--task '" + text + "': " + (row ? "row '" + word + "' given twice" : "unknown '" + word + "'") +
+                       "; expected " + names + " or rows from vx vy vz wx wy wz" + did_you_mean(word, choices));
+    }
+    rows.push_back(*row);
+  }
+  if (rows.empty()) throw InputError("--task is empty; expected a task name or a list of rows");
+  return rows;
+}
+
+}  // namespace
+
+void add_robot_options(CLI::App& command, RobotOptions& options) {
+  command.add_option("ROBOT", options.robot, "DH file, '-' for standard input, or a built-in name (singscope list)")
+      ->required();
+  command.add_option("--task", options.task,
+                     "task space: spatial, position, orientation, planar, planar-position, or rows like vx,vy,wz");
+}
+
+Chain load_robot(const RobotOptions& options) {
+  Chain chain = singscope::load_robot(options.robot);
+  if (!options.task.empty()) chain.task = parse_task(options.task);
+  return chain;
+}
+
+}  // namespace singscope::cli

@@ -1,0 +1,25 @@
+// The ROBOT argument and `--task` option shared by every verb that analyses an arm (CONTRACT 2).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+#include "manipulators/chain.hpp"
+
+namespace singscope::cli {
+
+/// What a verb needs to know to load its arm.
+struct RobotOptions {
+  std::string robot;  ///< path, '-' or built-in name
+  std::string task;   ///< empty: the file's task, else CONTRACT 4.3 default rule
+};
+
+/// Adds the positional ROBOT argument and `--task NAME` to `command`.
+void add_robot_options(CLI::App& command, RobotOptions& options);
+
+/// The arm named by options.robot (singscope::load_robot), with `--task` applied if given: a task
+/// name of CONTRACT 4.3 or rows separated by commas or spaces ("vx,vy,wz"). InputError otherwise.
+Chain load_robot(const RobotOptions& options);
+
+}  // namespace singscope::cli

@@ -1,0 +1,22 @@
+// The verbs of the singscope program (CONTRACT 2). Each lives in its own file <verb>_verb.cpp and is
+// registered by main.cpp, which alone maps exceptions to exit codes (CONTRACT 3).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace singscope::cli {
+
+/// A registered verb: its CLI11 subcommand and what to run when the user chose it. `run` returns
+/// the exit code (0, or 1 for a failed `check`); input problems are thrown as InputError,
+/// resource limits as LimitError.
+struct Verb {
+  CLI::App* command = nullptr;
+  std::function<int()> run;
+};
+
+/// `singscope list`: the built-in manipulators, one per line.
+Verb add_list_verb(CLI::App& app);
+
+}  // namespace singscope::cli
