@@ -3,6 +3,7 @@
 add_library(singscope_symbolic
   ideal_singular.cpp
   real_roots.cpp
+  genericity.cpp
   trig_ring.cpp
   kinematics.cpp
   jacobian.cpp
@@ -11,6 +12,7 @@ add_library(singscope_symbolic
   compound_angles.cpp
   singularity_functions.cpp
   numeric_form.cpp
+  expression_text.cpp
 )
 add_library(singscope::symbolic ALIAS singscope_symbolic)
 target_link_libraries(singscope_symbolic
