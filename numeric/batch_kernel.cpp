@@ -13,8 +13,7 @@ namespace {
 
 using V = Lanes<batch_width>;
 
-SINGSCOPE_INLINE void load_trig(const CompiledChain& c, const double* q, V* qv, V* ct, V* st) {
-  const int n = c.joint_count();
+SINGSCOPE_INLINE void load_trig(const CompiledChain& c, const double* q, V* qv, V* ct, V* st, int n) {
   for (int i = 0; i < n; ++i) {
     for (int l = 0; l < batch_width; ++l) qv[i].v[l] = q[i * batch_width + l];
     const CompiledJoint& j = c.joints[i];
@@ -27,13 +26,14 @@ SINGSCOPE_INLINE void load_trig(const CompiledChain& c, const double* q, V* qv, 
   }
 }
 
-SINGSCOPE_INLINE void evaluate_impl(const CompiledChain& c, const double* q,
-                                    BatchSingularValues& out) {
+/// The whole evaluation for n joints and m rows; called with literal sizes for the common shapes
+/// so that every loop is unrolled.
+SINGSCOPE_INLINE void evaluate_sized(const CompiledChain& c, const double* q,
+                                     BatchSingularValues& out, int n, int m) {
   V qv[max_batch_joints], ct[max_batch_joints], st[max_batch_joints];
   V axes[6 * max_batch_joints], jac[6 * max_batch_joints], at[6 * max_batch_joints];
-  load_trig(c, q, qv, ct, st);
-  jacobian_kernel(c, ct, st, qv, axes, jac);
-  const int m = c.row_count(), n = c.joint_count();
+  load_trig(c, q, qv, ct, st, n);
+  jacobian_kernel(c, ct, st, qv, axes, jac, n, m);
   V* a = jac;
   int length = m, count = n;
   if (m < n) {
@@ -44,7 +44,7 @@ SINGSCOPE_INLINE void evaluate_impl(const CompiledChain& c, const double* q,
     count = m;
   }
   hestenes_kernel(a, length, count, static_cast<V*>(nullptr));
-  V norms[6 * max_batch_joints];
+  V norms[6]{};
   column_norms(a, length, count, norms);
   V lo = norms[0], hi = norms[0], prod = norms[0];
   for (int k = 1; k < count; ++k) {
@@ -59,11 +59,21 @@ SINGSCOPE_INLINE void evaluate_impl(const CompiledChain& c, const double* q,
   }
 }
 
+SINGSCOPE_INLINE void evaluate_impl(const CompiledChain& c, const double* q,
+                                    BatchSingularValues& out) {
+  const int n = c.joint_count(), m = c.row_count();
+  if (n == 6 && m == 6) evaluate_sized(c, q, out, 6, 6);
+  else if (n == 3 && m == 3) evaluate_sized(c, q, out, 3, 3);
+  else if (n == 7 && m == 6) evaluate_sized(c, q, out, 7, 6);
+  else if (n == 2 && m == 2) evaluate_sized(c, q, out, 2, 2);
+  else evaluate_sized(c, q, out, n, m);
+}
+
 SINGSCOPE_INLINE void jacobian_impl(const CompiledChain& c, const double* q, double* out) {
   V qv[max_batch_joints], ct[max_batch_joints], st[max_batch_joints];
   V axes[6 * max_batch_joints], jac[6 * max_batch_joints];
-  load_trig(c, q, qv, ct, st);
-  jacobian_kernel(c, ct, st, qv, axes, jac);
+  load_trig(c, q, qv, ct, st, c.joint_count());
+  jacobian_kernel(c, ct, st, qv, axes, jac, c.joint_count(), c.row_count());
   std::memcpy(out, static_cast<const void*>(jac),
               sizeof(double) * batch_width * c.row_count() * c.joint_count());
 }

@@ -83,7 +83,7 @@ Eigen::Matrix4d forward_kinematics(const CompiledChain& chain, std::span<const d
   detail::Frame<double> f;
   const double zero = 0;
   detail::forward_kernel(chain, ct.data(), st.data(), q.empty() ? &zero : q.data(),
-                         static_cast<double*>(nullptr), f);
+                         static_cast<double*>(nullptr), f, chain.joint_count());
   Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
   for (int k = 0; k < 3; ++k) {
     t(k, 0) = f.x[k];
@@ -103,13 +103,13 @@ void jacobian(const CompiledChain& chain, std::span<const double> q, JacobianWor
   joint_trig(chain, q, workspace.cos_q.data(), workspace.sin_q.data());
   if (out.outerStride() == out.rows()) {
     detail::jacobian_kernel(chain, workspace.cos_q.data(), workspace.sin_q.data(), q.data(),
-                            workspace.frames.data(), out.data());
+                            workspace.frames.data(), out.data(), chain.joint_count(), chain.row_count());
   } else {
     if (chain.joint_count() > 6)
       throw std::invalid_argument("numeric: strided jacobian output beyond 6 joints");
     SmallJacobian tmp(chain.row_count(), chain.joint_count());
     detail::jacobian_kernel(chain, workspace.cos_q.data(), workspace.sin_q.data(), q.data(),
-                            workspace.frames.data(), tmp.data());
+                            workspace.frames.data(), tmp.data(), chain.joint_count(), chain.row_count());
     out = tmp;
   }
 }

@@ -59,12 +59,12 @@ SINGSCOPE_INLINE void apply_modified(Frame<V>& f, const V& ct, const V& st, cons
 /// Forward recursion. ct[i], st[i]: cos, sin of the joint's full theta; q[i]: the joint variable
 /// (used for prismatic joints). Writes each joint's axis and axis point into axes[6 i .. 6 i + 5]
 /// when axes is not null, and the end frame (after the tool) into `end`.
+/// `n` is c.joint_count(), passed so that a caller with a compile-time count gets unrolled loops.
 template <class V>
 SINGSCOPE_INLINE void forward_kernel(const CompiledChain& c, const V* ct, const V* st, const V* q,
-                                     V* axes, Frame<V>& end) {
+                                     V* axes, Frame<V>& end, int n) {
   identity_frame(end, q[0]);
   const bool modified = c.convention == Convention::modified;
-  const int n = c.joint_count();
   for (int i = 0; i < n; ++i) {
     const CompiledJoint& j = c.joints[i];
     const V d = j.type == JointType::prismatic ? q[i] + j.d : broadcast_as(q[0], j.d);
@@ -84,13 +84,13 @@ SINGSCOPE_INLINE void forward_kernel(const CompiledChain& c, const V* ct, const 
   }
 }
 
-/// Selected, scaled Jacobian rows into jac (column-major, row_count() x joint_count()).
+/// Selected, scaled Jacobian rows into jac (column-major, row_count() x joint_count()); n and m
+/// are c.joint_count() and c.row_count().
 template <class V>
 SINGSCOPE_INLINE void jacobian_kernel(const CompiledChain& c, const V* ct, const V* st, const V* q,
-                                      V* axes, V* jac) {
+                                      V* axes, V* jac, int n, int m) {
   Frame<V> end;
-  forward_kernel(c, ct, st, q, axes, end);
-  const int n = c.joint_count(), m = c.row_count();
+  forward_kernel(c, ct, st, q, axes, end, n);
   const double inv_reach = 1.0 / c.reach;
   const V zero = broadcast_as(q[0], 0.0);
   for (int i = 0; i < n; ++i) {
@@ -120,8 +120,10 @@ SINGSCOPE_INLINE void jacobian_kernel(const CompiledChain& c, const V* ct, const
 /// column norms are the singular values of A (Demmel & Veselic 1992: high relative accuracy;
 /// backward error O(epsilon) |A| in any case). Per pair: alpha = |a_p|^2, beta = |a_q|^2,
 /// gamma = a_p . a_q, zeta = (beta - alpha) / (2 gamma), t = sign(zeta) / (|zeta| + sqrt(1 +
-/// zeta^2)), c = 1 / sqrt(1 + t^2), s = c t; a pair already orthogonal to working precision
-/// gets the exact identity (c = 1, s = 0), so the result of one lane does not depend on the others.
+/// zeta^2)), c = 1 / sqrt(1 + t^2), s = c t (Rutishauser's rotation, evaluated without forming
+/// zeta); a pair already orthogonal to working precision (gamma^2 <= tol^2 alpha beta) gets the
+/// exact identity (c = 1, s = 0), so the result of one lane does not depend on the others.
+/// Entries must be of moderate size (|a| < 1e75) so that squares of squared norms stay finite.
 /// If v is not null, the rotations are accumulated into v (count x count, column-major, which the
 /// caller initialises, normally to the identity). Returns the number of sweeps.
 template <class V>
@@ -142,20 +144,21 @@ SINGSCOPE_INLINE int hestenes_kernel(V* a, int length, int count, V* v) {
           beta = beta + aq[r] * aq[r];
           gamma = gamma + ap[r] * aq[r];
         }
-        const V bound = tol * vsqrt(alpha) * vsqrt(beta);
-        const V agamma = vabs(gamma);
-        if (!any_gt(agamma, bound)) continue;
+        // Rotate when gamma^2 > tol^2 alpha beta (no square roots for the test).
+        const V gamma2 = gamma * gamma;
+        const V bound2 = (tol * tol) * alpha * beta;
+        if (!any_gt(gamma2, bound2)) continue;
         rotated = true;
-        const V safe_gamma = select_gt(agamma, bound, gamma, one);
-        const V zeta = (beta - alpha) / (2.0 * safe_gamma);
-        const V azeta = vabs(zeta);
-        // For |zeta| > 1e150, zeta^2 would overflow; there t = 1 / (2 zeta) to full precision.
-        const V big = broadcast_as(a[0], 1e150);
-        const V tmag = select_gt(azeta, big, 0.5 / azeta, one / (azeta + vsqrt(one + zeta * zeta)));
-        const V t = vcopysign(tmag, zeta);
-        const V cr = one / vsqrt(one + t * t);
-        const V c = select_gt(agamma, bound, cr, one);
-        const V s = select_gt(agamma, bound, cr * t, zero);
+        // t = num / den = sign(beta - alpha) 2 gamma / (|beta - alpha| + sqrt((beta - alpha)^2 +
+        // 4 gamma^2)), the smaller root of t^2 + 2 zeta t - 1 = 0; then c = den / h, s = num / h
+        // with h = sqrt(den^2 + num^2): two square roots and one division per pair.
+        const V diff = beta - alpha;
+        const V root = vsqrt(diff * diff + 4.0 * gamma2);
+        const V den = vabs(diff) + root;
+        const V num = vcopysign(one, diff) * (2.0 * gamma);
+        const V inv = one / vsqrt(den * den + num * num);
+        const V c = select_gt(gamma2, bound2, den * inv, one);
+        const V s = select_gt(gamma2, bound2, num * inv, zero);
         for (int r = 0; r < length; ++r) {
           const V x = ap[r], y = aq[r];
           ap[r] = c * x - s * y;

@@ -156,16 +156,12 @@ struct DecadeTable {
 };
 
 int decade_bin(double x, const DecadeTable& t) {
+  // Scan down from the top decade: most samples lie within a few decades of 1.
   constexpr int bins = 1 - SigmaHistogram::lowest_decade;
   if (!(x >= t.power[0])) return 0;
-  // Binary search for the first power above x: bin k means [10^(low + k - 1), 10^(low + k)).
-  int lo = 0, hi = bins - 1;  // t.power[lo] <= x
-  while (hi - lo > 1) {
-    const int mid = (lo + hi) / 2;
-    if (t.power[mid] <= x) lo = mid; else hi = mid;
-  }
-  if (t.power[hi] <= x) lo = hi;
-  return std::min(lo + 1, bins - 1);
+  int k = bins - 1;  // t.power[k - 1] <= x < t.power[k] means bin k
+  while (k > 1 && x < t.power[k - 1]) --k;
+  return k;
 }
 
 void record(ChunkStats& s, std::uint64_t index, double lo, double hi, double manip,
