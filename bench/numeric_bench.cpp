@@ -9,6 +9,10 @@
 
 #include <Eigen/SVD>
 
+// Eigen 3.4's JacobiSVD<Matrix3d> trips g++ 12's -Wmaybe-uninitialized inside Eigen's own code
+// (its fixed-size singular value storage); the baseline benchmarks below instantiate it.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 #include "numeric/batch_kernel.hpp"
 #include "numeric/chain_evaluator.hpp"
 #include "numeric/singular_values.hpp"
@@ -70,8 +74,9 @@ void eigen_jacobisvd_on_our_j(benchmark::State& state, bool position_only) {
   std::size_t i = 0;
   for (auto _ : state) {
     sn::jacobian(c, std::span<const double>(qs.data() + (i++ % 4096) * N, N), ws, j);
-    Eigen::JacobiSVD<Eigen::Matrix<double, N, N>> svd(j);
-    benchmark::DoNotOptimize(svd.singularValues()(N - 1));
+    const Eigen::JacobiSVD<Eigen::Matrix<double, N, N>> svd(j);
+    double smallest = svd.singularValues().minCoeff();
+    benchmark::DoNotOptimize(smallest);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
@@ -132,8 +137,9 @@ void kdl_baseline(benchmark::State& state) {
     const double* qi = qs.data() + (i++ % 4096) * 6;
     for (int j = 0; j < 6; ++j) q(j) = qi[j];
     solver.JntToJac(q, jac);
-    Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd(jac.data);
-    benchmark::DoNotOptimize(svd.singularValues()(5));
+    const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd(jac.data);
+    double smallest = svd.singularValues().minCoeff();
+    benchmark::DoNotOptimize(smallest);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }

@@ -11,6 +11,7 @@
 
 #include "numeric/batch_kernel.hpp"
 #include "numeric/chain_evaluator.hpp"
+#include "numeric/lanes.hpp"
 #include "tests/numeric/arms.hpp"
 
 namespace sn = singscope::numeric;
@@ -157,6 +158,29 @@ BOOST_AUTO_TEST_CASE(batch_kernel_matches_scalar_path) {
       BOOST_TEST(err < 1e-14);
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(lane_sincos_is_accurate_and_matches_its_scalar_form) {
+  // The batch kernel's own sin/cos: within 2 ulp-ish (4e-16 absolute) of libm over +-100 rad,
+  // and bit-identical to the scalar sincos_reduced() it mirrors.
+  using L = sn::detail::Lanes<sn::detail::batch_width>;
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(-100, 100);
+  double worst = 0;
+  for (int k = 0; k < 20000; ++k) {
+    L x, s, c;
+    for (int l = 0; l < sn::detail::batch_width; ++l) x.v[l] = k == 0 && l < 4 ? l * singscope::test_arms::pi / 4 : u(rng);
+    sn::detail::sincos_lanes(x, s, c);
+    for (int l = 0; l < sn::detail::batch_width; ++l) {
+      worst = std::max({worst, std::abs(s.v[l] - std::sin(x.v[l])), std::abs(c.v[l] - std::cos(x.v[l]))});
+      double s1, c1;
+      sn::detail::sincos_reduced(x.v[l], s1, c1);
+      BOOST_TEST(s1 == s.v[l]);
+      BOOST_TEST(c1 == c.v[l]);
+    }
+  }
+  BOOST_TEST_MESSAGE("worst sin/cos deviation from libm: " << worst);
+  BOOST_TEST(worst < 4e-16);
 }
 
 BOOST_AUTO_TEST_CASE(wrong_sizes_are_rejected) {
