@@ -60,7 +60,8 @@ class DhReader {
     } catch (const YAML::Exception& e) {
       SourceLocation at{file_, e.mark.line >= 0 ? e.mark.line + 1 : 1,
                         e.mark.column >= 0 ? e.mark.column + 1 : 1};
-      throw InputError("invalid YAML: " + e.msg + "; expected a DH file (CONTRACT 4)", at);
+      const std::string why = e.msg == "bad file" ? "nested too deeply or malformed" : e.msg;
+      throw InputError("invalid YAML: " + why + "; expected a DH file (CONTRACT 4)", at);
     }
     if (docs.empty() || docs[0].IsNull())
       throw InputError("the file is empty; expected a map with name, convention and joints",
@@ -98,8 +99,10 @@ class DhReader {
   }
   void error(SourceLocation at, std::string message) { diagnostics_.push_back({std::move(at), std::move(message)}); }
 
-  /// The value's node, or the key's when the value is null without a position of its own.
-  static const YAML::Node& anchor(const Entry& e) { return e.value.Mark().line >= 0 ? e.value : e.key; }
+  /// The value's node, or the key's when the value is null (yaml-cpp places a missing value oddly).
+  static const YAML::Node& anchor(const Entry& e) {
+    return e.value.IsNull() || e.value.Mark().line < 0 ? e.key : e.value;
+  }
 
   // ---- maps -----------------------------------------------------------------------------------
   /// The entries of `map` by key, first occurrence wins; reports unknown and duplicate keys.
@@ -139,7 +142,7 @@ class DhReader {
   /// Parses the expression in a scalar; diagnostics point at the offending character.
   std::optional<GiNaC::ex> expression(const YAML::Node& node, const YAML::Node& fallback, const std::string& what,
                                       const std::vector<std::string>& names) {
-    const YAML::Node& at = node.Mark().line >= 0 ? node : fallback;
+    const YAML::Node& at = node.IsNull() || node.Mark().line < 0 ? fallback : node;
     if (!node.IsScalar()) {
       error(at, what + " is " + type_name(node) + "; expected an expression such as 0.4318, pi/2 or a2");
       return std::nullopt;
@@ -246,11 +249,9 @@ class DhReader {
         if (!value.IsScalar()) {
           error(value.Mark().line >= 0 ? value : key,
                 "parameter '" + name + "' is " + type_name(value) + "; expected a number, a constant expression or ~");
-          continue;
-        }
-        auto v = expression(value, key, "parameter '" + name + "'", {});
-        if (!v) continue;
-        p.value = *v;
+        } else if (auto v = expression(value, key, "parameter '" + name + "'", {})) {
+          p.value = *v;
+        }  // a bad value is reported once; the name stays declared so its uses raise nothing more
       }
       chain.parameters.push_back(std::move(p));
     }
@@ -376,8 +377,9 @@ class DhReader {
     if (e.value.IsScalar()) {
       if (auto rows = named_task(e.value.Scalar())) return rows;
       if (auto row = task_row_from_string(e.value.Scalar())) return std::vector<TaskRow>{*row};
-      error(anchor(e), "unknown task '" + e.value.Scalar() + "'; expected " + quoted_list(task_names()) +
-                           " or a list of vx vy vz wx wy wz" + did_you_mean(e.value.Scalar(), choices));
+      error(anchor(e), "unknown task '" + e.value.Scalar() + "'; expected a task name (" +
+                           quoted_list(task_names()) + ") or a list of rows from vx vy vz wx wy wz" +
+                           did_you_mean(e.value.Scalar(), choices));
       return std::nullopt;
     }
     if (!e.value.IsSequence() || e.value.size() == 0) {

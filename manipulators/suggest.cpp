@@ -2,6 +2,7 @@
 #include "manipulators/suggest.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <numeric>
 
 namespace singscope {
@@ -23,10 +24,17 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 std::vector<std::string> close_names(std::string_view word, const std::vector<std::string>& candidates,
                                      std::size_t max) {
-  const std::size_t limit = std::clamp<std::size_t>(word.size() / 3, 1, 3);
+  const std::size_t limit = word.size() < 3 ? 1 : std::clamp<std::size_t>(word.size() / 3, 1, 3);
+  auto lower = [](std::string_view s) {
+    std::string out(s);
+    for (char& ch : out) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return out;
+  };
   std::vector<std::pair<std::size_t, std::string>> scored;
   for (const std::string& c : candidates) {
-    std::size_t d = edit_distance(word, c);
+    // A one-letter word is only close to the same letter in the other case.
+    std::size_t d = word.size() < 2 && lower(word) != lower(c) ? limit + 1 : edit_distance(lower(word), lower(c));
+    if (d == 0 && word != c) d = 1;
     if (word.size() >= 2 && c.starts_with(word)) d = std::min(d, limit);
     if (d <= limit && d > 0) scored.emplace_back(d, c);
   }

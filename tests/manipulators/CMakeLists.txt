@@ -1,0 +1,4 @@
+# Tests of manipulators/: expressions, DH files, the catalogue (one file each).
+singscope_add_test(expression SOURCES test_expression.cpp LIBS singscope::manipulators)
+singscope_add_test(dh_file SOURCES test_dh_file.cpp LIBS singscope::manipulators)
+singscope_add_test(catalogue SOURCES test_catalogue.cpp LIBS singscope::manipulators)
