@@ -22,7 +22,7 @@ include(SingscopeWarnings)
 add_subdirectory(manipulators)
 add_subdirectory(symbolic)
 add_subdirectory(numeric)
-# reports/ joins as its stage lands.
+add_subdirectory(reports)
 add_subdirectory(cli)
 
 if(SINGSCOPE_BUILD_TESTS)

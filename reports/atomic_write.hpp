@@ -1,0 +1,16 @@
+// Writing a report file so that readers see either the old file or the whole new one, never a
+// half-written report (CONTRACT 2: `-o FILE` is written atomically).
+#pragma once
+
+#include <filesystem>
+#include <string_view>
+
+namespace singscope {
+
+/// Writes `content` to `path` atomically: a temporary file in the same directory is written,
+/// fsync'ed and renamed over `path` (then the directory is fsync'ed). On any failure the
+/// temporary file is removed, an existing `path` is left untouched, and std::runtime_error is
+/// thrown naming the path and the system's reason (errno text).
+void write_atomically(const std::filesystem::path& path, std::string_view content);
+
+}  // namespace singscope

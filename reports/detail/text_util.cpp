@@ -1,0 +1,209 @@
+// Formatting helpers shared by the human-readable renderers (see text_util.hpp).
+#include "reports/detail/text_util.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <numeric>
+
+#include <fmt/format.h>
+
+namespace singscope::detail {
+
+std::string join(const std::vector<std::string>& items, std::string_view separator) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += separator;
+    out += items[i];
+  }
+  return out;
+}
+
+std::string format_number(double value, int digits) {
+  if (!std::isfinite(value)) return "n/a";
+  if (value == 0) return "0";  // also turns -0 into 0
+  return fmt::format("{:.{}g}", value, digits);
+}
+
+std::string format_number(double value) { return format_number(value, 4); }
+
+std::string format_angle(double radians, bool tex) {
+  if (!std::isfinite(radians)) return "n/a";
+  const double pi = std::acos(-1.0);
+  for (int den = 1; den <= 12; ++den) {
+    const double k = radians / pi * den;
+    const double rounded = std::round(k);
+    if (std::abs(k - rounded) > 1e-9 * std::max(1.0, std::abs(k))) continue;
+    const long num = std::lround(rounded);
+    if (num == 0) return "0";
+    if (std::gcd(std::labs(num), static_cast<long>(den)) != 1) continue;
+    const std::string minus = num < 0 ? (tex ? "-" : "\u2212") : "";
+    const std::string pi_symbol = tex ? "\\pi" : "\u03c0";
+    const long magnitude = std::labs(num);
+    std::string out = minus + (magnitude == 1 ? "" : std::to_string(magnitude)) + pi_symbol;
+    if (den != 1) out += "/" + std::to_string(den);
+    return out;
+  }
+  return format_number(radians);
+}
+
+std::vector<std::pair<std::string, std::string>> ordered_entries(
+    const std::map<std::string, std::string>& values, const std::vector<std::string>& order) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& name : order) {
+    if (auto it = values.find(name); it != values.end()) out.emplace_back(it->first, it->second);
+  }
+  for (const auto& [name, value] : values) {
+    if (std::find(order.begin(), order.end(), name) == order.end()) out.emplace_back(name, value);
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> ordered_entries(
+    const std::map<std::string, double>& values, const std::vector<std::string>& order,
+    std::string (*format_value)(double, bool), bool tex) {
+  std::map<std::string, std::string> text;
+  for (const auto& [name, value] : values) text[name] = format_value(value, tex);
+  return ordered_entries(text, order);
+}
+
+std::vector<std::pair<double, std::string>> axis_ticks(double lo, double hi, bool angular, bool tex) {
+  std::vector<std::pair<double, std::string>> ticks;
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
+  const double pi = std::acos(-1.0);
+  const double span = hi - lo;
+  double step = 0;
+  if (angular && span >= pi / 2) {
+    for (double candidate : {pi / 4, pi / 2, pi, 2 * pi, 4 * pi, 8 * pi}) {
+      step = candidate;
+      if (span / candidate <= 8) break;
+    }
+  } else {
+    const double base = std::pow(10.0, std::floor(std::log10(span / 5)));
+    for (double m : {1.0, 2.0, 5.0, 10.0}) {
+      step = base * m;
+      if (span / step <= 8) break;
+    }
+    angular = false;
+  }
+  const double eps = 1e-9 * span;
+  for (double k = std::ceil((lo - eps) / step); k * step <= hi + eps; k += 1) {
+    const double value = k * step;
+    std::string label = angular ? format_angle(value, tex) : format_number(std::abs(value) < eps ? 0.0 : value);
+    if (!angular && !tex && !label.empty() && label[0] == '-') label = "\u2212" + label.substr(1);
+    ticks.emplace_back(value, label);
+  }
+  return ticks;
+}
+
+std::string format_vector(const std::vector<double>& values) {
+  std::vector<std::string> parts;
+  parts.reserve(values.size());
+  for (double v : values) parts.push_back(format_number(std::abs(v) < 5e-13 ? 0.0 : v, 3));
+  return "(" + join(parts, ", ") + ")";
+}
+
+std::size_t display_width(std::string_view text) {
+  std::size_t width = 0;
+  for (char c : text) {
+    if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++width;
+  }
+  return width;
+}
+
+std::string aligned_table(const std::vector<std::vector<std::string>>& rows, std::string_view indent) {
+  std::vector<std::size_t> widths;
+  for (const auto& row : rows) {
+    if (widths.size() < row.size()) widths.resize(row.size(), 0);
+    for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], display_width(row[c]));
+  }
+  std::string out;
+  for (const auto& row : rows) {
+    std::string line(indent);
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      line += row[c];
+      if (c + 1 < row.size()) line += std::string(widths[c] - display_width(row[c]) + 2, ' ');
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out += line + "\n";
+  }
+  return out;
+}
+
+std::string joint_type(const ManipulatorReport& manipulator, const std::string& variable) {
+  for (const auto& joint : manipulator.joints) {
+    if (joint.variable == variable) return joint.type;
+  }
+  return "";
+}
+
+std::string verdict_phrase(const std::string& verdict) {
+  if (verdict == "generic") return "generic";
+  if (verdict == "non-generic") return "NOT generic";
+  if (verdict == "conditional") return "generic unless a condition holds";
+  if (verdict == "undecided") return "undecided";
+  return verdict;
+}
+
+namespace {
+
+/// Whether `expression` needs brackets as a factor of a product: a top-level + or - after its
+/// first character.
+bool is_sum(std::string_view expression) {
+  int depth = 0;
+  for (std::size_t i = 0; i < expression.size(); ++i) {
+    const char c = expression[i];
+    if (c == '(' || c == '{' || c == '[') ++depth;
+    if (c == ')' || c == '}' || c == ']') --depth;
+    if (depth == 0 && i > 0 && (c == '+' || c == '-')) {
+      // an exponent sign such as 1e-5 is not a sum
+      const char before = expression[i - 1];
+      if ((before == 'e' || before == 'E') && i >= 2 && std::isdigit(static_cast<unsigned char>(expression[i - 2])))
+        continue;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string factored(const DeterminantReport& determinant, bool tex) {
+  std::vector<std::string> parts;
+  for (const auto& factor : determinant.factors) {
+    const std::string& e = tex ? factor.expression.tex : factor.expression.text;
+    std::string part = is_sum(e) ? (tex ? "\\left(" + e + "\\right)" : "(" + e + ")") : e;
+    if (factor.multiplicity != 1) {
+      part += tex ? "^{" + std::to_string(factor.multiplicity) + "}"
+                  : "^" + std::to_string(factor.multiplicity);
+    }
+    parts.push_back(part);
+  }
+  std::string constant = tex ? determinant.constant.tex : determinant.constant.text;
+  if (constant.empty()) constant = determinant.constant.text;
+  if (parts.empty()) return constant;
+  const std::string product = join(parts, tex ? " \\, " : " * ");
+  if (constant == "1") return product;
+  if (constant == "-1") return "-" + product;
+  if (is_sum(constant)) constant = tex ? "\\left(" + constant + "\\right)" : "(" + constant + ")";
+  return constant + (tex ? " \\, " : " * ") + product;
+}
+
+}  // namespace
+
+std::string factored_text(const DeterminantReport& determinant) { return factored(determinant, false); }
+
+std::string factored_tex(const DeterminantReport& determinant) { return factored(determinant, true); }
+
+std::string factor_label(std::size_t index) { return "s" + std::to_string(index + 1); }
+
+bool numeric_disagrees(const NumericReport& numeric) {
+  return numeric.unexplained_near_singular > 0 || numeric.spurious_factors > 0;
+}
+
+long long histogram_peak(const NumericReport& numeric) {
+  long long peak = 1;
+  for (const auto& bin : numeric.sigma_histogram) peak = std::max(peak, bin.count);
+  return peak;
+}
+
+}  // namespace singscope::detail

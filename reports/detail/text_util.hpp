@@ -1,0 +1,72 @@
+// Small formatting helpers shared by the text, Markdown and LaTeX renderers, so that the three
+// say the same thing with the same numbers. Internal to reports/.
+#pragma once
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "reports/analysis.hpp"
+
+namespace singscope::detail {
+
+/// `items` joined by `separator`.
+std::string join(const std::vector<std::string>& items, std::string_view separator);
+
+/// A number for people: 4 significant digits, "-0" shown as "0", non-finite as "n/a".
+std::string format_number(double value);
+
+/// A number with `digits` significant digits (same conventions as format_number).
+std::string format_number(double value, int digits);
+
+/// An angle: an exact multiple k/d of pi (d <= 12) as e.g. "-π/2", "3π/4", "0"; else format_number.
+/// With `tex`, `\pi` instead of "π" and "-" instead of the minus sign "−".
+std::string format_angle(double radians, bool tex = false);
+
+/// The map's entries as "k = v" in the order of `order` (e.g. the joint variables), then the
+/// remaining keys alphabetically.
+std::vector<std::pair<std::string, std::string>> ordered_entries(
+    const std::map<std::string, std::string>& values, const std::vector<std::string>& order);
+
+/// Same for a numeric map, each value formatted by format_value.
+std::vector<std::pair<std::string, std::string>> ordered_entries(
+    const std::map<std::string, double>& values, const std::vector<std::string>& order,
+    std::string (*format_value)(double, bool), bool tex);
+
+/// Axis ticks over [lo, hi]: for an angular axis multiples of pi/4, pi/2, pi or 2 pi (at most 9
+/// ticks, labelled by format_angle), else 1-2-5 decimal steps. Each tick is (value, label).
+std::vector<std::pair<double, std::string>> axis_ticks(double lo, double hi, bool angular, bool tex);
+
+/// "(0.1, -0.7, 0)": a vector of 4-digit numbers.
+std::string format_vector(const std::vector<double>& values);
+
+/// Number of code points in UTF-8 `text` (its width in a terminal for the characters we print).
+std::size_t display_width(std::string_view text);
+
+/// `rows` as text columns padded to equal width, two spaces apart, each line prefixed by `indent`
+/// and without trailing blanks.
+std::string aligned_table(const std::vector<std::vector<std::string>>& rows, std::string_view indent);
+
+/// The joint type of `variable` ("R", "P") from the table, "" when unknown.
+std::string joint_type(const ManipulatorReport& manipulator, const std::string& variable);
+
+/// A short English phrase for a verdict: "generic", "NOT generic", ...
+std::string verdict_phrase(const std::string& verdict);
+
+/// The factored determinant as text: "-a2 * sin(q5) * (a3*sin(q3) + d4*cos(q3))^2".
+std::string factored_text(const DeterminantReport& determinant);
+
+/// The factored determinant as LaTeX math (without the surrounding $).
+std::string factored_tex(const DeterminantReport& determinant);
+
+/// The numbered name of factor i (0-based) as used across the report: "s1", "s2", ...
+std::string factor_label(std::size_t index);
+
+/// Whether the numeric check found problems (unexplained near-singular samples or spurious factors).
+bool numeric_disagrees(const NumericReport& numeric);
+
+/// The widest histogram count (1 if all are zero), for scaling bars.
+long long histogram_peak(const NumericReport& numeric);
+
+}  // namespace singscope::detail

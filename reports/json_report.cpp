@@ -1,0 +1,482 @@
+// The JSON report (CONTRACT 5) and its reader. Keys are written in one fixed order
+// (nlohmann::ordered_json keeps insertion order), so the output is byte-identical across runs.
+#include "reports/json_report.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace singscope {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json number(double value) {
+  if (!std::isfinite(value)) return nullptr;
+  return value;
+}
+
+Json strings(const std::vector<std::string>& items) {
+  Json out = Json::array();
+  for (const auto& item : items) out.push_back(item);
+  return out;
+}
+
+Json numbers(const std::vector<double>& values) {
+  Json out = Json::array();
+  for (double v : values) out.push_back(number(v));
+  return out;
+}
+
+/// A map keyed by joint variable, in the order of the manipulator's variables, then the rest.
+template <class Value, class Convert>
+Json variable_map(const std::map<std::string, Value>& values, const std::vector<std::string>& order,
+                  Convert convert) {
+  Json out = Json::object();
+  for (const auto& name : order) {
+    if (auto it = values.find(name); it != values.end()) out[name] = convert(it->second);
+  }
+  for (const auto& [name, value] : values) {
+    if (!out.contains(name)) out[name] = convert(value);
+  }
+  return out;
+}
+
+Json joint_json(const JointReport& joint, bool with_variable) {
+  Json out = Json::object();
+  if (with_variable) {
+    out["type"] = joint.type;
+    out["variable"] = joint.variable;
+  }
+  out["a"] = joint.a.text;
+  out["alpha"] = joint.alpha.text;
+  out["d"] = joint.d.text;
+  out["theta"] = joint.theta.text;
+  if (with_variable) out["limits"] = Json::array({joint.lo, joint.hi});
+  out["tex"] = Json{{"a", joint.a.tex}, {"alpha", joint.alpha.tex}, {"d", joint.d.tex},
+                    {"theta", joint.theta.tex}};
+  return out;
+}
+
+Json manipulator_json(const ManipulatorReport& m) {
+  Json out = Json::object();
+  out["name"] = m.name;
+  out["convention"] = m.convention;
+  out["joints"] = m.variables.size();
+  out["variables"] = strings(m.variables);
+  Json parameters = Json::object();
+  for (const auto& p : m.parameters) parameters[p.name] = p.value ? Json(*p.value) : Json(nullptr);
+  out["parameters"] = parameters;
+  out["description"] = m.description;
+  out["source"] = m.source;
+  Json table = Json::array();
+  for (const auto& joint : m.joints) table.push_back(joint_json(joint, true));
+  out["dh_table"] = table;
+  if (m.tool) out["tool"] = joint_json(*m.tool, false);
+  return out;
+}
+
+Json direction_json(const DirectionReport& d, const std::vector<std::string>& variables) {
+  Json out = Json::object();
+  out["configuration"] = variable_map(d.configuration, variables, [](double v) { return number(v); });
+  out["degenerate_direction"] = numbers(d.degenerate_direction);
+  out["self_motion"] = numbers(d.self_motion);
+  out["sigma_min"] = number(d.sigma_min);
+  out["description"] = d.description;
+  return out;
+}
+
+Json determinant_json(const DeterminantReport& d, const std::vector<std::string>& variables) {
+  Json out = Json::object();
+  out["square"] = d.square;
+  if (d.square && d.expression) {
+    out["expression"] = d.expression->text;
+    out["expression_tex"] = d.expression->tex;
+  }
+  out["constant"] = d.constant.text;
+  out["constant_tex"] = d.constant.tex;
+  Json factors = Json::array();
+  for (const auto& f : d.factors) {
+    Json factor = Json::object();
+    factor["expression"] = f.expression.text;
+    factor["multiplicity"] = f.multiplicity;
+    factor["variables"] = strings(f.variables);
+    factor["class"] = f.klass;
+    factor["tex"] = f.expression.tex;
+    factor["meaning"] = f.meaning;
+    factor["components"] = strings(f.components);
+    if (f.direction) factor["direction"] = direction_json(*f.direction, variables);
+    factors.push_back(factor);
+  }
+  out["factors"] = factors;
+  out["degenerate"] = d.degenerate;
+  out["degenerate_if"] = strings(d.degenerate_if);
+  out["loose_components"] = strings(d.loose_components);
+  out["frame"] = d.frame;
+  out["reference_point"] = d.reference_point;
+  out["method"] = d.method;
+  return out;
+}
+
+Json genericity_json(const GenericityReport& g, const std::vector<std::string>& variables) {
+  Json out = Json::object();
+  out["joints"] = strings(g.joints);
+  out["task"] = g.task;
+  out["verdict"] = g.verdict;
+  out["conditions"] = strings(g.conditions);
+  out["witness"] = variable_map(g.witness, variables, [](const std::string& v) { return Json(v); });
+  out["method"] = g.method;
+  out["part"] = g.part;
+  out["degenerate_if"] = strings(g.degenerate_if);
+  if (g.witness_rank) out["witness_rank"] = *g.witness_rank;
+  if (g.witness_inside_limits) out["witness_inside_limits"] = *g.witness_inside_limits;
+  out["certificate"] = g.certificate;
+  out["explanation"] = g.explanation;
+  Json strata = Json::array();
+  for (const auto& s : g.strata) {
+    strata.push_back(Json{{"rank", s.rank}, {"codimension", s.codimension}, {"dimension", s.dimension},
+                          {"must_be_empty", s.must_be_empty}, {"found", s.found}});
+  }
+  out["rank_strata"] = strata;
+  return out;
+}
+
+Json numeric_json(const NumericReport& n, bool timings) {
+  Json out = Json::object();
+  out["samples"] = n.samples;
+  out["seed"] = n.seed;
+  out["min_sigma"] = number(n.min_sigma);
+  out["unexplained_near_singular"] = n.unexplained_near_singular;
+  out["spurious_factors"] = n.spurious_factors;
+  out["near_singular"] = n.near_singular;
+  out["near_singular_threshold"] = number(n.near_singular_threshold);
+  out["distance_tolerance"] = number(n.distance_tolerance);
+  out["length_scale"] = number(n.length_scale);
+  out["manipulability_mean"] = number(n.manipulability_mean);
+  out["manipulability_max"] = number(n.manipulability_max);
+  out["condition_median"] = number(n.condition_median);
+  Json bins = Json::array();
+  for (const auto& b : n.sigma_histogram) {
+    bins.push_back(Json{{"lo", number(b.lo)}, {"hi", number(b.hi)}, {"count", b.count}});
+  }
+  out["sigma_histogram"] = bins;
+  out["notes"] = strings(n.notes);
+  if (timings) {
+    out["threads"] = n.threads;
+    out["seconds"] = number(n.seconds);
+  }
+  return out;
+}
+
+Json timings_json(const TimingReport& t) {
+  return Json{{"jacobian_seconds", number(t.jacobian_seconds)},
+              {"determinant_seconds", number(t.determinant_seconds)},
+              {"factor_seconds", number(t.factor_seconds)},
+              {"genericity_seconds", number(t.genericity_seconds)},
+              {"numeric_seconds", number(t.numeric_seconds)},
+              {"total_seconds", number(t.total_seconds)}};
+}
+
+// ---- reading ---------------------------------------------------------------------------------
+
+/// A JSON value with its key path ("determinant.factors[1].class"), so that every error says where.
+class Node {
+ public:
+  Node(const Json& value, std::string path) : value_(value), path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::invalid_argument("singscope report: " + (path_.empty() ? std::string("top level") : path_) +
+                                ": " + what);
+  }
+
+  bool has(const std::string& key) const { return value_.is_object() && value_.contains(key); }
+
+  Node at(const std::string& key) const {
+    if (!value_.is_object()) fail("expected an object, got " + std::string(value_.type_name()));
+    if (!value_.contains(key)) fail("missing required key \"" + key + "\"");
+    return Node(value_.at(key), path_.empty() ? key : path_ + "." + key);
+  }
+
+  std::vector<Node> items() const {
+    if (!value_.is_array()) fail("expected an array, got " + std::string(value_.type_name()));
+    std::vector<Node> out;
+    for (std::size_t i = 0; i < value_.size(); ++i) out.emplace_back(value_[i], path_ + "[" + std::to_string(i) + "]");
+    return out;
+  }
+
+  std::vector<std::pair<std::string, Node>> members() const {
+    if (!value_.is_object()) fail("expected an object, got " + std::string(value_.type_name()));
+    std::vector<std::pair<std::string, Node>> out;
+    for (auto it = value_.begin(); it != value_.end(); ++it) {
+      out.emplace_back(it.key(), Node(it.value(), path_ + "." + it.key()));
+    }
+    return out;
+  }
+
+  bool is_null() const { return value_.is_null(); }
+
+  std::string string() const {
+    if (!value_.is_string()) fail("expected a string, got " + std::string(value_.type_name()));
+    return value_.get<std::string>();
+  }
+
+  bool boolean() const {
+    if (!value_.is_boolean()) fail("expected true or false, got " + std::string(value_.type_name()));
+    return value_.get<bool>();
+  }
+
+  long long integer() const {
+    if (!value_.is_number_integer()) fail("expected an integer, got " + std::string(value_.type_name()));
+    if (value_.is_number_unsigned() && value_.get<unsigned long long>() > static_cast<unsigned long long>(
+                                           std::numeric_limits<long long>::max()))
+      fail("integer out of range");
+    return value_.get<long long>();
+  }
+
+  int small_integer() const {
+    const long long v = integer();
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) fail("integer out of range");
+    return static_cast<int>(v);
+  }
+
+  unsigned long long unsigned_integer() const {
+    if (!value_.is_number_unsigned()) fail("expected a non-negative integer, got " + std::string(value_.type_name()));
+    return value_.get<unsigned long long>();
+  }
+
+  /// A double; null stands for a non-finite value (written as null by render_json).
+  double real() const {
+    if (value_.is_null()) return std::numeric_limits<double>::quiet_NaN();
+    if (!value_.is_number()) fail("expected a number, got " + std::string(value_.type_name()));
+    return value_.get<double>();
+  }
+
+  std::vector<std::string> strings() const {
+    std::vector<std::string> out;
+    for (const auto& item : items()) out.push_back(item.string());
+    return out;
+  }
+
+  std::vector<double> reals() const {
+    std::vector<double> out;
+    for (const auto& item : items()) out.push_back(item.real());
+    return out;
+  }
+
+  // Optional members: the default when the key is absent.
+  std::string string_or(const std::string& key, std::string fallback = {}) const {
+    return has(key) ? at(key).string() : fallback;
+  }
+  std::vector<std::string> strings_or(const std::string& key) const {
+    return has(key) ? at(key).strings() : std::vector<std::string>{};
+  }
+  double real_or(const std::string& key, double fallback) const { return has(key) ? at(key).real() : fallback; }
+  long long integer_or(const std::string& key, long long fallback) const {
+    return has(key) ? at(key).integer() : fallback;
+  }
+
+ private:
+  const Json& value_;
+  std::string path_;
+};
+
+JointReport read_joint(const Node& node, bool with_variable) {
+  JointReport joint;
+  if (with_variable) {
+    joint.type = node.at("type").string();
+    if (joint.type != "R" && joint.type != "P") node.at("type").fail("expected \"R\" or \"P\", got \"" + joint.type + "\"");
+    joint.variable = node.at("variable").string();
+    const auto limits = node.at("limits").strings();
+    if (limits.size() != 2) node.at("limits").fail("expected [lo, hi]");
+    joint.lo = limits[0];
+    joint.hi = limits[1];
+  }
+  joint.a.text = node.at("a").string();
+  joint.alpha.text = node.at("alpha").string();
+  joint.d.text = node.at("d").string();
+  joint.theta.text = node.at("theta").string();
+  if (node.has("tex")) {
+    const Node tex = node.at("tex");
+    joint.a.tex = tex.string_or("a");
+    joint.alpha.tex = tex.string_or("alpha");
+    joint.d.tex = tex.string_or("d");
+    joint.theta.tex = tex.string_or("theta");
+  }
+  return joint;
+}
+
+ManipulatorReport read_manipulator(const Node& node) {
+  ManipulatorReport m;
+  m.name = node.at("name").string();
+  m.convention = node.at("convention").string();
+  if (m.convention != "standard" && m.convention != "modified")
+    node.at("convention").fail("expected \"standard\" or \"modified\", got \"" + m.convention + "\"");
+  const long long joints = node.at("joints").integer();
+  m.variables = node.at("variables").strings();
+  if (joints < 0 || static_cast<std::size_t>(joints) != m.variables.size())
+    node.at("joints").fail("joint count " + std::to_string(joints) + " differs from the " +
+                           std::to_string(m.variables.size()) + " variables");
+  for (const auto& [name, value] : node.at("parameters").members()) {
+    ParameterReport p{name, std::nullopt};
+    if (!value.is_null()) p.value = value.string();
+    m.parameters.push_back(p);
+  }
+  m.description = node.string_or("description");
+  m.source = node.string_or("source");
+  if (node.has("dh_table")) {
+    for (const auto& row : node.at("dh_table").items()) m.joints.push_back(read_joint(row, true));
+    if (!m.joints.empty() && m.joints.size() != m.variables.size())
+      node.at("dh_table").fail("expected one row per joint variable");
+  }
+  if (node.has("tool")) m.tool = read_joint(node.at("tool"), false);
+  return m;
+}
+
+DirectionReport read_direction(const Node& node) {
+  DirectionReport d;
+  for (const auto& [name, value] : node.at("configuration").members()) d.configuration[name] = value.real();
+  d.degenerate_direction = node.at("degenerate_direction").reals();
+  d.self_motion = node.at("self_motion").reals();
+  d.sigma_min = node.real_or("sigma_min", 0);
+  d.description = node.string_or("description");
+  return d;
+}
+
+DeterminantReport read_determinant(const Node& node) {
+  DeterminantReport d;
+  d.square = node.at("square").boolean();
+  if (node.has("expression")) d.expression = ExprText{node.at("expression").string(), node.string_or("expression_tex")};
+  if (d.square && !d.expression) node.fail("missing required key \"expression\" (the Jacobian is square)");
+  d.constant = ExprText{node.at("constant").string(), node.string_or("constant_tex")};
+  for (const auto& item : node.at("factors").items()) {
+    FactorReport f;
+    f.expression = ExprText{item.at("expression").string(), item.string_or("tex")};
+    f.multiplicity = item.at("multiplicity").small_integer();
+    if (f.multiplicity < 1) item.at("multiplicity").fail("expected a positive integer");
+    f.variables = item.at("variables").strings();
+    f.klass = item.at("class").string();
+    f.meaning = item.string_or("meaning");
+    f.components = item.strings_or("components");
+    if (item.has("direction")) f.direction = read_direction(item.at("direction"));
+    d.factors.push_back(std::move(f));
+  }
+  if (node.has("degenerate")) d.degenerate = node.at("degenerate").boolean();
+  d.degenerate_if = node.strings_or("degenerate_if");
+  d.loose_components = node.strings_or("loose_components");
+  d.frame = node.has("frame") ? node.at("frame").small_integer() : 0;
+  d.reference_point = node.string_or("reference_point");
+  d.method = node.string_or("method");
+  return d;
+}
+
+GenericityReport read_genericity(const Node& node) {
+  GenericityReport g;
+  g.joints = node.at("joints").strings();
+  g.task = node.at("task").string();
+  g.verdict = node.at("verdict").string();
+  if (g.verdict != "generic" && g.verdict != "non-generic" && g.verdict != "conditional" && g.verdict != "undecided")
+    node.at("verdict").fail("expected generic, non-generic, conditional or undecided, got \"" + g.verdict + "\"");
+  g.conditions = node.at("conditions").strings();
+  for (const auto& [name, value] : node.at("witness").members()) g.witness[name] = value.string();
+  g.method = node.at("method").string();
+  g.part = node.string_or("part");
+  g.degenerate_if = node.strings_or("degenerate_if");
+  if (node.has("witness_rank")) g.witness_rank = node.at("witness_rank").small_integer();
+  if (node.has("witness_inside_limits")) g.witness_inside_limits = node.at("witness_inside_limits").boolean();
+  g.certificate = node.string_or("certificate");
+  g.explanation = node.string_or("explanation");
+  if (node.has("rank_strata")) {
+    for (const auto& item : node.at("rank_strata").items()) {
+      RankStratum s;
+      s.rank = item.at("rank").small_integer();
+      s.codimension = item.at("codimension").small_integer();
+      s.dimension = item.at("dimension").small_integer();
+      s.must_be_empty = item.at("must_be_empty").boolean();
+      s.found = item.string_or("found");
+      g.strata.push_back(s);
+    }
+  }
+  return g;
+}
+
+NumericReport read_numeric(const Node& node) {
+  NumericReport n;
+  n.samples = node.at("samples").integer();
+  n.seed = node.at("seed").unsigned_integer();
+  n.min_sigma = node.at("min_sigma").real();
+  n.unexplained_near_singular = node.at("unexplained_near_singular").integer();
+  n.spurious_factors = node.at("spurious_factors").integer();
+  n.near_singular = node.integer_or("near_singular", 0);
+  n.near_singular_threshold = node.real_or("near_singular_threshold", 0);
+  n.distance_tolerance = node.real_or("distance_tolerance", 0);
+  n.length_scale = node.real_or("length_scale", 1);
+  n.manipulability_mean = node.real_or("manipulability_mean", 0);
+  n.manipulability_max = node.real_or("manipulability_max", 0);
+  n.condition_median = node.real_or("condition_median", 0);
+  if (node.has("sigma_histogram")) {
+    for (const auto& item : node.at("sigma_histogram").items()) {
+      n.sigma_histogram.push_back(HistogramBin{item.at("lo").real(), item.at("hi").real(), item.at("count").integer()});
+    }
+  }
+  n.notes = node.strings_or("notes");
+  n.threads = node.has("threads") ? node.at("threads").small_integer() : 1;
+  n.seconds = node.real_or("seconds", 0);
+  return n;
+}
+
+}  // namespace
+
+std::string render_json(const Analysis& analysis, const RenderOptions& options) {
+  const auto& variables = analysis.manipulator.variables;
+  Json out = Json::object();
+  out["schema"] = analysis.schema;
+  out["version"] = analysis.version;
+  out["complete"] = analysis.complete;
+  out["notes"] = strings(analysis.notes);
+  out["manipulator"] = manipulator_json(analysis.manipulator);
+  out["task"] = Json{{"rows", strings(analysis.task_rows)}, {"name", analysis.task_name}};
+  out["determinant"] = determinant_json(analysis.determinant, variables);
+  Json genericity = Json::array();
+  for (const auto& g : analysis.genericity) genericity.push_back(genericity_json(g, variables));
+  out["genericity"] = genericity;
+  if (analysis.numeric) out["numeric"] = numeric_json(*analysis.numeric, options.timings);
+  if (options.timings) out["timings"] = timings_json(analysis.timings);
+  return out.dump(2) + "\n";
+}
+
+Analysis analysis_from_json(const std::string& text) {
+  Json json;
+  try {
+    json = Json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::invalid_argument(std::string("singscope report: not valid JSON: ") + e.what());
+  }
+  const Node root(json, "");
+  if (!json.is_object()) root.fail("expected a JSON object, got " + std::string(json.type_name()));
+  Analysis a;
+  a.schema = root.at("schema").string();
+  if (a.schema != "singscope.report/1")
+    root.at("schema").fail("expected \"singscope.report/1\", got \"" + a.schema + "\"");
+  a.version = root.string_or("version");
+  if (root.has("complete")) a.complete = root.at("complete").boolean();
+  a.notes = root.strings_or("notes");
+  a.manipulator = read_manipulator(root.at("manipulator"));
+  const Node task = root.at("task");
+  a.task_rows = task.at("rows").strings();
+  a.task_name = task.string_or("name");
+  a.determinant = read_determinant(root.at("determinant"));
+  for (const auto& item : root.at("genericity").items()) a.genericity.push_back(read_genericity(item));
+  if (root.has("numeric")) a.numeric = read_numeric(root.at("numeric"));
+  if (root.has("timings")) {
+    const Node t = root.at("timings");
+    a.timings = TimingReport{t.real_or("jacobian_seconds", 0),   t.real_or("determinant_seconds", 0),
+                             t.real_or("factor_seconds", 0),     t.real_or("genericity_seconds", 0),
+                             t.real_or("numeric_seconds", 0),    t.real_or("total_seconds", 0)};
+  }
+  return a;
+}
+
+}  // namespace singscope

@@ -1,0 +1,452 @@
+// The LaTeX report: a standalone article (amsmath, booktabs, pgfplots) in textbook notation,
+// with each slice picture redrawn by pgfplots from the same data as the SVG. pdflatex compiles it.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "reports/detail/text_util.hpp"
+#include "reports/render.hpp"
+#include "reports/svg_picture.hpp"
+
+namespace singscope {
+
+namespace {
+
+using detail::format_number;
+using detail::join;
+
+/// Decodes one UTF-8 code point at text[i], advancing i; invalid bytes decode as U+FFFD.
+char32_t next_code_point(std::string_view text, std::size_t& i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b = byte(i);
+  int extra = b < 0x80 ? 0 : (b >> 5) == 0x6 ? 1 : (b >> 4) == 0xE ? 2 : (b >> 3) == 0x1E ? 3 : -1;
+  if (extra < 0 || i + static_cast<std::size_t>(extra) >= text.size()) {
+    ++i;
+    return 0xFFFD;
+  }
+  char32_t cp = extra == 0 ? b : b & (0x3F >> extra);
+  for (int k = 1; k <= extra; ++k) {
+    const unsigned char c = byte(i + static_cast<std::size_t>(k));
+    if ((c & 0xC0) != 0x80) {
+      ++i;
+      return 0xFFFD;
+    }
+    cp = (cp << 6) | (c & 0x3F);
+  }
+  i += static_cast<std::size_t>(extra) + 1;
+  return cp;
+}
+
+/// Plain text made safe for LaTeX: special characters escaped, the Unicode symbols a report uses
+/// mapped to LaTeX, Latin-1 letters kept (T1 + utf8), anything else spelled as its code point.
+std::string escape(std::string_view text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t start = i;
+    const char32_t cp = next_code_point(text, i);
+    switch (cp) {
+      case '\\': out += "\\textbackslash{}"; break;
+      case '{': out += "\\{"; break;
+      case '}': out += "\\}"; break;
+      case '$': out += "\\$"; break;
+      case '&': out += "\\&"; break;
+      case '%': out += "\\%"; break;
+      case '#': out += "\\#"; break;
+      case '_': out += "\\_"; break;
+      case '^': out += "\\^{}"; break;
+      case '~': out += "\\~{}"; break;
+      case '<': out += "\\textless{}"; break;
+      case '>': out += "\\textgreater{}"; break;
+      case '|': out += "\\textbar{}"; break;
+      case U'\u03c3': out += "\\ensuremath{\\sigma}"; break;
+      case U'\u03c0': out += "\\ensuremath{\\pi}"; break;
+      case U'\u03b1': out += "\\ensuremath{\\alpha}"; break;
+      case U'\u03b8': out += "\\ensuremath{\\theta}"; break;
+      case U'\u2207': out += "\\ensuremath{\\nabla}"; break;
+      case U'\u2260': out += "\\ensuremath{\\neq}"; break;
+      case U'\u2264': out += "\\ensuremath{\\leq}"; break;
+      case U'\u2265': out += "\\ensuremath{\\geq}"; break;
+      case U'\u2261': out += "\\ensuremath{\\equiv}"; break;
+      case U'\u2248': out += "\\ensuremath{\\approx}"; break;
+      case U'\u2192': out += "\\ensuremath{\\to}"; break;
+      case U'\u21d2': out += "\\ensuremath{\\Rightarrow}"; break;
+      case U'\u00d7': out += "\\ensuremath{\\times}"; break;
+      case U'\u00b7': out += "\\ensuremath{\\cdot}"; break;
+      case U'\u00b2': out += "\\ensuremath{^2}"; break;
+      case U'\u00b3': out += "\\ensuremath{^3}"; break;
+      case U'\u00b1': out += "\\ensuremath{\\pm}"; break;
+      case U'\u2212': out += "\\ensuremath{-}"; break;
+      case U'\u2013': out += "--"; break;
+      case U'\u2014': out += "---"; break;
+      case U'\u2018': out += "`"; break;
+      case U'\u2019': out += "'"; break;
+      case U'\u201c': out += "``"; break;
+      case U'\u201d': out += "''"; break;
+      case U'\u2026': out += "\\ldots{}"; break;
+      case U'\u2588': out += "\\rule{0.5em}{1ex}"; break;
+      default:
+        if (cp < 0x80 || (cp >= 0xC0 && cp <= 0xFF && cp != 0xD7 && cp != 0xF7)) {
+          out.append(text.substr(start, i - start));
+        } else {
+          out += fmt::format("\\texttt{{[U+{:04X}]}}", static_cast<unsigned>(cp));
+        }
+    }
+  }
+  return out;
+}
+
+/// Code-like text (expressions in DH-file syntax) in typewriter type, breakable after commas.
+std::string tt(std::string_view text) { return "\\texttt{" + escape(text) + "}"; }
+
+/// An expression in textbook notation from its LaTeX form, else typewriter text.
+std::string math(const ExprText& e) { return e.tex.empty() ? tt(e.text) : "$" + e.tex + "$"; }
+
+/// A joint variable in textbook notation: q2 -> q_{2}, theta3 -> \theta_{3}.
+std::string variable_tex(std::string_view name) {
+  std::size_t digits = name.size();
+  while (digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1]))) --digits;
+  std::string stem(name.substr(0, digits));
+  static const char* const greek[] = {"alpha", "beta", "gamma", "delta", "theta", "phi", "psi"};
+  const bool is_greek = std::find(std::begin(greek), std::end(greek), stem) != std::end(greek);
+  std::string body;
+  for (char c : stem) {
+    if (c == '_') body += "\\_";
+    else body += c;
+  }
+  if (is_greek) body = "\\" + stem;
+  else if (stem.size() > 1) body = "\\mathit{" + body + "}";
+  if (digits == name.size()) return body;
+  return body + "_{" + std::string(name.substr(digits)) + "}";
+}
+
+std::string tex_row(const std::vector<std::string>& cells) { return join(cells, " & ") + " \\\\\n"; }
+
+void arm_section(std::string& out, const Analysis& a) {
+  const auto& m = a.manipulator;
+  out += "\\section{The arm}\n";
+  if (!m.description.empty()) out += escape(m.description) + "\n\n";
+  out += fmt::format("{} joints, {} Denavit--Hartenberg convention; task {} (rows {}).", m.variables.size(),
+                     escape(m.convention), tt(a.task_name.empty() ? join(a.task_rows, " ") : a.task_name),
+                     tt(join(a.task_rows, ", ")));
+  if (!m.source.empty()) out += " Source: " + escape(m.source) + ".";
+  out += "\n\n";
+  if (!m.joints.empty()) {
+    out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{llllllc}\n\\toprule\n";
+    out += tex_row({"joint", "type", "$a_i$", "$\\alpha_i$", "$d_i$", "$\\theta_i$", "limits"}) + "\\midrule\n";
+    for (const auto& j : m.joints) {
+      out += tex_row({"$" + variable_tex(j.variable) + "$", escape(j.type), math(j.a), math(j.alpha), math(j.d), math(j.theta),
+                      "[" + tt(j.lo) + ", " + tt(j.hi) + "]"});
+    }
+    if (m.tool) out += "\\midrule\n" + tex_row({"tool", "", math(m.tool->a), math(m.tool->alpha), math(m.tool->d), math(m.tool->theta), ""});
+    out += "\\bottomrule\n\\end{tabular}\n";
+    out += "\\caption{Denavit--Hartenberg table as given (" + escape(m.convention) +
+           " convention); the joint variable is added to $\\theta_i$ (revolute) or $d_i$ (prismatic).}\n\\end{table}\n\n";
+  }
+  if (!m.parameters.empty()) {
+    out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{ll}\n\\toprule\nparameter & value \\\\\n\\midrule\n";
+    for (const auto& p : m.parameters) out += tex_row({tt(p.name), p.value ? tt(*p.value) : "symbolic (no value)"});
+    out += "\\bottomrule\n\\end{tabular}\n\\caption{Named parameters. They stay symbols in the factored "
+           "determinant; their values drive the design's own verdicts and the numeric checks.}\n\\end{table}\n\n";
+  }
+}
+
+/// The slice picture drawn by pgfplots: a coarse heat map (at most 41 x 41 cells), the zero set at
+/// full resolution, witnesses; same colours and scales as the SVG.
+void picture(std::string& out, const Analysis& a, const SlicePicture& p) {
+  try {
+    check_picture(a, p);
+  } catch (const std::invalid_argument& e) {
+    out += "\\emph{(No picture: " + escape(e.what()) + ".)}\n\n";
+    return;
+  }
+  const int n = p.resolution;
+  const auto [lo, hi] = sigma_colour_range(p);
+  const bool heat = !p.sigma.empty() && hi > lo;
+  const std::string label = detail::factor_label(static_cast<std::size_t>(p.factor));
+  const bool x_angular = detail::joint_type(a.manipulator, p.x_variable) != "P";
+  const bool y_angular = detail::joint_type(a.manipulator, p.y_variable) != "P";
+  const auto ticks = [](const std::vector<std::pair<double, std::string>>& t, bool values) {
+    std::vector<std::string> parts;
+    for (const auto& [v, l] : t) parts.push_back(values ? fmt::format("{:.6f}", v) : "$" + l + "$");
+    return join(parts, ",");
+  };
+  const auto xt = detail::axis_ticks(p.x_lo, p.x_hi, x_angular, true);
+  const auto yt = detail::axis_ticks(p.y_lo, p.y_hi, y_angular, true);
+  out += "\\begin{figure}[htbp]\n\\centering\n\\begin{tikzpicture}\n\\begin{axis}[\n";
+  out += "  width=0.72\\textwidth, height=0.72\\textwidth, axis on top, enlargelimits=false,\n";
+  out += fmt::format("  xmin={:.6f}, xmax={:.6f}, ymin={:.6f}, ymax={:.6f},\n", p.x_lo, p.x_hi, p.y_lo, p.y_hi);
+  out += "  xlabel={$" + variable_tex(p.x_variable) + "$" + (x_angular ? " (rad)" : "") + "}, ylabel={$" +
+         variable_tex(p.y_variable) + "$" + (y_angular ? " (rad)" : "") + "},\n";
+  out += "  xtick={" + ticks(xt, true) + "}, xticklabels={" + ticks(xt, false) + "},\n";
+  out += "  ytick={" + ticks(yt, true) + "}, yticklabels={" + ticks(yt, false) + "},\n";
+  out += "  legend style={at={(0.5,-0.16)}, anchor=north, legend columns=-1, font=\\small},\n";
+  if (heat) {
+    std::vector<std::string> decade_ticks, decade_labels;
+    for (int k = lo; k <= hi; ++k) {
+      decade_ticks.push_back(std::to_string(k));
+      decade_labels.push_back(k == 0 ? "$1$" : "$10^{" + std::to_string(k) + "}$");
+    }
+    out += "  colormap={singscope}{rgb255=(45,0,75) rgb255=(94,60,153) rgb255=(55,120,190) rgb255=(40,170,150) "
+           "rgb255=(160,215,90) rgb255=(255,247,188)},\n";
+    out += fmt::format("  point meta min={}, point meta max={}, colorbar,\n", lo, hi);
+    out += "  colorbar style={ytick={" + join(decade_ticks, ",") + "}, yticklabels={" + join(decade_labels, ",") +
+           "}, ylabel={$\\sigma_{\\min}/\\sigma_{\\max}$ (log scale)}},\n";
+  }
+  out += "]\n";
+  if (heat) {
+    const int stride = std::max(1, (n - 1 + 39) / 40);
+    int columns = 0;
+    for (int ix = 0; ix < n; ix += stride) ++columns;
+    out += fmt::format("\\addplot[matrix plot*, mesh/cols={}, point meta=explicit, forget plot] table[meta=m] {{\nx y m\n", columns);
+    for (int iy = 0; iy < n; iy += stride) {
+      for (int ix = 0; ix < n; ix += stride) {
+        const double s = p.sigma[static_cast<std::size_t>(iy) * n + ix];
+        const double m = std::isfinite(s) && s > 0 ? std::clamp(std::log10(s), double(lo), double(hi)) : double(lo);
+        out += fmt::format("{:.5f} {:.5f} {:.4f}\n", p.x_lo + ix * (p.x_hi - p.x_lo) / (n - 1),
+                           p.y_lo + iy * (p.y_hi - p.y_lo) / (n - 1), m);
+      }
+    }
+    out += "};\n";
+  }
+  const auto lines = zero_set_polylines(p);
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    out += std::string("\\addplot[color=white, line width=2.6pt, forget plot] coordinates {");
+    std::string coordinates;
+    for (const auto& [x, y] : lines[l]) coordinates += fmt::format(" ({:.5f},{:.5f})", x, y);
+    out += coordinates + " };\n";
+    out += std::string("\\addplot[color=red, line width=1.1pt") + (l == 0 ? "" : ", forget plot") + "] coordinates {" +
+           coordinates + " };\n";
+    if (l == 0) out += "\\addlegendentry{$" + label.substr(0, 1) + "_{" + label.substr(1) + "} = 0$ (singular)}\n";
+  }
+  if (!p.witnesses.empty()) {
+    out += "\\addplot[only marks, mark=otimes*, mark size=3.5pt, mark options={fill=white, draw=black}] coordinates {";
+    for (const auto& [x, y] : p.witnesses) out += fmt::format(" ({:.5f},{:.5f})", x, y);
+    out += " };\n\\addlegendentry{non-genericity witness}\n";
+  }
+  out += "\\end{axis}\n\\end{tikzpicture}\n";
+  std::vector<std::string> fixed;
+  for (const auto& [name, value] : detail::ordered_entries(p.fixed, a.manipulator.variables,
+                                                           [](double v, bool tex) { return detail::format_angle(v, tex); }, true)) {
+    const bool angular = detail::joint_type(a.manipulator, name) != "P";
+    fixed.push_back("$" + variable_tex(name) + " = " + (angular ? value : format_number(p.fixed.at(name))) + "$");
+  }
+  out += "\\caption{Zero set of $" + label.substr(0, 1) + "_{" + label.substr(1) + "}$ (red) in the $(" +
+         variable_tex(p.x_variable) + ", " + variable_tex(p.y_variable) + ")$ slice of joint space" +
+         (heat ? ", over the normalised smallest singular value of $J$ (dark: near-singular)" : "") +
+         (fixed.empty() ? std::string(".") : "; the other joints fixed at " + join(fixed, ", ") + ".") + "}\n";
+  out += "\\end{figure}\n\n";
+}
+
+void determinant_section(std::string& out, const Analysis& a) {
+  const auto& d = a.determinant;
+  out += "\\section{Singularities}\n";
+  if (d.degenerate) out += "\\textbf{Degenerate: $\\det J \\equiv 0$, the arm is singular everywhere.}\n\n";
+  out += d.square ? "The determinant of the Jacobian, factored into singularity functions:\n"
+                  : "The Jacobian is not square; the common factor of its maximal minors (the codimension-one part "
+                    "of the singular set) is\n";
+  out += "\\begin{equation*}\n" + std::string(d.square ? "\\det J = " : "") + detail::factored_tex(d) + "\n\\end{equation*}\n";
+  if (d.expression && !d.expression->tex.empty() && d.expression->tex != detail::factored_tex(d)) {
+    out += "Expanded:\n\\begin{multline*}\n\\det J = " + d.expression->tex + "\n\\end{multline*}\n";
+  }
+  if (!d.degenerate_if.empty()) {
+    std::vector<std::string> c;
+    for (const auto& e : d.degenerate_if) c.push_back(tt(e));
+    out += "The arm is degenerate ($\\det J \\equiv 0$) if " + join(c, " or ") + "; that is assumed away below.\n\n";
+  }
+  if (!d.factors.empty()) {
+    out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{lllll}\n\\toprule\n";
+    out += tex_row({"", "singularity function", "class", "joints", "multiplicity"}) + "\\midrule\n";
+    for (std::size_t i = 0; i < d.factors.size(); ++i) {
+      const auto& f = d.factors[i];
+      std::vector<std::string> joints;
+      for (const auto& v : f.variables) joints.push_back("$" + variable_tex(v) + "$");
+      const std::string label = detail::factor_label(i);
+      out += tex_row({"$" + label.substr(0, 1) + "_{" + label.substr(1) + "}$", math(f.expression), escape(f.klass),
+                      join(joints, ", "), std::to_string(f.multiplicity)});
+    }
+    out += "\\bottomrule\n\\end{tabular}\n\\caption{Singularity functions: $\\det J$ is the constant times their "
+           "product.}\n\\end{table}\n\n";
+  }
+  for (std::size_t i = 0; i < d.factors.size(); ++i) {
+    const auto& f = d.factors[i];
+    const std::string label = detail::factor_label(i);
+    out += "\\subsection*{$" + label.substr(0, 1) + "_{" + label.substr(1) + "}$: " + escape(f.klass) + " singularity}\n";
+    out += "\\begin{equation*}\n" + (f.expression.tex.empty() ? "\\text{" + tt(f.expression.text) + "}" : f.expression.tex) +
+           " = 0\n\\end{equation*}\n";
+    if (!f.meaning.empty()) out += escape(f.meaning) + "\n";
+    out += "\\begin{itemize}\n";
+    out += "\\item expression: " + tt(f.expression.text) + "\n";
+    if (!f.components.empty()) {
+      std::vector<std::string> c;
+      for (const auto& e : f.components) c.push_back(tt(e));
+      out += "\\item irreducible components: " + join(c, ", ") + "\n";
+    }
+    if (f.direction) {
+      const auto& r = *f.direction;
+      std::vector<std::string> q;
+      for (const auto& [name, value] : detail::ordered_entries(r.configuration, a.manipulator.variables,
+                                                               [](double v, bool tex) { return detail::format_angle(v, tex); }, true))
+        q.push_back(variable_tex(name) + " = " + value);
+      out += "\\item at $" + join(q, ",\\ ") + "$: $\\sigma_{\\min}/\\sigma_{\\max} = " + format_number(r.sigma_min) + "$\n";
+      if (!r.degenerate_direction.empty())
+        out += "\\item degenerate direction (" + tt(join(a.task_rows, " ")) + "): " + tt(detail::format_vector(r.degenerate_direction)) + "\n";
+      if (!r.self_motion.empty())
+        out += "\\item self-motion (" + tt(join(a.manipulator.variables, " ")) + "): " + tt(detail::format_vector(r.self_motion)) + "\n";
+      if (!r.description.empty()) out += "\\item " + escape(r.description) + "\n";
+    }
+    out += "\\end{itemize}\n\n";
+    for (const auto& p : a.pictures) {
+      if (p.factor >= 0 && static_cast<std::size_t>(p.factor) == i) picture(out, a, p);
+    }
+  }
+  if (!d.loose_components.empty()) {
+    std::vector<std::string> c;
+    for (const auto& e : d.loose_components) c.push_back(tt(e));
+    out += "Further components of the singular set: " + join(c, ", ") + ".\n\n";
+  }
+}
+
+void genericity_section(std::string& out, const Analysis& a) {
+  if (a.genericity.empty()) return;
+  out += "\\section{Genericity}\n";
+  out += "Pai \\& Leu (1992, Theorem~2): a 3-joint arm with a 3-dimensional task is generic iff "
+         "$\\det J = 0 \\Rightarrow \\nabla_q \\det J \\neq 0$.\n\n";
+  for (const auto& g : a.genericity) {
+    std::vector<std::string> joints;
+    for (const auto& v : g.joints) joints.push_back(variable_tex(v));
+    out += "\\subsection*{" + escape(g.part.empty() ? "sub-arm" : g.part) + " ($" + join(joints, ", ") + "$; task " +
+           escape(g.task) + "): " + escape(detail::verdict_phrase(g.verdict)) + "}\n";
+    if (!g.explanation.empty()) out += escape(g.explanation) + "\n";
+    out += "\\begin{itemize}\n\\item verdict: \\textbf{" + escape(g.verdict) + "}\n";
+    if (!g.conditions.empty()) {
+      std::vector<std::string> c;
+      for (const auto& e : g.conditions) c.push_back(tt(e));
+      out += "\\item non-generic if: " + join(c, "; ") + "\n";
+    }
+    if (!g.degenerate_if.empty()) {
+      std::vector<std::string> c;
+      for (const auto& e : g.degenerate_if) c.push_back(tt(e));
+      out += "\\item assumed away (degenerate): " + join(c, "; ") + "\n";
+    }
+    if (!g.certificate.empty()) out += "\\item certificate: " + escape(g.certificate) + "\n";
+    if (!g.witness.empty()) {
+      std::vector<std::string> w;
+      for (const auto& [name, value] : detail::ordered_entries(g.witness, a.manipulator.variables))
+        w.push_back("$" + variable_tex(name) + "$ = " + tt(value));
+      std::string extra;
+      if (g.witness_rank) extra += "; rank of $J$ there: " + std::to_string(*g.witness_rank);
+      if (g.witness_inside_limits) extra += *g.witness_inside_limits ? "; inside the joint limits" : "; outside the joint limits";
+      out += "\\item witness ($\\det J = 0$, $\\nabla \\det J = 0$): " + join(w, ", ") + extra + "\n";
+    }
+    if (!g.method.empty()) out += "\\item method: " + escape(g.method) + "\n";
+    out += "\\end{itemize}\n";
+    if (!g.strata.empty()) {
+      out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{rrrl}\n\\toprule\n";
+      out += tex_row({"rank $r$", "codim.\\ $(j-r)(k-r)$", "dimension", "found"}) + "\\midrule\n";
+      for (const auto& s : g.strata) {
+        out += tex_row({std::to_string(s.rank), std::to_string(s.codimension),
+                        s.must_be_empty ? std::to_string(s.dimension) + " (must be empty)" : std::to_string(s.dimension),
+                        s.found.empty() ? "---" : escape(s.found)});
+      }
+      out += "\\bottomrule\n\\end{tabular}\n\\caption{Rank strata of the " + escape(g.part.empty() ? "sub-arm" : g.part) +
+             ": predicted dimensions for a generic map (Pai \\& Leu, Prop.~1).}\n\\end{table}\n\n";
+    }
+  }
+}
+
+void numeric_section(std::string& out, const Analysis& a, const RenderOptions& options) {
+  if (!a.numeric) return;
+  const auto& n = *a.numeric;
+  out += "\\section{Numeric verification}\n";
+  if (detail::numeric_disagrees(n)) {
+    out += fmt::format("\\begin{{center}}\\fbox{{\\parbox{{0.9\\textwidth}}{{\\textbf{{The numeric check disagrees with "
+                       "the symbolic result:}} {} unexplained near-singular samples, {} spurious factors.}}}}\\end{{center}}\n\n",
+                       n.unexplained_near_singular, n.spurious_factors);
+  }
+  for (const auto& note : n.notes) out += "\\textbf{" + escape(note) + "}\n\n";
+  out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{lr}\n\\toprule\nquantity & value \\\\\n\\midrule\n";
+  out += tex_row({"samples", std::to_string(n.samples)});
+  out += tex_row({"seed", std::to_string(n.seed)});
+  out += tex_row({"near-singular threshold on $\\sigma_{\\min}/\\sigma_{\\max}$", format_number(n.near_singular_threshold)});
+  out += tex_row({"distance tolerance to a zero set", format_number(n.distance_tolerance)});
+  out += tex_row({"length scale of the translational rows", format_number(n.length_scale)});
+  out += tex_row({"smallest $\\sigma_{\\min}/\\sigma_{\\max}$", format_number(n.min_sigma)});
+  out += tex_row({"near-singular samples", std::to_string(n.near_singular)});
+  out += tex_row({"unexplained near-singular samples", n.unexplained_near_singular > 0 ? "\\textbf{" + std::to_string(n.unexplained_near_singular) + "}" : "0"});
+  out += tex_row({"spurious factors", n.spurious_factors > 0 ? "\\textbf{" + std::to_string(n.spurious_factors) + "}" : "0"});
+  out += tex_row({"manipulability mean / max", format_number(n.manipulability_mean) + " / " + format_number(n.manipulability_max)});
+  out += tex_row({"median condition number", format_number(n.condition_median)});
+  if (options.timings) {
+    out += tex_row({"threads", std::to_string(n.threads)});
+    out += tex_row({"sampling time (s)", format_number(n.seconds)});
+  }
+  out += "\\bottomrule\n\\end{tabular}\n\\caption{Numeric verification by SVD sampling.}\n\\end{table}\n\n";
+  if (!n.sigma_histogram.empty()) {
+    const long long peak = detail::histogram_peak(n);
+    out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{lrl}\n\\toprule\n$\\sigma_{\\min}/\\sigma_{\\max}$ & samples & \\\\\n\\midrule\n";
+    for (const auto& b : n.sigma_histogram) {
+      const double width = 6.0 * static_cast<double>(b.count) / static_cast<double>(peak);
+      out += tex_row({"$[" + format_number(b.lo, 2) + ", " + format_number(b.hi, 2) + ")$", std::to_string(b.count),
+                      fmt::format("\\rule{{{:.2f}cm}}{{1.2ex}}", width)});
+    }
+    out += "\\bottomrule\n\\end{tabular}\n\\caption{Distribution of the normalised smallest singular value over the "
+           "samples.}\n\\end{table}\n\n";
+  }
+}
+
+void method_section(std::string& out, const Analysis& a, const RenderOptions& options) {
+  const auto& d = a.determinant;
+  out += "\\section{How it was computed}\n\\begin{itemize}\n";
+  out += fmt::format("\\item $\\det J$: Jacobian expressed in frame {}, about {}{}\n", d.frame,
+                     escape(d.reference_point.empty() ? "the last frame's origin" : d.reference_point),
+                     d.method.empty() ? "." : "; " + escape(d.method));
+  for (const auto& g : a.genericity) {
+    if (!g.method.empty()) out += "\\item genericity of the " + escape(g.part.empty() ? join(g.joints, " ") : g.part) + ": " + escape(g.method) + "\n";
+  }
+  if (a.complete) {
+    for (const auto& note : a.notes) out += "\\item note: " + escape(note) + "\n";
+  }
+  if (options.timings) {
+    const auto& t = a.timings;
+    out += fmt::format("\\item timings (s): Jacobian {}, determinant {}, factoring {}, genericity {}, numeric {}, total {}\n",
+                       format_number(t.jacobian_seconds), format_number(t.determinant_seconds), format_number(t.factor_seconds),
+                       format_number(t.genericity_seconds), format_number(t.numeric_seconds), format_number(t.total_seconds));
+  }
+  if (!a.version.empty()) out += "\\item singscope " + escape(a.version) + ", report schema " + tt(a.schema) + "\n";
+  out += "\\end{itemize}\n";
+}
+
+}  // namespace
+
+std::string render_latex(const Analysis& a, const RenderOptions& options) {
+  std::string out;
+  out += "% Singularity report written by singscope.\n";
+  out += "\\documentclass[11pt]{article}\n\\usepackage[T1]{fontenc}\n\\usepackage[utf8]{inputenc}\n\\usepackage{lmodern}\n";
+  out += "\\usepackage[margin=2.2cm]{geometry}\n\\usepackage{amsmath,amssymb}\n\\usepackage{booktabs}\n";
+  out += "\\usepackage{pgfplots}\n\\pgfplotsset{compat=1.18}\n\\usepackage[hidelinks]{hyperref}\n";
+  out += "\\setlength{\\parindent}{0pt}\n\\setlength{\\parskip}{0.6ex}\n\\allowdisplaybreaks\n";
+  out += "\\title{Singularity report: " + escape(a.manipulator.name) + "}\n\\author{singscope}\n\\date{}\n";
+  out += "\\begin{document}\n\\maketitle\n\n";
+  if (!a.complete) {
+    out += "\\begin{center}\\fbox{\\parbox{0.9\\textwidth}{\\textbf{Partial analysis:} a limit stopped part of it. "
+           "What is missing:";
+    if (!a.notes.empty()) {
+      out += "\\begin{itemize}\n";
+      for (const auto& note : a.notes) out += "\\item " + escape(note) + "\n";
+      out += "\\end{itemize}";
+    }
+    out += "}}\\end{center}\n\n";
+  }
+  arm_section(out, a);
+  determinant_section(out, a);
+  genericity_section(out, a);
+  numeric_section(out, a, options);
+  method_section(out, a, options);
+  out += "\\end{document}\n";
+  return out;
+}
+
+}  // namespace singscope

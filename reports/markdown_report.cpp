@@ -1,0 +1,257 @@
+// The GitHub-flavoured Markdown report: tables, math in $...$, pictures referenced beside it.
+#include <fmt/format.h>
+
+#include "reports/detail/text_util.hpp"
+#include "reports/render.hpp"
+
+namespace singscope {
+
+namespace {
+
+using detail::format_number;
+using detail::join;
+
+/// Text safe inside a table cell (GFM splits cells at unescaped '|').
+std::string cell(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += "\\|";
+    else out += c;
+  }
+  return out;
+}
+
+std::string code(std::string_view text) { return text.empty() ? std::string() : "`" + std::string(text) + "`"; }
+
+/// An expression as inline math from its LaTeX form, or as code when it has none.
+std::string math(const ExprText& e) { return e.tex.empty() ? code(e.text) : "$" + e.tex + "$"; }
+
+std::string row(const std::vector<std::string>& cells) {
+  std::string out = "|";
+  for (const auto& c : cells) out += " " + cell(c) + " |";
+  return out + "\n";
+}
+
+std::string rule(std::size_t columns) {
+  std::string out = "|";
+  for (std::size_t i = 0; i < columns; ++i) out += " --- |";
+  return out + "\n";
+}
+
+void arm_section(std::string& out, const Analysis& a) {
+  const auto& m = a.manipulator;
+  out += "## The arm\n\n";
+  if (!m.description.empty()) out += m.description + "\n\n";
+  out += fmt::format("{} joints, {} Denavit–Hartenberg convention; task `{}` (rows {}).", m.variables.size(), m.convention,
+                     a.task_name.empty() ? join(a.task_rows, " ") : a.task_name, join(a.task_rows, ", "));
+  if (!m.source.empty()) out += " Source: " + m.source + ".";
+  out += "\n\n";
+  if (!m.joints.empty()) {
+    out += row({"joint", "type", "$a$", "$\\alpha$", "$d$", "$\\theta$", "limits"}) + rule(7);
+    for (const auto& j : m.joints) {
+      out += row({code(j.variable), j.type, math(j.a), math(j.alpha), math(j.d), math(j.theta), code("[" + j.lo + ", " + j.hi + "]")});
+    }
+    if (m.tool) out += row({"tool", "", math(m.tool->a), math(m.tool->alpha), math(m.tool->d), math(m.tool->theta), ""});
+    out += "\n";
+  }
+  if (!m.parameters.empty()) {
+    out += row({"parameter", "value"}) + rule(2);
+    for (const auto& p : m.parameters) out += row({code(p.name), p.value ? code(*p.value) : "symbolic (no value)"});
+    out += "\n";
+  }
+}
+
+const SlicePicture* picture_of(const Analysis& a, std::size_t factor) {
+  for (const auto& p : a.pictures) {
+    if (p.factor >= 0 && static_cast<std::size_t>(p.factor) == factor) return &p;
+  }
+  return nullptr;
+}
+
+void determinant_section(std::string& out, const Analysis& a, const RenderOptions& options) {
+  const auto& d = a.determinant;
+  out += "## Singularities\n\n";
+  if (d.degenerate) out += "> **Degenerate:** det J vanishes identically — the arm is singular everywhere.\n\n";
+  out += d.square ? "The determinant of the Jacobian, factored into singularity functions:\n\n"
+                  : "The Jacobian is not square; the common factor of its maximal minors (the codimension-one "
+                    "part of the singular set):\n\n";
+  out += "$$" + std::string(d.square ? "\\det J = " : "") + detail::factored_tex(d) + "$$\n\n";
+  if (d.expression) out += "Expanded: " + code(d.expression->text) + "\n\n";
+  if (!d.degenerate_if.empty()) {
+    out += "The arm is degenerate (det J ≡ 0) if " + join([&] {
+      std::vector<std::string> c;
+      for (const auto& e : d.degenerate_if) c.push_back(code(e));
+      return c;
+    }(), " or ") + "; that is assumed away below.\n\n";
+  }
+  if (!d.factors.empty()) {
+    out += row({"", "singularity function", "class", "joints", "multiplicity"}) + rule(5);
+    for (std::size_t i = 0; i < d.factors.size(); ++i) {
+      const auto& f = d.factors[i];
+      std::vector<std::string> joints;
+      for (const auto& v : f.variables) joints.push_back(code(v));
+      out += row({detail::factor_label(i), math(f.expression), f.klass, join(joints, ", "), std::to_string(f.multiplicity)});
+    }
+    out += "\n";
+  }
+  for (std::size_t i = 0; i < d.factors.size(); ++i) {
+    const auto& f = d.factors[i];
+    out += fmt::format("### {}: {} = 0 ({})\n\n", detail::factor_label(i), math(f.expression), f.klass);
+    if (!f.meaning.empty()) out += f.meaning + "\n\n";
+    out += "- expression: " + code(f.expression.text) + "\n";
+    if (!f.components.empty()) {
+      std::vector<std::string> c;
+      for (const auto& e : f.components) c.push_back(code(e));
+      out += "- irreducible components: " + join(c, ", ") + "\n";
+    }
+    if (f.direction) {
+      const auto& r = *f.direction;
+      std::vector<std::string> q;
+      for (const auto& [name, value] : detail::ordered_entries(r.configuration, a.manipulator.variables,
+                                                               [](double v, bool tex) { return detail::format_angle(v, tex); }, true))
+        q.push_back(name + " = " + value);
+      out += "- at " + code(join(q, ", ")) + ": $\\sigma_{\\min}/\\sigma_{\\max}$ = " + format_number(r.sigma_min) + "\n";
+      if (!r.degenerate_direction.empty())
+        out += "- degenerate direction (" + join(a.task_rows, ", ") + "): " + code(detail::format_vector(r.degenerate_direction)) + "\n";
+      if (!r.self_motion.empty())
+        out += "- self-motion (" + join(a.manipulator.variables, ", ") + "): " + code(detail::format_vector(r.self_motion)) + "\n";
+      if (!r.description.empty()) out += "- " + r.description + "\n";
+    }
+    out += "\n";
+    if (const SlicePicture* p = picture_of(a, i); p && !options.picture_stem.empty()) {
+      out += fmt::format("![{} = 0 in the ({}, {}) slice, over normalised σ_min]({})\n\n", detail::factor_label(i),
+                         p->x_variable, p->y_variable, picture_file_name(options.picture_stem, *p));
+    }
+  }
+  if (!d.loose_components.empty()) {
+    std::vector<std::string> c;
+    for (const auto& e : d.loose_components) c.push_back(code(e));
+    out += "Further components of the singular set: " + join(c, ", ") + "\n\n";
+  }
+}
+
+void genericity_section(std::string& out, const Analysis& a) {
+  if (a.genericity.empty()) return;
+  out += "## Genericity\n\n";
+  out += "Pai & Leu (1992, Thm 2): a 3-joint arm with a 3-D task is generic iff det J = 0 implies "
+         "∇det J ≠ 0.\n\n";
+  out += row({"part", "joints", "task", "verdict", "conditions", "witness"}) + rule(6);
+  for (const auto& g : a.genericity) {
+    std::vector<std::string> w;
+    for (const auto& [name, value] : detail::ordered_entries(g.witness, a.manipulator.variables)) w.push_back(name + " = " + value);
+    std::vector<std::string> c;
+    for (const auto& e : g.conditions) c.push_back(code(e));
+    out += row({g.part, code(join(g.joints, " ")), g.task, "**" + g.verdict + "**", c.empty() ? "—" : join(c, ", "),
+                w.empty() ? "—" : code(join(w, ", "))});
+  }
+  out += "\n";
+  for (const auto& g : a.genericity) {
+    out += "### " + (g.part.empty() ? join(g.joints, " ") : g.part) + ": " + detail::verdict_phrase(g.verdict) + "\n\n";
+    if (!g.explanation.empty()) out += g.explanation + "\n\n";
+    if (!g.certificate.empty()) out += "- certificate: " + g.certificate + "\n";
+    if (!g.witness.empty()) {
+      std::vector<std::string> w;
+      for (const auto& [name, value] : detail::ordered_entries(g.witness, a.manipulator.variables)) w.push_back(name + " = " + value);
+      std::string extra;
+      if (g.witness_rank) extra += "; rank of J there: " + std::to_string(*g.witness_rank);
+      if (g.witness_inside_limits) extra += *g.witness_inside_limits ? "; inside the joint limits" : "; outside the joint limits";
+      out += "- witness (det J = 0 and ∇det J = 0): " + code(join(w, ", ")) + extra + "\n";
+    }
+    if (!g.degenerate_if.empty()) {
+      std::vector<std::string> c;
+      for (const auto& e : g.degenerate_if) c.push_back(code(e));
+      out += "- assumed away (degenerate): " + join(c, ", ") + "\n";
+    }
+    if (!g.method.empty()) out += "- method: " + g.method + "\n";
+    out += "\n";
+    if (!g.strata.empty()) {
+      out += row({"rank $r$", "codimension $(j-r)(k-r)$", "predicted dimension", "found"}) + rule(4);
+      for (const auto& s : g.strata) {
+        out += row({std::to_string(s.rank), std::to_string(s.codimension),
+                    s.must_be_empty ? std::to_string(s.dimension) + " (must be empty)" : std::to_string(s.dimension),
+                    s.found.empty() ? "—" : s.found});
+      }
+      out += "\n";
+    }
+  }
+}
+
+void numeric_section(std::string& out, const Analysis& a, const RenderOptions& options) {
+  if (!a.numeric) return;
+  const auto& n = *a.numeric;
+  out += "## Numeric verification\n\n";
+  if (detail::numeric_disagrees(n)) {
+    out += fmt::format("> [!WARNING]\n> **The numeric check disagrees with the symbolic result:** {} unexplained "
+                       "near-singular samples, {} spurious factors.\n\n",
+                       n.unexplained_near_singular, n.spurious_factors);
+  }
+  for (const auto& note : n.notes) out += "> **" + note + "**\n\n";
+  out += row({"quantity", "value"}) + rule(2);
+  out += row({"samples", std::to_string(n.samples)});
+  out += row({"seed", std::to_string(n.seed)});
+  out += row({"near-singular threshold ($\\sigma_{\\min}/\\sigma_{\\max}$ below)", format_number(n.near_singular_threshold)});
+  out += row({"distance tolerance to a zero set", format_number(n.distance_tolerance)});
+  out += row({"length scale of the translational rows", format_number(n.length_scale)});
+  out += row({"smallest $\\sigma_{\\min}/\\sigma_{\\max}$", format_number(n.min_sigma)});
+  out += row({"near-singular samples", std::to_string(n.near_singular)});
+  out += row({"unexplained near-singular samples", (n.unexplained_near_singular > 0 ? "**" + std::to_string(n.unexplained_near_singular) + "**" : "0")});
+  out += row({"spurious factors", (n.spurious_factors > 0 ? "**" + std::to_string(n.spurious_factors) + "**" : "0")});
+  out += row({"manipulability mean / max", format_number(n.manipulability_mean) + " / " + format_number(n.manipulability_max)});
+  out += row({"median condition number", format_number(n.condition_median)});
+  if (options.timings) {
+    out += row({"threads", std::to_string(n.threads)});
+    out += row({"sampling time (s)", format_number(n.seconds)});
+  }
+  out += "\n";
+  if (!n.sigma_histogram.empty()) {
+    const long long peak = detail::histogram_peak(n);
+    out += "Distribution of $\\sigma_{\\min}/\\sigma_{\\max}$ over the samples:\n\n";
+    out += row({"range", "samples", ""}) + rule(3);
+    for (const auto& b : n.sigma_histogram) {
+      std::string bar;
+      for (long long k = 0, len = (b.count * 30 + peak - 1) / peak; k < len; ++k) bar += "█";
+      out += row({"[" + format_number(b.lo, 2) + ", " + format_number(b.hi, 2) + ")", std::to_string(b.count), bar});
+    }
+    out += "\n";
+  }
+}
+
+void method_section(std::string& out, const Analysis& a, const RenderOptions& options) {
+  const auto& d = a.determinant;
+  out += "## How it was computed\n\n";
+  out += fmt::format("- det J: Jacobian expressed in frame {}, about {}{}\n", d.frame,
+                     d.reference_point.empty() ? "the last frame's origin" : d.reference_point,
+                     d.method.empty() ? "." : "; " + d.method);
+  for (const auto& g : a.genericity) {
+    if (!g.method.empty()) out += "- genericity of the " + (g.part.empty() ? join(g.joints, " ") : g.part) + ": " + g.method + "\n";
+  }
+  if (a.complete) {
+    for (const auto& note : a.notes) out += "- note: " + note + "\n";
+  }
+  if (options.timings) {
+    const auto& t = a.timings;
+    out += fmt::format("- timings (s): Jacobian {}, determinant {}, factoring {}, genericity {}, numeric {}, total {}\n",
+                       format_number(t.jacobian_seconds), format_number(t.determinant_seconds), format_number(t.factor_seconds),
+                       format_number(t.genericity_seconds), format_number(t.numeric_seconds), format_number(t.total_seconds));
+  }
+  if (!a.version.empty()) out += "- singscope " + a.version + ", report schema `" + a.schema + "`\n";
+}
+
+}  // namespace
+
+std::string render_markdown(const Analysis& a, const RenderOptions& options) {
+  std::string out = "# Singularity report: " + a.manipulator.name + "\n\n";
+  if (!a.complete) {
+    out += "> [!CAUTION]\n> **Partial analysis:** a limit stopped part of it. What is missing:\n";
+    for (const auto& note : a.notes) out += ">\n> - " + note + "\n";
+    out += "\n";
+  }
+  arm_section(out, a);
+  determinant_section(out, a, options);
+  genericity_section(out, a);
+  numeric_section(out, a, options);
+  method_section(out, a, options);
+  return out;
+}
+
+}  // namespace singscope

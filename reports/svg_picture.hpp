@@ -1,0 +1,39 @@
+// Pictures of singular sets: one singularity function's zero set in a 2-D slice of joint space,
+// over a heat map of normalised sigma_min. Written by hand as SVG; the LaTeX report draws the
+// same data with pgfplots through zero_set_polylines and sigma_colour_range.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "reports/analysis.hpp"
+
+namespace singscope {
+
+/// A polyline in slice coordinates (x, y), in radians or lengths.
+using Polyline = std::vector<std::pair<double, double>>;
+
+/// Grid convention of a SlicePicture: value k = iy * resolution + ix sits at
+/// x = x_lo + ix (x_hi - x_lo) / (resolution - 1), y = y_lo + iy (y_hi - y_lo) / (resolution - 1).
+/// Throws std::invalid_argument when the picture's sizes disagree (resolution < 2, a grid that is
+/// neither empty nor resolution^2 long, an empty range, a factor index out of range).
+void check_picture(const Analysis& analysis, const SlicePicture& picture);
+
+/// The zero set of picture.factor_values by marching squares: a crossing on every grid edge whose
+/// ends have different signs (f > 0 against f <= 0), placed by linear interpolation, so the
+/// interpolated factor is exactly 0 at every returned point; saddle cells are resolved by the mean
+/// of their corners. Segments are chained into polylines in a deterministic order.
+std::vector<Polyline> zero_set_polylines(const SlicePicture& picture);
+
+/// The decades [lo, hi] (log10 of normalised sigma_min) that the colour scale spans: lo is the
+/// floor of the smallest positive value (not below -8), hi the ceiling of the largest (at most 0
+/// when all values are <= 1). nullopt-like {0, 0} when the picture has no positive sigma.
+std::pair<int, int> sigma_colour_range(const SlicePicture& picture);
+
+/// The picture as a standalone SVG document: heat map of normalised sigma_min (log colour scale,
+/// colour bar), the factor's zero set as contour lines, witnesses marked, axes with ticks (multiples
+/// of pi for revolute joints), axis labels, title, legend and the fixed values of the other joints.
+std::string render_svg(const Analysis& analysis, const SlicePicture& picture);
+
+}  // namespace singscope

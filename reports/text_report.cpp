@@ -1,0 +1,176 @@
+// The terminal report: compact plain UTF-8 text with aligned columns, in the order of the issue
+// (arm, determinant, genericity, numeric verification, how it was computed).
+#include <fmt/format.h>
+
+#include "reports/detail/text_util.hpp"
+#include "reports/render.hpp"
+
+namespace singscope {
+
+namespace {
+
+using detail::format_number;
+using detail::join;
+
+std::string limits_text(const JointReport& joint) { return "[" + joint.lo + ", " + joint.hi + "]"; }
+
+void arm_section(std::string& out, const Analysis& a) {
+  const auto& m = a.manipulator;
+  out += "Arm\n";
+  if (!m.description.empty()) out += "  " + m.description + "\n";
+  if (!m.source.empty()) out += "  source: " + m.source + "\n";
+  out += fmt::format("  {} joints, {} DH convention, task {} ({})\n", m.variables.size(), m.convention,
+                     a.task_name.empty() ? join(a.task_rows, " ") : a.task_name, join(a.task_rows, " "));
+  if (!m.joints.empty()) {
+    std::vector<std::vector<std::string>> rows{{"joint", "type", "a", "alpha", "d", "theta", "limits"}};
+    for (const auto& j : m.joints) rows.push_back({j.variable, j.type, j.a.text, j.alpha.text, j.d.text, j.theta.text, limits_text(j)});
+    if (m.tool) rows.push_back({"tool", "", m.tool->a.text, m.tool->alpha.text, m.tool->d.text, m.tool->theta.text, ""});
+    out += detail::aligned_table(rows, "  ");
+  }
+  if (!m.parameters.empty()) {
+    std::vector<std::string> given, symbolic;
+    for (const auto& p : m.parameters) {
+      if (p.value) given.push_back(p.name + " = " + *p.value);
+      else symbolic.push_back(p.name);
+    }
+    if (!given.empty()) out += "  parameters: " + join(given, ", ") + "\n";
+    if (!symbolic.empty()) out += "  symbolic parameters (no value): " + join(symbolic, ", ") + "\n";
+  }
+}
+
+void determinant_section(std::string& out, const Analysis& a) {
+  const auto& d = a.determinant;
+  out += "\nSingularities\n";
+  if (d.degenerate) out += "  !! det J is identically zero: the arm is singular everywhere.\n";
+  const std::string det = d.square ? "det J" : "gcd of the maximal minors of J";
+  out += "  " + det + " = " + detail::factored_text(d) + "\n";
+  if (d.expression && d.expression->text != detail::factored_text(d)) out += "    expanded: " + d.expression->text + "\n";
+  if (!d.degenerate_if.empty()) out += "  degenerate (det J = 0 everywhere) if: " + join(d.degenerate_if, "; ") + "\n";
+  std::vector<std::vector<std::string>> rows{{"", "factor", "class", "joints", "mult."}};
+  for (std::size_t i = 0; i < d.factors.size(); ++i) {
+    const auto& f = d.factors[i];
+    rows.push_back({detail::factor_label(i), f.expression.text, f.klass, join(f.variables, " "), std::to_string(f.multiplicity)});
+  }
+  if (!d.factors.empty()) out += detail::aligned_table(rows, "  ");
+  for (std::size_t i = 0; i < d.factors.size(); ++i) {
+    const auto& f = d.factors[i];
+    if (f.meaning.empty() && f.components.empty() && !f.direction) continue;
+    out += "  " + detail::factor_label(i) + ": " + (f.meaning.empty() ? f.expression.text : f.meaning) + "\n";
+    if (!f.components.empty()) out += "      components: " + join(f.components, "; ") + "\n";
+    if (f.direction) {
+      const auto& r = *f.direction;
+      std::vector<std::string> q;
+      for (const auto& [name, value] : detail::ordered_entries(r.configuration, a.manipulator.variables,
+                                                               [](double v, bool tex) { return detail::format_angle(v, tex); }, false))
+        q.push_back(name + "=" + value);
+      out += "      at " + join(q, " ") + ": sigma_min/sigma_max = " + format_number(r.sigma_min) + "\n";
+      if (!r.degenerate_direction.empty())
+        out += "      degenerate direction (" + join(a.task_rows, " ") + ") = " + detail::format_vector(r.degenerate_direction) + "\n";
+      if (!r.self_motion.empty())
+        out += "      self-motion (" + join(a.manipulator.variables, " ") + ") = " + detail::format_vector(r.self_motion) + "\n";
+      if (!r.description.empty()) out += "      " + r.description + "\n";
+    }
+  }
+  if (!d.loose_components.empty()) out += "  further components: " + join(d.loose_components, "; ") + "\n";
+}
+
+void genericity_section(std::string& out, const Analysis& a) {
+  if (a.genericity.empty()) return;
+  out += "\nGenericity (Pai & Leu)\n";
+  for (const auto& g : a.genericity) {
+    out += fmt::format("  {} ({}; task {}): {}\n", g.part.empty() ? "sub-arm" : g.part, join(g.joints, " "), g.task,
+                       detail::verdict_phrase(g.verdict));
+    if (!g.conditions.empty()) out += "      non-generic if: " + join(g.conditions, "; ") + "\n";
+    if (!g.degenerate_if.empty()) out += "      assuming not: " + join(g.degenerate_if, "; ") + " (degenerate)\n";
+    if (!g.certificate.empty()) out += "      certificate: " + g.certificate + "\n";
+    if (!g.witness.empty()) {
+      std::vector<std::string> w;
+      for (const auto& [name, value] : detail::ordered_entries(g.witness, a.manipulator.variables)) w.push_back(name + " = " + value);
+      std::string extra;
+      if (g.witness_rank) extra += ", rank " + std::to_string(*g.witness_rank);
+      if (g.witness_inside_limits) extra += *g.witness_inside_limits ? ", inside the joint limits" : ", outside the joint limits";
+      out += "      witness: " + join(w, ", ") + extra + "\n";
+    }
+    if (!g.explanation.empty()) out += "      " + g.explanation + "\n";
+    if (!g.strata.empty()) {
+      std::vector<std::vector<std::string>> rows{{"rank", "codim", "dim", "found"}};
+      for (const auto& s : g.strata) {
+        rows.push_back({std::to_string(s.rank), std::to_string(s.codimension),
+                        s.must_be_empty ? std::to_string(s.dimension) + " (must be empty)" : std::to_string(s.dimension),
+                        s.found.empty() ? "-" : s.found});
+      }
+      out += detail::aligned_table(rows, "      ");
+    }
+  }
+}
+
+void numeric_section(std::string& out, const Analysis& a, const RenderOptions& options) {
+  if (!a.numeric) return;
+  const auto& n = *a.numeric;
+  out += "\nNumeric verification\n";
+  out += fmt::format("  {} samples, seed {}; near-singular: sigma_min/sigma_max < {}, near a factor: distance < {}\n",
+                     n.samples, n.seed, format_number(n.near_singular_threshold), format_number(n.distance_tolerance));
+  out += fmt::format("  smallest sigma_min/sigma_max {}; {} near-singular samples\n", format_number(n.min_sigma), n.near_singular);
+  if (detail::numeric_disagrees(n)) {
+    out += fmt::format("  !! DISAGREEMENT: {} unexplained near-singular samples, {} spurious factors\n",
+                       n.unexplained_near_singular, n.spurious_factors);
+  } else {
+    out += "  agreement: every near-singular sample lies on a factor's zero set, every factor is a rank drop\n";
+  }
+  for (const auto& note : n.notes) out += "  !! " + note + "\n";
+  out += fmt::format("  manipulability mean {} max {}; median condition number {}\n", format_number(n.manipulability_mean),
+                     format_number(n.manipulability_max), format_number(n.condition_median));
+  if (!n.sigma_histogram.empty()) {
+    const long long peak = detail::histogram_peak(n);
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& b : n.sigma_histogram) {
+      const auto bar = static_cast<std::size_t>((b.count * 40 + peak - 1) / peak);
+      rows.push_back({"[" + format_number(b.lo, 2) + ", " + format_number(b.hi, 2) + ")", std::to_string(b.count), std::string(bar, '#')});
+    }
+    out += "  sigma_min/sigma_max histogram:\n" + detail::aligned_table(rows, "    ");
+  }
+  if (options.timings) out += fmt::format("  {} threads, {} s\n", n.threads, format_number(n.seconds));
+}
+
+void method_section(std::string& out, const Analysis& a, const RenderOptions& options) {
+  const auto& d = a.determinant;
+  out += "\nHow it was computed\n";
+  out += fmt::format("  det J in frame {}, about {}", d.frame, d.reference_point.empty() ? "the last frame's origin" : d.reference_point);
+  out += d.method.empty() ? "\n" : ": " + d.method + "\n";
+  for (const auto& g : a.genericity) {
+    if (!g.method.empty()) out += "  genericity of " + (g.part.empty() ? join(g.joints, " ") : g.part) + ": " + g.method + "\n";
+  }
+  if (a.complete) {
+    for (const auto& note : a.notes) out += "  note: " + note + "\n";
+  }
+  if (options.timings) {
+    const auto& t = a.timings;
+    out += fmt::format("  timings (s): Jacobian {}, determinant {}, factoring {}, genericity {}, numeric {}, total {}\n",
+                       format_number(t.jacobian_seconds), format_number(t.determinant_seconds), format_number(t.factor_seconds),
+                       format_number(t.genericity_seconds), format_number(t.numeric_seconds), format_number(t.total_seconds));
+  }
+  if (!a.version.empty()) out += "  singscope " + a.version + ", report schema " + a.schema + "\n";
+}
+
+}  // namespace
+
+std::string render_text(const Analysis& a, const RenderOptions& options) {
+  std::string out = "singscope report: " + a.manipulator.name + "\n";
+  if (!a.complete) {
+    out += "!! PARTIAL ANALYSIS: a limit stopped part of it; what is missing:\n";
+    for (const auto& note : a.notes) out += "!!   " + note + "\n";
+  }
+  out += "\n";
+  arm_section(out, a);
+  determinant_section(out, a);
+  genericity_section(out, a);
+  numeric_section(out, a, options);
+  if (!options.picture_stem.empty()) {
+    for (const auto& p : a.pictures) out += "\npicture: " + picture_file_name(options.picture_stem, p);
+    if (!a.pictures.empty()) out += "\n";
+  }
+  method_section(out, a, options);
+  return out;
+}
+
+}  // namespace singscope
