@@ -9,6 +9,7 @@ packages=(
   libginac-dev libcln-dev libflint-dev libgmp-dev libsingular4-dev singular
   libeigen3-dev libboost-test-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libbenchmark-dev liborocos-kdl-dev
+  python3-jsonschema
 )
 if [[ "${1:-}" == "--with-latex" || "${SINGSCOPE_WITH_LATEX:-0}" == 1 ]]; then
   packages+=(texlive-latex-base texlive-latex-recommended texlive-pictures librsvg2-bin)
