@@ -1,11 +1,27 @@
 # cli/: the singscope program (CONTRACT 1-3). The only place besides manipulators/ that does I/O.
 # Each verb is one file <verb>_verb.cpp, declared in verbs.hpp and registered in main.cpp.
+# The analysis pipeline (no I/O) as a library, so tests can call it directly.
+add_library(singscope_pipeline
+  pipeline.cpp
+  pipeline_genericity.cpp
+  pipeline_numeric.cpp
+)
+add_library(singscope::pipeline ALIAS singscope_pipeline)
+target_include_directories(singscope_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(singscope_pipeline
+  PUBLIC singscope::symbolic singscope::reports
+  PRIVATE singscope::numeric singscope::warnings)
+
 add_executable(singscope
   main.cpp
   robot_input.cpp
+  analysis_options.cpp
+  analyze_verb.cpp
+  jacobian_verb.cpp
   list_verb.cpp
 )
 set_target_properties(singscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_include_directories(singscope PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(singscope PRIVATE SINGSCOPE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(singscope PRIVATE singscope::manipulators CLI11::CLI11 fmt::fmt singscope::warnings)
+target_link_libraries(singscope PRIVATE singscope::pipeline singscope::reports singscope::manipulators
+  CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt singscope::warnings)

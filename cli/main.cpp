@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("singscope ") + SINGSCOPE_VERSION);
   app.require_subcommand(0, 1);
   std::vector<singscope::cli::Verb> verbs;
+  verbs.push_back(singscope::cli::add_analyze_verb(app));
+  verbs.push_back(singscope::cli::add_jacobian_verb(app));
   verbs.push_back(singscope::cli::add_list_verb(app));
   try {
     try {

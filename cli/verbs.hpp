@@ -18,5 +18,9 @@ struct Verb {
 
 /// `singscope list`: the built-in manipulators, one per line.
 Verb add_list_verb(CLI::App& app);
+/// `singscope analyze ROBOT`: the full analysis and its report.
+Verb add_analyze_verb(CLI::App& app);
+/// `singscope jacobian ROBOT [--frame K]`: the symbolic Jacobian.
+Verb add_jacobian_verb(CLI::App& app);
 
 }  // namespace singscope::cli

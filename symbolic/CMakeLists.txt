@@ -12,6 +12,7 @@ add_library(singscope_symbolic
   compound_angles.cpp
   singularity_functions.cpp
   numeric_form.cpp
+  expression_text.cpp
 )
 add_library(singscope::symbolic ALIAS singscope_symbolic)
 target_link_libraries(singscope_symbolic

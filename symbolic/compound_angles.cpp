@@ -55,6 +55,25 @@ ex rewrite_run(const ex& e, const TrigRing& ring, int first, int last) {
 
 }  // namespace
 
+ex expand_compound_angles(const ex& e, const TrigRing& ring) {
+  GiNaC::exmap m;
+  const int n = ring.joints();
+  for (int first = 0; first < n; ++first) {
+    if (!ring.joint_pair(first)) continue;
+    ex c = ring.joint_pair(first)->cos, s = ring.joint_pair(first)->sin;
+    for (int last = first + 1; last < n && ring.joint_pair(last); ++last) {
+      const TrigVariable* p = ring.joint_pair(last);
+      const ex c2 = c * p->cos - s * p->sin, s2 = s * p->cos + c * p->sin;
+      c = c2;
+      s = s2;
+      const Pair compound = cumulative_pair(ring, first, last);
+      if (e.has(compound.c)) m[compound.c] = c;
+      if (e.has(compound.s)) m[compound.s] = s;
+    }
+  }
+  return ring.normal_form(m.empty() ? e : e.subs(m));
+}
+
 ex compact_angles(const ex& e, const TrigRing& ring) {
   ex best = e;
   int best_terms = term_count(e.expand());

@@ -14,6 +14,10 @@ namespace singscope::symbolic {
 /// DH-file expression syntax; it is equal to e as a function of q (a change of variables).
 GiNaC::ex compact_angles(const GiNaC::ex& e, const TrigRing& ring);
 
+/// The inverse of compact_angles(): every compound pair cos(qi+...+qk), sin(...) replaced by its
+/// expansion over the joints' pairs, in normal form.
+GiNaC::ex expand_compound_angles(const GiNaC::ex& e, const TrigRing& ring);
+
 /// Number of terms of an expanded expression.
 int term_count(const GiNaC::ex& e);
 

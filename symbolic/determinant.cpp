@@ -19,14 +19,14 @@ GiNaC::ex determinant(const ExMatrix& m, const TrigRing& ring) {
   for (unsigned S = 1; S < (1u << n); ++S) {
     const std::size_t col = static_cast<std::size_t>(std::popcount(S)) - 1;
     ex sum = 0;
-    int position = 0;  // rank of row r within S: the Laplace sign
+    int position = 0;  // rank of row r within S: sign (-1)^(position + col)
     bool any = false;
     for (std::size_t r = 0; r < n; ++r) {
       if (!(S & (1u << r))) continue;
       const ex& entry = m[r][col];
       const ex& sub = minor[S & ~(1u << r)];
       if (!entry.is_zero() && !sub.is_zero()) {
-        sum += (position % 2 == 0 ? entry : -entry) * sub;
+        sum += ((position + static_cast<int>(col)) % 2 == 0 ? entry : -entry) * sub;
         any = true;
       }
       ++position;

@@ -70,12 +70,11 @@ void classify(SingularityFunction& f, const JointRoles& roles, const Chain& chai
 
 }  // namespace
 
-JointRoles joint_roles(const Kinematics& kin) {
+JointRoles joint_roles(const Kinematics& kin, const std::vector<TaskRow>& rows) {
   const Chain& chain = kin.chain();
   const int n = static_cast<int>(chain.size());
   JointRoles roles;
-  const bool orientation_only = chain.task && std::all_of(chain.task->begin(), chain.task->end(),
-                                                          [](TaskRow r) { return row_index(r) >= 3; });
+  const bool orientation_only = std::all_of(rows.begin(), rows.end(), [](TaskRow r) { return row_index(r) >= 3; });
   const int arm_count = orientation_only ? 0 : std::min(3, n);
   for (int j = 0; j < n; ++j) (j < arm_count ? roles.arm : roles.wrist).push_back(j);
   // Elbow: the last revolute arm joint whose axis is parallel to the previous revolute joint's.
@@ -101,7 +100,7 @@ DeterminantAnalysis analyze_determinant(const Kinematics& kin, const std::vector
 
   auto t0 = std::chrono::steady_clock::now();
   out.wrist_frame = wrist_centre_frame(kin);
-  out.roles = joint_roles(kin);
+  out.roles = joint_roles(kin, rows);
   const bool invariant = frame_invariant(rows);
   out.frame = invariant ? n / 2 : 0;
   const bool about_wrist = invariant && rows.size() == 6 && out.wrist_frame.has_value();

@@ -51,7 +51,7 @@ struct DeterminantAnalysis {
 };
 
 /// Arm joints: the first three (none for an orientation-only task); wrist joints: the rest.
-JointRoles joint_roles(const Kinematics& kin);
+JointRoles joint_roles(const Kinematics& kin, const std::vector<TaskRow>& rows);
 
 /// The full determinant analysis for the given task rows. The determinant is computed in the
 /// middle frame K = n/2 and, for all six rows with a spherical wrist, about the wrist centre

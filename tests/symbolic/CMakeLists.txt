@@ -4,3 +4,7 @@ if(TARGET singscope::symbolic)
   singscope_add_test(real_roots SOURCES test_real_roots.cpp LIBS singscope::symbolic)
   singscope_add_test(genericity SOURCES test_genericity.cpp LIBS singscope::symbolic)
 endif()
+if(TARGET singscope::symbolic)
+  singscope_add_test(singularity_functions SOURCES test_singularity_functions.cpp
+                     LIBS singscope::symbolic Eigen3::Eigen)
+endif()

@@ -1,0 +1,32 @@
+// `singscope analyze ROBOT`: the full analysis (CONTRACT 2), rendered as text, Markdown, LaTeX or
+// JSON to standard output or atomically to -o FILE, with the slice pictures beside it.
+
+#include <iostream>
+
+#include "cli/analysis_options.hpp"
+#include "cli/robot_input.hpp"
+#include "cli/verbs.hpp"
+#include "reports/render.hpp"
+
+namespace singscope::cli {
+
+Verb add_analyze_verb(CLI::App& app) {
+  CLI::App* command = app.add_subcommand(
+      "analyze", "full analysis: Jacobian, det J factored into classified singularity functions, genericity, "
+                 "numeric verification, report");
+  auto robot = std::make_shared<RobotOptions>();
+  auto opts = std::make_shared<AnalysisCliOptions>();
+  add_robot_options(*command, *robot);
+  add_analysis_options(*command, *opts);
+  return {command, [robot, opts] {
+            const Chain chain = load_robot(*robot);
+            const Format format = parse_format(opts->format, {Format::text, Format::md, Format::tex, Format::json});
+            pipeline::AnalyzeOptions options = to_pipeline_options(*opts);
+            options.pictures = !opts->output.empty() && (format == Format::md || format == Format::tex);
+            const Analysis analysis = pipeline::analyze(chain, options);
+            emit_report(analysis, format, *opts);
+            return analysis.complete ? 0 : 3;
+          }};
+}
+
+}  // namespace singscope::cli

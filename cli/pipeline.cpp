@@ -1,0 +1,152 @@
+#include "cli/pipeline.hpp"
+
+#include <chrono>
+
+#include "cli/pipeline_detail.hpp"
+#include "manipulators/errors.hpp"
+#include "manipulators/to_numeric.hpp"
+#include "symbolic/expression_text.hpp"
+
+namespace singscope::pipeline {
+
+using GiNaC::ex;
+
+void AnalyzeOptions::validate() const {
+  if (samples > 100'000'000ull) throw InputError("--samples " + std::to_string(samples) + " is too large; at most 100000000");
+  if (threads < 0) throw InputError("--threads must be 0 (all cores) or positive");
+  if (timeout_seconds < 0) throw InputError("--timeout must be positive");
+  if (picture_resolution < 8 || picture_resolution > 400) throw InputError("picture resolution must be in [8, 400]");
+}
+
+Chain with_task(const Chain& chain, const std::optional<std::vector<TaskRow>>& task) {
+  Chain out = chain;
+  if (task) out.task = task;
+  return out;
+}
+
+ExprText text_of(const ex& e) { return {symbolic::to_text(e), symbolic::to_tex(e)}; }
+
+namespace {
+
+ManipulatorReport manipulator_report(const Chain& chain) {
+  ManipulatorReport m;
+  m.name = chain.name;
+  m.description = chain.description;
+  m.source = chain.source;
+  m.convention = std::string(to_string(chain.convention));
+  for (const Parameter& p : chain.parameters)
+    m.parameters.push_back({p.name, p.value ? std::optional<std::string>(symbolic::to_text(*p.value)) : std::nullopt});
+  for (const Joint& j : chain.joints) {
+    m.variables.push_back(j.variable);
+    m.joints.push_back({std::string(to_string(j.type)), j.variable, text_of(j.dh.a), text_of(j.dh.alpha),
+                        text_of(j.dh.d), text_of(j.dh.theta), symbolic::to_text(j.limits.lo),
+                        symbolic::to_text(j.limits.hi)});
+  }
+  if (chain.tool)
+    m.tool = JointReport{"", "", text_of(chain.tool->a), text_of(chain.tool->alpha), text_of(chain.tool->d),
+                         text_of(chain.tool->theta), "", ""};
+  return m;
+}
+
+DeterminantReport determinant_report(const symbolic::DeterminantAnalysis& d, const Chain& chain) {
+  DeterminantReport r;
+  r.square = d.square;
+  r.degenerate = d.degenerate;
+  if (d.square) r.expression = text_of(d.determinant);
+  r.constant = text_of(d.square ? d.constant : ex(1));
+  r.frame = d.frame;
+  r.reference_point = d.reference_point;
+  r.loose_components = d.loose_components;
+  r.method = std::string(d.square ? "det J by Laplace expansion with cached minors" : "maximal minors by Laplace expansion") +
+             " on normal forms in frame " + std::to_string(d.frame) + " about the " + d.reference_point +
+             "; factored in the tangent half-angle ring with FLINT and regrouped into trigonometric factors"
+             "; constant times the product checked exactly against det J";
+  for (const auto& f : d.factors) {
+    FactorReport fr;
+    fr.expression = text_of(f.display);
+    fr.multiplicity = f.multiplicity;
+    for (int j : f.joints) fr.variables.push_back(chain.joints[static_cast<std::size_t>(j)].variable);
+    fr.klass = std::string(symbolic::to_string(f.klass));
+    fr.meaning = f.meaning;
+    fr.components = f.components;
+    r.factors.push_back(std::move(fr));
+  }
+  return r;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Analysis analyze(const Chain& input, const AnalyzeOptions& options) {
+  options.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  const Chain chain = with_task(input, options.task);
+  symbolic::TrigRing ring(chain);
+  symbolic::Kinematics kin(chain, ring);
+  const std::vector<TaskRow> rows = symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0));
+  const symbolic::DeterminantAnalysis det = symbolic::analyze_determinant(kin, rows);
+
+  Analysis a;
+  a.manipulator = manipulator_report(chain);
+  for (TaskRow r : rows) a.task_rows.emplace_back(to_string(r));
+  a.task_name = task_name(rows);
+  a.determinant = determinant_report(det, chain);
+  a.timings.jacobian_seconds = det.jacobian_seconds;
+  a.timings.determinant_seconds = det.determinant_seconds;
+  a.timings.factor_seconds = det.factor_seconds;
+  if (det.degenerate)
+    a.notes.push_back("det J is identically zero: the arm cannot move its tool in every direction of the task " +
+                      a.task_name + " anywhere; choose another task (--task) or fix the design");
+
+  const auto tg = std::chrono::steady_clock::now();
+  symbolic::Deadline deadline;
+  if (options.timeout_seconds > 0)
+    deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                        std::chrono::duration<double>(options.timeout_seconds));
+  detail::add_genericity(a, chain, ring, kin, det, deadline);
+  a.timings.genericity_seconds = seconds_since(tg);
+
+  if (options.numeric && !det.degenerate) {
+    const auto tn = std::chrono::steady_clock::now();
+    std::vector<std::string> missing;
+    for (const Parameter& p : chain.parameters)
+      if (!p.value) missing.push_back(p.name);
+    if (missing.empty()) {
+      detail::add_numeric(a, chain, ring, det, options);
+    } else {
+      std::string names;
+      for (const auto& n : missing) names += (names.empty() ? "" : ", ") + n;
+      a.notes.push_back("numeric verification skipped: parameter(s) " + names +
+                        " have no value (give them values in the file to sample the arm)");
+    }
+    a.timings.numeric_seconds = seconds_since(tn);
+  }
+  a.timings.total_seconds = seconds_since(t0);
+  return a;
+}
+
+JacobianView jacobian_view(const Chain& chain, int frame) {
+  symbolic::TrigRing ring(chain);
+  symbolic::Kinematics kin(chain, ring);
+  if (frame < 0 || frame > kin.end_frame())
+    throw InputError("--frame " + std::to_string(frame) + " is out of range; expected 0 (base) ... " +
+                     std::to_string(kin.end_frame()) + " (last frame)");
+  const std::vector<TaskRow> rows = symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0));
+  const symbolic::SymbolicJacobian J = symbolic::geometric_jacobian(kin, frame);
+  JacobianView v;
+  v.frame = frame;
+  v.reference_point = J.reference_point;
+  for (const Joint& j : chain.joints) v.variables.push_back(j.variable);
+  for (TaskRow r : rows) {
+    v.rows.emplace_back(to_string(r));
+    std::vector<ExprText> row;
+    for (const ex& e : J.m[static_cast<std::size_t>(row_index(r))]) row.push_back(text_of(e));
+    v.matrix.push_back(std::move(row));
+  }
+  return v;
+}
+
+}  // namespace singscope::pipeline

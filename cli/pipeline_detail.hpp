@@ -1,0 +1,24 @@
+// The stages of pipeline::analyze() that fill the genericity, numeric and picture sections.
+#pragma once
+
+#include "cli/pipeline.hpp"
+#include "symbolic/ideal.hpp"
+#include "symbolic/singularity_functions.hpp"
+
+namespace singscope::pipeline {
+
+ExprText text_of(const GiNaC::ex& e);
+
+namespace detail {
+
+/// Pai & Leu's test on the whole arm (3 joints, 3-D task) or on both halves of a spherical-wrist
+/// 6R arm (Appendix B), plus the structural corank-1 test for other square arms.
+void add_genericity(Analysis& a, const Chain& chain, symbolic::TrigRing& ring, const symbolic::Kinematics& kin,
+                    const symbolic::DeterminantAnalysis& det, const symbolic::Deadline& deadline);
+
+/// SVD sampling, two-way agreement, degenerate directions and (optionally) the slice pictures.
+void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
+                 const symbolic::DeterminantAnalysis& det, const AnalyzeOptions& options);
+
+}  // namespace detail
+}  // namespace singscope::pipeline

@@ -1,0 +1,204 @@
+// Genericity section of the analysis: which sub-manipulators Pai & Leu's Theorem 2 applies to,
+// the calls into symbolic/genericity, and the report entries (verdict, witness, rank, strata).
+#include <cmath>
+#include <numbers>
+
+#include "cli/pipeline_detail.hpp"
+#include "manipulators/errors.hpp"
+#include "manipulators/symbols.hpp"
+#include "manipulators/to_numeric.hpp"
+#include "symbolic/determinant.hpp"
+#include "symbolic/expression_text.hpp"
+#include "symbolic/genericity.hpp"
+
+namespace singscope::pipeline::detail {
+
+using GiNaC::ex;
+
+namespace {
+
+struct Part {
+  std::string part, task;
+  std::vector<int> joints;
+  symbolic::ExMatrix block;  ///< the sub-manipulator's square Jacobian
+  ex D;                      ///< its determinant
+};
+
+std::vector<symbolic::GenericityJoint> genericity_joints(const Part& p, const Chain& chain, const symbolic::TrigRing& ring) {
+  std::vector<symbolic::GenericityJoint> out;
+  for (int j : p.joints) {
+    const std::string& name = chain.joints[static_cast<std::size_t>(j)].variable;
+    if (const auto* pair = ring.joint_pair(j)) out.push_back(symbolic::GenericityJoint::revolute(name, pair->cos, pair->sin));
+    else out.push_back(symbolic::GenericityJoint::prismatic(name, *ring.joint_plain(j)));
+  }
+  return out;
+}
+
+/// The design's constants as genericity parameters, with their values or free.
+std::vector<symbolic::GenericityParameter> genericity_parameters(const ex& D, const Chain& chain,
+                                                                 const symbolic::TrigRing& ring, bool with_values) {
+  std::vector<symbolic::GenericityParameter> out;
+  for (const symbolic::TrigVariable& t : ring.trig_variables()) {
+    if (t.joint >= 0 || !(D.has(t.cos) || D.has(t.sin))) continue;
+    std::optional<ex> value;
+    std::string name = symbolic::to_text(t.angle);
+    if (GiNaC::is_a<GiNaC::symbol>(t.angle)) {
+      const Parameter* p = chain.find_parameter(name);
+      if (with_values && p && p->value) value = *p->value;
+    }
+    out.push_back(symbolic::GenericityParameter::angle_pair(name, t.cos, t.sin, value));
+  }
+  for (const Parameter& p : chain.parameters) {
+    const GiNaC::symbol& s = symbol_named(p.name);
+    if (!D.has(s)) continue;
+    out.push_back(symbolic::GenericityParameter::plain(p.name, s, with_values ? p.value : std::nullopt));
+  }
+  return out;
+}
+
+/// Whether the witness lies inside the joint limits (angles modulo 2 pi).
+bool inside_limits(const symbolic::Verdict& v, const Part& p, const Chain& chain, const symbolic::TrigRing& ring) {
+  auto num = [&](const ex& e) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double(); };
+  for (int j : p.joints) {
+    const Joint& joint = chain.joints[static_cast<std::size_t>(j)];
+    const double lo = to_double(joint.limits.lo, chain), hi = to_double(joint.limits.hi, chain);
+    double value;
+    if (const auto* pair = ring.joint_pair(j)) {
+      if (!v.witness_point.count(pair->cos) || !v.witness_point.count(pair->sin)) continue;  // any value works
+      value = std::atan2(num(v.witness_point.at(pair->sin)), num(v.witness_point.at(pair->cos)));
+      bool ok = false;
+      for (int k = -2; k <= 2 && !ok; ++k) {
+        const double shifted = value + 2 * std::numbers::pi * k;
+        ok = shifted >= lo - 1e-12 && shifted <= hi + 1e-12;
+      }
+      if (!ok) return false;
+    } else {
+      const GiNaC::symbol q = *ring.joint_plain(j);
+      if (!v.witness_point.count(q)) continue;
+      value = num(v.witness_point.at(q));
+      if (value < lo - 1e-12 || value > hi + 1e-12) return false;
+    }
+  }
+  return true;
+}
+
+std::vector<RankStratum> strata(int j, int k, std::optional<int> witness_rank) {
+  std::vector<RankStratum> out;
+  for (int r = std::min(j, k) - 1; r >= 0; --r) {
+    RankStratum s;
+    s.rank = r;
+    s.codimension = (j - r) * (k - r);
+    s.dimension = j - s.codimension;
+    s.must_be_empty = s.dimension < 0;
+    if (witness_rank && *witness_rank == r)
+      s.found = s.must_be_empty ? "witness of rank " + std::to_string(r) + " (a generic arm never reaches this stratum)"
+                                : "witness of rank " + std::to_string(r);
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::string explain(const GenericityReport& g) {
+  const std::string who = "The " + g.part + " (" + [&] {
+    std::string s;
+    for (const auto& v : g.joints) s += (s.empty() ? "" : ", ") + v;
+    return s;
+  }() + ")";
+  if (g.verdict == "generic")
+    return who + " is generic: wherever det J = 0 its gradient is non-zero, so the singular set is a smooth surface.";
+  if (g.verdict == "non-generic")
+    return who + " is non-generic: at the witness det J and its gradient vanish together" +
+           (g.witness_rank ? ", and the rank of J drops to " + std::to_string(*g.witness_rank) : std::string()) + ".";
+  if (g.verdict == "conditional")
+    return who + " is generic except when its parameters satisfy the listed conditions.";
+  return who + ": genericity could not be decided (" + g.method + ").";
+}
+
+GenericityReport decide(const Part& p, const Chain& chain, const symbolic::TrigRing& ring, const symbolic::Deadline& deadline) {
+  std::vector<symbolic::DeterminantFactor> factors;
+  const symbolic::TrigFactorization f = symbolic::factor_trig(p.D, ring);
+  for (const auto& t : f.factors) factors.push_back({t.expression, t.multiplicity});
+  const auto joints = genericity_joints(p, chain, ring);
+  symbolic::GenericityOptions opts;
+  opts.deadline = deadline;
+  const auto with_values = genericity_parameters(p.D, chain, ring, true);
+  const bool any_value = std::any_of(with_values.begin(), with_values.end(), [](const auto& q) { return q.value.has_value(); });
+  const symbolic::Verdict design = symbolic::decide_genericity(p.D, joints, with_values, factors, opts);
+  const symbolic::Verdict family =
+      any_value ? symbolic::decide_genericity(p.D, joints, genericity_parameters(p.D, chain, ring, false), factors, opts)
+                : design;
+
+  GenericityReport g;
+  g.part = p.part;
+  g.task = p.task;
+  for (int j : p.joints) g.joints.push_back(chain.joints[static_cast<std::size_t>(j)].variable);
+  g.verdict = symbolic::to_string(design.kind);
+  g.method = design.method;
+  g.certificate = design.certificate;
+  g.conditions = family.conditions;
+  g.degenerate_if = family.degenerate_if;
+  for (const auto& w : design.witness) g.witness[w.joint] = w.text;
+  if (design.kind == symbolic::VerdictKind::non_generic && !design.witness_point.empty()) {
+    GiNaC::matrix M(static_cast<unsigned>(p.block.size()), static_cast<unsigned>(p.block.size()));
+    GiNaC::exmap values = chain.parameter_values();
+    for (std::size_t r = 0; r < p.block.size(); ++r)
+      for (std::size_t c = 0; c < p.block.size(); ++c)
+        M(static_cast<unsigned>(r), static_cast<unsigned>(c)) = p.block[r][c].subs(values);
+    g.witness_rank = symbolic::exact_rank_at(M, design.witness_point);
+    g.witness_inside_limits = inside_limits(design, p, chain, ring);
+  }
+  g.strata = strata(static_cast<int>(p.joints.size()), static_cast<int>(p.block.size()), g.witness_rank);
+  g.explanation = explain(g);
+  return g;
+}
+
+}  // namespace
+
+void add_genericity(Analysis& a, const Chain& chain, symbolic::TrigRing& ring, const symbolic::Kinematics& kin,
+                    const symbolic::DeterminantAnalysis& det, const symbolic::Deadline& deadline) {
+  if (!det.square || det.degenerate) return;
+  const int n = static_cast<int>(chain.size());
+  std::vector<Part> parts;
+  if (n == 3 && det.rows.size() == 3) {
+    const auto J = symbolic::geometric_jacobian(kin, 0);
+    parts.push_back({"whole arm", task_name(det.rows), {0, 1, 2}, symbolic::select_rows(J, det.rows), det.determinant});
+  } else if (n == 6 && det.rows.size() == 6 && det.wrist_frame) {
+    // Pai & Leu, Appendix B: about the wrist centre J = [A 0; C D], det J = det A det D.
+    const auto J = symbolic::geometric_jacobian(kin, det.frame, det.wrist_frame);
+    symbolic::ExMatrix A(3, std::vector<ex>(3)), D(3, std::vector<ex>(3));
+    for (std::size_t r = 0; r < 3; ++r)
+      for (std::size_t c = 0; c < 3; ++c) {
+        A[r][c] = J.m[r][c];
+        D[r][c] = J.m[r + 3][c + 3];
+      }
+    const ex dA = symbolic::determinant(A, ring), dD = symbolic::determinant(D, ring);
+    if (ring.normal_form(dA * dD - det.determinant).is_zero()) {
+      parts.push_back({"positioning part", "position", {0, 1, 2}, A, dA});
+      parts.push_back({"orienting part", "orientation", {3, 4, 5}, D, dD});
+    }
+  }
+  for (const Part& p : parts) {
+    try {
+      a.genericity.push_back(decide(p, chain, ring, deadline));
+    } catch (const LimitError& e) {
+      GenericityReport g;
+      g.part = p.part;
+      g.task = p.task;
+      for (int j : p.joints) g.joints.push_back(chain.joints[static_cast<std::size_t>(j)].variable);
+      g.verdict = "undecided";
+      g.method = std::string("time limit reached: ") + e.what();
+      g.explanation = explain(g);
+      a.genericity.push_back(g);
+      a.complete = false;
+    }
+  }
+  if (parts.size() == 2 && !symbolic::factor_trig(parts[0].D, ring).factors.empty() &&
+      !symbolic::factor_trig(parts[1].D, ring).factors.empty())
+    a.notes.push_back("the 6-joint map itself is non-generic: where a positioning and an orienting singularity "
+                      "occur together, det J = det(positioning) det(orienting) has zero gradient (Pai & Leu, App. B)");
+  if (parts.empty() && !det.factors.empty())
+    a.notes.push_back("Pai & Leu's genericity test applies to 3-joint arms with a 3-D task and to the halves of "
+                      "6-joint arms with a spherical wrist; this arm is neither, so no genericity verdict is given");
+}
+
+}  // namespace singscope::pipeline::detail

@@ -1,0 +1,146 @@
+// Numeric section of the analysis: SVD sampling of the arm, two-way agreement with the symbolic
+// singularity functions, degenerate directions, and the data of the slice pictures.
+#include <cmath>
+#include <numbers>
+
+#include "cli/pipeline_detail.hpp"
+#include "manipulators/expression.hpp"
+#include "manipulators/to_numeric.hpp"
+#include "numeric/agreement.hpp"
+#include "numeric/chain_evaluator.hpp"
+#include "numeric/singular_values.hpp"
+#include "numeric/svd_sampling.hpp"
+#include "numeric/thresholds.hpp"
+#include "numeric/trig_polynomial_eval.hpp"
+#include "symbolic/numeric_form.hpp"
+
+namespace singscope::pipeline::detail {
+
+namespace {
+
+std::string describe_direction(const Eigen::VectorXd& u, const std::vector<std::string>& rows) {
+  // The dominant components of the degenerate task direction, in words.
+  std::string out;
+  for (Eigen::Index i = 0; i < u.size(); ++i)
+    if (std::abs(u[i]) >= 0.3) out += (out.empty() ? "" : " + ") + std::string(u[i] < 0 ? "-" : "") + rows[static_cast<std::size_t>(i)];
+  return out.empty() ? "a mixed direction" : out;
+}
+
+SlicePicture slice(const Analysis& a, int index, const symbolic::SingularityFunction& f,
+                   const numeric::CompiledChain& compiled, const NumericTrigPolynomial& poly, const Chain& chain,
+                   int resolution) {
+  const int n = static_cast<int>(chain.size());
+  SlicePicture pic;
+  pic.factor = index;
+  pic.resolution = resolution;
+  int x = f.joints.at(0), y = f.joints.size() > 1 ? f.joints[1] : (x + 1 < n ? x + 1 : x - 1);
+  if (y < 0) y = x;
+  pic.x_variable = chain.joints[static_cast<std::size_t>(x)].variable;
+  pic.y_variable = chain.joints[static_cast<std::size_t>(y)].variable;
+  std::vector<double> q(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) {
+    const Joint& joint = chain.joints[static_cast<std::size_t>(j)];
+    const double lo = to_double(joint.limits.lo, chain), hi = to_double(joint.limits.hi, chain);
+    // Other joints at a stated, deliberately unspecial value (30% into their range).
+    q[static_cast<std::size_t>(j)] = lo + 0.3 * (hi - lo);
+    if (j == x) { pic.x_lo = lo; pic.x_hi = hi; }
+    if (j == y) { pic.y_lo = lo; pic.y_hi = hi; }
+  }
+  // Use a witness's values for the other joints when one involves both plotted joints.
+  for (const GenericityReport& g : a.genericity) {
+    if (g.witness.empty() || !g.witness.count(pic.x_variable) || !g.witness.count(pic.y_variable)) continue;
+    for (int j = 0; j < n; ++j) {
+      auto it = g.witness.find(chain.joints[static_cast<std::size_t>(j)].variable);
+      if (it == g.witness.end()) continue;
+      try {
+        q[static_cast<std::size_t>(j)] = to_double(parse_expression(it->second, {}), chain);
+      } catch (const std::exception&) {
+        // A witness value that is not a closed form keeps the default slice value.
+      }
+    }
+    pic.witnesses.emplace_back(q[static_cast<std::size_t>(x)], q[static_cast<std::size_t>(y)]);
+    break;
+  }
+  for (int j = 0; j < n; ++j)
+    if (j != x && j != y) pic.fixed[chain.joints[static_cast<std::size_t>(j)].variable] = q[static_cast<std::size_t>(j)];
+  pic.sigma.reserve(static_cast<std::size_t>(resolution * resolution));
+  for (int r = 0; r < resolution; ++r)
+    for (int c = 0; c < resolution; ++c) {
+      q[static_cast<std::size_t>(x)] = pic.x_lo + (pic.x_hi - pic.x_lo) * c / (resolution - 1);
+      q[static_cast<std::size_t>(y)] = pic.y_lo + (pic.y_hi - pic.y_lo) * r / (resolution - 1);
+      pic.sigma.push_back(numeric::normalised_sigma_min(numeric::jacobian(compiled, q)));
+      pic.factor_values.push_back(numeric::evaluate(poly, q));
+    }
+  return pic;
+}
+
+}  // namespace
+
+void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
+                 const symbolic::DeterminantAnalysis& det, const AnalyzeOptions& options) {
+  const NumericChain nc = to_numeric(chain, det.rows);
+  const numeric::CompiledChain compiled = numeric::compile(nc);
+  numeric::SamplingOptions so;
+  so.samples = options.samples;
+  so.seed = options.seed;
+  so.threads = options.threads;
+  so.progress = options.progress;
+  const numeric::SamplingResult s = numeric::sample_singular_values(compiled, so);
+
+  std::vector<NumericTrigPolynomial> polys;
+  numeric::AgreementOptions ao;
+  ao.seed = options.seed;
+  for (const auto& f : det.factors) {
+    polys.push_back(symbolic::to_numeric_polynomial(f.expression, ring, chain));
+    ao.multiplicities.push_back(f.multiplicity);
+  }
+  const numeric::AgreementResult agree = numeric::check_agreement(compiled, polys, s, ao);
+
+  NumericReport r;
+  r.samples = static_cast<long long>(s.samples);
+  r.seed = s.seed;
+  r.threads = s.threads;
+  r.seconds = s.seconds;
+  r.min_sigma = s.min_normalised_sigma;
+  r.near_singular_threshold = s.threshold;
+  r.distance_tolerance = ao.explained_distance;
+  r.length_scale = nc.reach;
+  r.near_singular = static_cast<long long>(s.near_singular);
+  r.unexplained_near_singular = static_cast<long long>(agree.unexplained_near_singular);
+  r.spurious_factors = agree.spurious_factors;
+  r.manipulability_mean = s.manipulability_mean;
+  r.manipulability_max = s.manipulability_max;
+  const int lowest = numeric::SigmaHistogram::lowest_decade;
+  for (std::size_t k = 0; k < s.histogram.counts.size(); ++k) {
+    HistogramBin b;
+    b.lo = k == 0 ? 0.0 : std::pow(10.0, lowest + static_cast<int>(k) - 1);
+    b.hi = std::pow(10.0, lowest + static_cast<int>(k));
+    b.count = static_cast<long long>(s.histogram.counts[k]);
+    r.sigma_histogram.push_back(b);
+  }
+  if (r.unexplained_near_singular > 0)
+    r.notes.push_back(std::to_string(r.unexplained_near_singular) +
+                      " near-singular samples lie near no singularity function: the factor list is incomplete (a bug; please report it)");
+  if (r.spurious_factors > 0)
+    r.notes.push_back(std::to_string(r.spurious_factors) +
+                      " singularity function(s) show no rank drop on their zero set (a bug; please report it)");
+  for (std::size_t i = 0; i < agree.factors.size() && i < a.determinant.factors.size(); ++i) {
+    const numeric::FactorCheck& fc = agree.factors[i];
+    if (fc.representative.empty()) continue;
+    DirectionReport d;
+    for (std::size_t j = 0; j < fc.representative.size(); ++j) d.configuration[chain.joints[j].variable] = fc.representative[j];
+    d.degenerate_direction.assign(fc.degenerate_direction.data(), fc.degenerate_direction.data() + fc.degenerate_direction.size());
+    d.self_motion.assign(fc.self_motion.data(), fc.self_motion.data() + fc.self_motion.size());
+    d.sigma_min = fc.representative_sigma;
+    d.description = "the tool cannot move along " + describe_direction(fc.degenerate_direction, a.task_rows) +
+                    "; the joint motion " + describe_direction(fc.self_motion, a.manipulator.variables) +
+                    " moves nothing to first order";
+    a.determinant.factors[i].direction = d;
+  }
+  a.numeric = r;
+  if (options.pictures)
+    for (std::size_t i = 0; i < det.factors.size(); ++i)
+      a.pictures.push_back(slice(a, static_cast<int>(i), det.factors[i], compiled, polys[i], chain, options.picture_resolution));
+}
+
+}  // namespace singscope::pipeline::detail

@@ -1,0 +1,237 @@
+// det J and its singularity functions against published formulas (shared/reference/published.md),
+// the exact product check, and an independent numeric Jacobian at random configurations.
+#define BOOST_TEST_MODULE singularity_functions
+#include <boost/test/unit_test.hpp>
+
+#include "manipulators/dh_file.hpp"
+#include "symbolic/compound_angles.hpp"
+#include "symbolic/trig_factorization.hpp"
+#include "tests/symbolic/analysed_arm.hpp"
+
+using namespace singscope;
+using namespace singscope::testing;
+
+namespace {
+
+/// constant * prod factors^m == det exactly; for non-square, every factor divides every minor
+/// numerically is checked elsewhere.
+void check_product(const AnalysedArm& a) {
+  if (!a.det.square || a.det.degenerate) return;
+  GiNaC::ex product = a.det.constant;
+  for (const auto& f : a.det.factors) product *= GiNaC::pow(f.expression, f.multiplicity);
+  BOOST_TEST((a.ring->normal_form(product) - a.det.determinant).is_zero(), a.chain->name << ": product check");
+  for (const auto& f : a.det.factors)  // display form is the same function
+    BOOST_TEST((symbolic::expand_compound_angles(f.display, *a.ring) - f.expression).is_zero(),
+               a.chain->name << ": display form of " << f.expression);
+}
+
+/// Symbolic det (or maximal minors) = numeric det of the independent Jacobian.
+void check_numeric(const AnalysedArm& a, int configurations, unsigned seed = 7) {
+  std::mt19937_64 rng(seed);
+  for (int k = 0; k < configurations; ++k) {
+    const std::vector<double> q = random_configuration(*a.chain, rng);
+    const Eigen::MatrixXd J = numeric_task_jacobian(a, q);
+    const GiNaC::exmap point = numeric_point(a, q);
+    if (a.det.square) {
+      const double num = J.determinant(), sym = evaluate(a.det.determinant, point);
+      BOOST_TEST(std::abs(num - sym) <= 1e-10 * std::max(std::abs(num), hadamard(J)),
+                 a.chain->name << ": det " << sym << " vs numeric " << num);
+    } else {  // maximal minors over column subsets in lexicographic order (wide J)
+      const Eigen::Index k = J.rows(), n = J.cols();
+      std::vector<Eigen::Index> pick(static_cast<std::size_t>(k));
+      for (Eigen::Index i = 0; i < k; ++i) pick[static_cast<std::size_t>(i)] = i;
+      for (const GiNaC::ex& minor : a.det.minors) {
+        Eigen::MatrixXd sub(k, k);
+        for (Eigen::Index c = 0; c < k; ++c) sub.col(c) = J.col(pick[static_cast<std::size_t>(c)]);
+        const double num = sub.determinant(), sym = evaluate(minor, point);
+        BOOST_TEST(std::abs(num - sym) <= 1e-10 * std::max(std::abs(num), hadamard(sub)), a.chain->name << ": minor");
+        Eigen::Index i = k;
+        while (i > 0 && pick[static_cast<std::size_t>(i - 1)] == n - k + i - 1) --i;
+        if (i == 0) break;
+        ++pick[static_cast<std::size_t>(i - 1)];
+        for (Eigen::Index j = i; j < k; ++j) pick[static_cast<std::size_t>(j)] = pick[static_cast<std::size_t>(j - 1)] + 1;
+      }
+    }
+    for (const auto& f : a.det.factors)  // the display form evaluates to the same number
+      BOOST_TEST(std::abs(evaluate(symbolic::expand_compound_angles(f.display, *a.ring), point) -
+                          evaluate(f.expression, point)) <= 1e-12 * (1 + std::abs(evaluate(f.expression, point))));
+  }
+}
+
+/// The factors equal `expected` up to constant multiples, with these multiplicities.
+void check_factors(AnalysedArm& a, const std::vector<std::pair<std::string, int>>& expected) {
+  BOOST_TEST_REQUIRE(a.det.factors.size() == expected.size(), a.chain->name << ": factor count");
+  for (const auto& [text, m] : expected) {
+    const GiNaC::ex e = ring_element(a, text);
+    bool found = false;
+    for (const auto& f : a.det.factors)
+      if (proportional(f.expression, e, *a.ring)) {
+        found = true;
+        BOOST_TEST(f.multiplicity == m, a.chain->name << ": multiplicity of " << text);
+      }
+    BOOST_TEST(found, a.chain->name << ": factor " << text << " not found");
+  }
+}
+
+void check_constant(AnalysedArm& a, const std::string& expected) {
+  BOOST_TEST(proportional(a.det.constant, ring_element(a, expected), *a.ring),
+             a.chain->name << ": constant " << a.det.constant << " vs " << expected);
+}
+
+AnalysedArm arm(const std::string& yaml) {
+  AnalysedArm a = analyse(parse_dh(yaml, "test.yaml"));
+  check_product(a);
+  check_numeric(a, 20);
+  return a;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(planar_2r) {
+  auto a = arm("name: planar 2R\nconvention: standard\nparameters: {l1: 1, l2: 0.5}\n"
+               "joints:\n  - {type: R, a: l1}\n  - {type: R, a: l2}\n");
+  BOOST_TEST(task_name(a.rows) == "planar-position");
+  check_constant(a, "l1*l2");
+  check_factors(a, {{"sin(q2)", 1}});
+  BOOST_TEST(a.det.factors[0].klass == symbolic::SingularityClass::elbow);
+}
+
+BOOST_AUTO_TEST_CASE(elbow_rrr) {
+  auto a = arm("name: elbow\nconvention: standard\nparameters: {d1: 0.5, a2: 2, a3: 1}\n"
+               "joints:\n  - {type: R, d: d1, alpha: pi/2}\n  - {type: R, a: a2}\n  - {type: R, a: a3}\n");
+  BOOST_TEST(task_name(a.rows) == "position");
+  check_constant(a, "a2*a3");
+  check_factors(a, {{"sin(q3)", 1}, {"a2*cos(q2) + a3*cos(q2+q3)", 1}});
+}
+
+BOOST_AUTO_TEST_CASE(scara_rrp) {
+  auto a = arm("name: SCARA\nconvention: standard\nparameters: {d1: 0.4, a1: 0.35, a2: 0.3}\n"
+               "joints:\n  - {type: R, d: d1, a: a1}\n  - {type: R, a: a2, alpha: pi}\n  - {type: P}\n");
+  check_constant(a, "a1*a2");
+  check_factors(a, {{"sin(q2)", 1}});
+  BOOST_TEST(a.det.factors[0].klass == symbolic::SingularityClass::elbow);
+}
+
+BOOST_AUTO_TEST_CASE(stanford_positioning_and_arm) {
+  auto p = arm("name: Stanford positioning\nconvention: standard\nparameters: {d2: 0.15}\n"
+               "joints:\n  - {type: R, alpha: -pi/2}\n  - {type: R, d: d2, alpha: pi/2}\n  - {type: P}\n");
+  check_factors(p, {{"q3", 2}, {"sin(q2)", 1}});
+  auto a = arm("name: Stanford\nconvention: standard\nparameters: {d2: 0.15, d6: 0.1}\n"
+               "joints:\n  - {type: R, alpha: -pi/2}\n  - {type: R, d: d2, alpha: pi/2}\n  - {type: P}\n"
+               "  - {type: R, alpha: -pi/2}\n  - {type: R, alpha: pi/2}\n  - {type: R, d: d6}\n");
+  check_factors(a, {{"q3", 2}, {"sin(q2)", 1}, {"sin(q5)", 1}});
+  for (const auto& f : a.det.factors) {
+    if (f.joints == std::vector<int>{2}) BOOST_TEST(f.klass == symbolic::SingularityClass::prismatic_stroke);
+    if (f.joints == std::vector<int>{1}) BOOST_TEST(f.klass == symbolic::SingularityClass::shoulder);
+    if (f.joints == std::vector<int>{4}) BOOST_TEST(f.klass == symbolic::SingularityClass::wrist);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(spherical_wrist) {
+  auto a = arm("name: wrist\nconvention: standard\njoints:\n  - {type: R, name: q4, alpha: -pi/2}\n"
+               "  - {type: R, name: q5, alpha: pi/2}\n  - {type: R, name: q6}\n");
+  BOOST_TEST(task_name(a.rows) == "orientation");
+  check_constant(a, "1");
+  check_factors(a, {{"sin(q5)", 1}});
+  BOOST_TEST(a.det.factors[0].klass == symbolic::SingularityClass::wrist);
+}
+
+BOOST_AUTO_TEST_CASE(puma_560) {
+  auto a = arm("name: PUMA 560\nconvention: standard\n"
+               "parameters: {a2: 0.4318, a3: 0.0203, d3: 0.15005, d4: 0.4318}\njoints:\n"
+               "  - {type: R, alpha: pi/2}\n  - {type: R, a: a2}\n  - {type: R, a: a3, d: d3, alpha: -pi/2}\n"
+               "  - {type: R, d: d4, alpha: pi/2}\n  - {type: R, alpha: -pi/2}\n  - {type: R}\n");
+  BOOST_TEST(a.det.wrist_frame.has_value());
+  check_constant(a, "a2");
+  check_factors(a, {{"sin(q5)", 1}, {"a3*sin(q3) + d4*cos(q3)", 1},
+                    {"a2*cos(q2) + a3*cos(q2+q3) - d4*sin(q2+q3)", 1}});
+  BOOST_TEST(!a.det.determinant.has(symbol_named("d3")));
+  for (const auto& f : a.det.factors) {
+    if (f.joints == std::vector<int>{2}) BOOST_TEST(f.klass == symbolic::SingularityClass::elbow);
+    if (f.joints == std::vector<int>{1, 2}) {
+      BOOST_TEST(f.klass == symbolic::SingularityClass::shoulder);
+      BOOST_TEST(symbolic::term_count(f.display) == 3, "compound form " << f.display);
+    }
+    if (f.joints == std::vector<int>{4}) BOOST_TEST(f.klass == symbolic::SingularityClass::wrist);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(industrial_6r_with_shoulder_offset) {
+  auto a = arm("name: industrial 6R\nconvention: standard\n"
+               "parameters: {d1: 0.4, a1: 0.025, a2: 0.455, a3: 0.035, d4: 0.42}\njoints:\n"
+               "  - {type: R, d: d1, a: a1, alpha: -pi/2}\n  - {type: R, a: a2}\n  - {type: R, a: a3, alpha: -pi/2}\n"
+               "  - {type: R, d: d4, alpha: pi/2}\n  - {type: R, alpha: -pi/2}\n  - {type: R}\n");
+  check_constant(a, "a2");
+  check_factors(a, {{"sin(q5)", 1}, {"a3*sin(q3) + d4*cos(q3)", 1},
+                    {"a1 + a2*cos(q2) + a3*cos(q2+q3) - d4*sin(q2+q3)", 1}});
+}
+
+BOOST_AUTO_TEST_CASE(ur5) {
+  auto a = arm("name: UR5\nconvention: standard\nparameters: {d1: 0.089159, a2: -0.425, a3: -0.39225, "
+               "d4: 0.10915, d5: 0.09465, d6: 0.0823}\njoints:\n"
+               "  - {type: R, d: d1, alpha: pi/2}\n  - {type: R, a: a2}\n  - {type: R, a: a3}\n"
+               "  - {type: R, d: d4, alpha: pi/2}\n  - {type: R, d: d5, alpha: -pi/2}\n  - {type: R, d: d6}\n");
+  check_constant(a, "a2*a3");
+  check_factors(a, {{"sin(q3)", 1}, {"sin(q5)", 1}, {"a2*cos(q2) + a3*cos(q2+q3) + d5*sin(q2+q3+q4)", 1}});
+  for (const char* p : {"d1", "d4", "d6"}) BOOST_TEST(!a.det.determinant.has(symbol_named(p)));
+  for (const auto& f : a.det.factors)
+    if (f.joints.size() == 3) BOOST_TEST(f.klass == symbolic::SingularityClass::coupled);
+}
+
+BOOST_AUTO_TEST_CASE(pai_leu_ppr) {
+  // Pai & Leu 1992 sec. 5: d1, d2, theta3 variable.
+  auto a = analyse(parse_dh("name: PPR\nconvention: standard\n"
+                            "parameters: {theta1: ~, theta2: ~, alpha1: ~, alpha2: ~, a3: ~}\njoints:\n"
+                            "  - {type: P, theta: theta1, alpha: alpha1}\n  - {type: P, theta: theta2, alpha: alpha2}\n"
+                            "  - {type: R, a: a3}\ntask: position\n", "ppr.yaml"));
+  check_product(a);
+  check_constant(a, "a3*sin(alpha1)");
+  check_factors(a, {{"cos(theta2)*sin(q3) + cos(alpha2)*sin(theta2)*cos(q3)", 1}});
+}
+
+BOOST_AUTO_TEST_CASE(pai_leu_scara_type_rrp) {
+  auto a = analyse(parse_dh("name: SCARA-type RRP\nconvention: standard\n"
+                            "parameters: {a1: ~, a2: ~, alpha2: ~}\njoints:\n"
+                            "  - {type: R, a: a1}\n  - {type: R, a: a2, alpha: alpha2}\n  - {type: P}\ntask: position\n",
+                            "rrp.yaml"));
+  check_product(a);
+  check_constant(a, "a1*cos(alpha2)");
+  check_factors(a, {{"a2*sin(q2) - sin(alpha2)*q3*cos(q2)", 1}});
+}
+
+BOOST_AUTO_TEST_CASE(det_is_the_same_in_every_frame_and_about_every_point) {
+  auto a = arm("name: PUMA 560\nconvention: standard\n"
+               "parameters: {a2: 0.4318, a3: 0.0203, d3: 0.15005, d4: 0.4318}\njoints:\n"
+               "  - {type: R, alpha: pi/2}\n  - {type: R, a: a2}\n  - {type: R, a: a3, d: d3, alpha: -pi/2}\n"
+               "  - {type: R, d: d4, alpha: pi/2}\n  - {type: R, alpha: -pi/2}\n  - {type: R}\n");
+  for (int K = 0; K <= 6; ++K)
+    for (int ref = 1; ref <= 6; ++ref) {
+      const auto J = symbolic::geometric_jacobian(*a.kin, K, ref);
+      BOOST_TEST((symbolic::determinant(J.m, *a.ring) - a.det.determinant).is_zero(), "frame " << K << " point " << ref);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(degenerate_arm_has_zero_determinant) {
+  // Planar 3R asked for the full position task: vz is identically zero.
+  auto a = analyse(parse_dh("name: planar 3R\nconvention: standard\njoints:\n  - {type: R, a: 1}\n"
+                            "  - {type: R, a: 1}\n  - {type: R, a: 1}\ntask: position\n", "p3.yaml"));
+  BOOST_TEST(a.det.degenerate);
+  BOOST_TEST(a.det.factors.empty());
+}
+
+BOOST_AUTO_TEST_CASE(redundant_arm_gives_common_factors_of_maximal_minors) {
+  // Planar 3R in the plane (vx vy): 2 x 3, minors l1 l2 s2, l2 l3 s3, l1 l3 s23 ... no common factor.
+  auto a = analyse(parse_dh("name: planar 3R\nconvention: standard\njoints:\n  - {type: R, a: 1}\n"
+                            "  - {type: R, a: 1}\n  - {type: R, a: 1}\ntask: planar-position\n", "p3.yaml"));
+  BOOST_TEST(!a.det.square);
+  BOOST_TEST(a.det.minors.size() == 3u);
+  BOOST_TEST(a.det.factors.empty());
+  check_numeric(a, 10);
+  // A common factor: a 2R planar arm carrying a third joint on a zero-length link: every 2x2 minor
+  // of the 2 x 3 positional Jacobian contains sin(q2) ... joint 3 adds nothing to vx, vy.
+  auto b = analyse(parse_dh("name: 2R plus roll\nconvention: standard\njoints:\n  - {type: R, a: 1}\n"
+                            "  - {type: R, a: 1}\n  - {type: R}\ntask: planar-position\n", "rr0.yaml"));
+  BOOST_TEST(!b.det.square);
+  check_numeric(b, 10);
+  check_factors(b, {{"sin(q2)", 1}});
+}
