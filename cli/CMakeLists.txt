@@ -17,11 +17,14 @@ add_executable(singscope
   robot_input.cpp
   analysis_options.cpp
   analyze_verb.cpp
+  check_verb.cpp
+  requirements.cpp
   jacobian_verb.cpp
   list_verb.cpp
+  sample_verb.cpp
 )
 set_target_properties(singscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_include_directories(singscope PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(singscope PRIVATE SINGSCOPE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(singscope PRIVATE singscope::pipeline singscope::reports singscope::manipulators
+target_link_libraries(singscope PRIVATE singscope::pipeline singscope::numeric singscope::reports singscope::manipulators
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt singscope::warnings)

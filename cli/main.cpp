@@ -23,8 +23,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   std::vector<singscope::cli::Verb> verbs;
   verbs.push_back(singscope::cli::add_analyze_verb(app));
+  verbs.push_back(singscope::cli::add_check_verb(app));
   verbs.push_back(singscope::cli::add_jacobian_verb(app));
   verbs.push_back(singscope::cli::add_list_verb(app));
+  verbs.push_back(singscope::cli::add_sample_verb(app));
   try {
     try {
       app.parse(argc, argv);

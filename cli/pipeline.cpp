@@ -68,7 +68,7 @@ DeterminantReport determinant_report(const symbolic::DeterminantAnalysis& d, con
     for (int j : f.joints) fr.variables.push_back(chain.joints[static_cast<std::size_t>(j)].variable);
     fr.klass = std::string(symbolic::to_string(f.klass));
     fr.meaning = f.meaning;
-    fr.components = f.components;
+    if (f.components.size() > 1) fr.components = f.components;  // one component says nothing new
     r.factors.push_back(std::move(fr));
   }
   return r;

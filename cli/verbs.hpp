@@ -20,6 +20,10 @@ struct Verb {
 Verb add_list_verb(CLI::App& app);
 /// `singscope analyze ROBOT`: the full analysis and its report.
 Verb add_analyze_verb(CLI::App& app);
+/// `singscope check ROBOT --require ...`: requirements for CI.
+Verb add_check_verb(CLI::App& app);
+/// `singscope sample ROBOT`: numeric SVD sampling only.
+Verb add_sample_verb(CLI::App& app);
 /// `singscope jacobian ROBOT [--frame K]`: the symbolic Jacobian.
 Verb add_jacobian_verb(CLI::App& app);
 

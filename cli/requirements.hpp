@@ -1,0 +1,29 @@
+// `singscope check`: the requirements of CONTRACT 2.1 judged against one Analysis, and the
+// structural comparison with a baseline report (factors up to constant multiples,
+// multiplicities, verdicts), not a textual one.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "manipulators/chain.hpp"
+#include "reports/analysis.hpp"
+
+namespace singscope::cli {
+
+/// The requirement names `check --require` accepts.
+const std::vector<std::string>& requirement_names();
+
+struct RequirementResult {
+  std::string requirement;  ///< e.g. "generic", "baseline"
+  bool holds = false;
+  std::vector<std::string> reasons;  ///< why it fails (or what was checked, when it holds)
+};
+
+/// Judges one named requirement (one of requirement_names()).
+RequirementResult judge(const std::string& requirement, const Analysis& analysis);
+
+/// Compares the singularity structure of `analysis` (of `chain`) with that of `baseline`.
+RequirementResult compare_with_baseline(const Analysis& analysis, const Chain& chain, const Analysis& baseline);
+
+}  // namespace singscope::cli
