@@ -41,7 +41,7 @@ char32_t next_code_point(std::string_view text, std::size_t& i) {
 }
 
 /// Plain text made safe for LaTeX: special characters escaped, the Unicode symbols a report uses
-/// mapped to LaTeX, Latin-1 letters kept (T1 + utf8), anything else spelled as its code point.
+/// mapped to LaTeX, Latin-1 letters kept (utf8 inputenc), anything else spelled as its code point.
 std::string escape(std::string_view text) {
   std::string out;
   for (std::size_t i = 0; i < text.size();) {
@@ -248,7 +248,7 @@ void determinant_section(std::string& out, const Analysis& a) {
                   : "The Jacobian is not square; the common factor of its maximal minors (the codimension-one part "
                     "of the singular set) is\n";
   out += "\\begin{equation*}\n" + std::string(d.square ? "\\det J = " : "") + detail::factored_tex(d) + "\n\\end{equation*}\n";
-  if (d.expression && !d.expression->tex.empty() && d.expression->tex != detail::factored_tex(d)) {
+  if (!detail::expression_is_factored_form(d) && !d.expression->tex.empty()) {
     out += "Expanded:\n\\begin{multline*}\n\\det J = " + d.expression->tex + "\n\\end{multline*}\n";
   }
   if (!d.degenerate_if.empty()) {
@@ -424,7 +424,7 @@ void method_section(std::string& out, const Analysis& a, const RenderOptions& op
 std::string render_latex(const Analysis& a, const RenderOptions& options) {
   std::string out;
   out += "% Singularity report written by singscope.\n";
-  out += "\\documentclass[11pt]{article}\n\\usepackage[T1]{fontenc}\n\\usepackage[utf8]{inputenc}\n\\usepackage{lmodern}\n";
+  out += "\\documentclass[11pt]{article}\n\\usepackage[utf8]{inputenc}\n";
   out += "\\usepackage[margin=2.2cm]{geometry}\n\\usepackage{amsmath,amssymb}\n\\usepackage{booktabs}\n";
   out += "\\usepackage{pgfplots}\n\\pgfplotsset{compat=1.18}\n\\usepackage[hidelinks]{hyperref}\n";
   out += "\\setlength{\\parindent}{0pt}\n\\setlength{\\parskip}{0.6ex}\n\\allowdisplaybreaks\n";

@@ -1,4 +1,6 @@
 // The GitHub-flavoured Markdown report: tables, math in $...$, pictures referenced beside it.
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "reports/detail/text_util.hpp"
@@ -21,10 +23,34 @@ std::string cell(std::string_view text) {
   return out;
 }
 
-std::string code(std::string_view text) { return text.empty() ? std::string() : "`" + std::string(text) + "`"; }
+/// Free text (meanings, methods, notes) with the characters that Markdown would read as markup
+/// (emphasis, HTML tags, links, math, code) backslash-escaped.
+std::string prose(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '\\' || c == '*' || c == '_' || c == '<' || c == '>' || c == '[' || c == ']' || c == '$' || c == '`')
+      out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+/// A code span; backticks inside it are replaced by quotes, since a span cannot contain its fence.
+std::string code(std::string_view text) {
+  if (text.empty()) return {};
+  std::string body(text);
+  std::replace(body.begin(), body.end(), '`', '\'');
+  return "`" + body + "`";
+}
 
 /// An expression as inline math from its LaTeX form, or as code when it has none.
 std::string math(const ExprText& e) { return e.tex.empty() ? code(e.text) : "$" + e.tex + "$"; }
+
+std::vector<std::string> codes(const std::vector<std::string>& items) {
+  std::vector<std::string> out;
+  for (const auto& item : items) out.push_back(code(item));
+  return out;
+}
 
 std::string row(const std::vector<std::string>& cells) {
   std::string out = "|";
@@ -41,10 +67,10 @@ std::string rule(std::size_t columns) {
 void arm_section(std::string& out, const Analysis& a) {
   const auto& m = a.manipulator;
   out += "## The arm\n\n";
-  if (!m.description.empty()) out += m.description + "\n\n";
+  if (!m.description.empty()) out += prose(m.description) + "\n\n";
   out += fmt::format("{} joints, {} Denavit–Hartenberg convention; task `{}` (rows {}).", m.variables.size(), m.convention,
                      a.task_name.empty() ? join(a.task_rows, " ") : a.task_name, join(a.task_rows, ", "));
-  if (!m.source.empty()) out += " Source: " + m.source + ".";
+  if (!m.source.empty()) out += " Source: " + prose(m.source) + ".";
   out += "\n\n";
   if (!m.joints.empty()) {
     out += row({"joint", "type", "$a$", "$\\alpha$", "$d$", "$\\theta$", "limits"}) + rule(7);
@@ -76,13 +102,9 @@ void determinant_section(std::string& out, const Analysis& a, const RenderOption
                   : "The Jacobian is not square; the common factor of its maximal minors (the codimension-one "
                     "part of the singular set):\n\n";
   out += "$$" + std::string(d.square ? "\\det J = " : "") + detail::factored_tex(d) + "$$\n\n";
-  if (d.expression) out += "Expanded: " + code(d.expression->text) + "\n\n";
+  if (!detail::expression_is_factored_form(d)) out += "Expanded: " + code(d.expression->text) + "\n\n";
   if (!d.degenerate_if.empty()) {
-    out += "The arm is degenerate (det J ≡ 0) if " + join([&] {
-      std::vector<std::string> c;
-      for (const auto& e : d.degenerate_if) c.push_back(code(e));
-      return c;
-    }(), " or ") + "; that is assumed away below.\n\n";
+    out += "The arm is degenerate (det J ≡ 0) if " + join(codes(d.degenerate_if), " or ") + "; that is assumed away below.\n\n";
   }
   if (!d.factors.empty()) {
     out += row({"", "singularity function", "class", "joints", "multiplicity"}) + rule(5);
@@ -90,18 +112,17 @@ void determinant_section(std::string& out, const Analysis& a, const RenderOption
       const auto& f = d.factors[i];
       std::vector<std::string> joints;
       for (const auto& v : f.variables) joints.push_back(code(v));
-      out += row({detail::factor_label(i), math(f.expression), f.klass, join(joints, ", "), std::to_string(f.multiplicity)});
+      out += row({detail::factor_label(i), math(f.expression), prose(f.klass), join(joints, ", "), std::to_string(f.multiplicity)});
     }
     out += "\n";
   }
   for (std::size_t i = 0; i < d.factors.size(); ++i) {
     const auto& f = d.factors[i];
-    out += fmt::format("### {}: {} = 0 ({})\n\n", detail::factor_label(i), math(f.expression), f.klass);
-    if (!f.meaning.empty()) out += f.meaning + "\n\n";
+    out += fmt::format("### {}: {} = 0 ({})\n\n", detail::factor_label(i), math(f.expression), prose(f.klass));
+    if (!f.meaning.empty()) out += prose(f.meaning) + "\n\n";
     out += "- expression: " + code(f.expression.text) + "\n";
     if (!f.components.empty()) {
-      std::vector<std::string> c;
-      for (const auto& e : f.components) c.push_back(code(e));
+      const auto c = codes(f.components);
       out += "- irreducible components: " + join(c, ", ") + "\n";
     }
     if (f.direction) {
@@ -115,7 +136,7 @@ void determinant_section(std::string& out, const Analysis& a, const RenderOption
         out += "- degenerate direction (" + join(a.task_rows, ", ") + "): " + code(detail::format_vector(r.degenerate_direction)) + "\n";
       if (!r.self_motion.empty())
         out += "- self-motion (" + join(a.manipulator.variables, ", ") + "): " + code(detail::format_vector(r.self_motion)) + "\n";
-      if (!r.description.empty()) out += "- " + r.description + "\n";
+      if (!r.description.empty()) out += "- " + prose(r.description) + "\n";
     }
     out += "\n";
     if (const SlicePicture* p = picture_of(a, i); p && !options.picture_stem.empty()) {
@@ -124,8 +145,7 @@ void determinant_section(std::string& out, const Analysis& a, const RenderOption
     }
   }
   if (!d.loose_components.empty()) {
-    std::vector<std::string> c;
-    for (const auto& e : d.loose_components) c.push_back(code(e));
+    const auto c = codes(d.loose_components);
     out += "Further components of the singular set: " + join(c, ", ") + "\n\n";
   }
 }
@@ -139,16 +159,15 @@ void genericity_section(std::string& out, const Analysis& a) {
   for (const auto& g : a.genericity) {
     std::vector<std::string> w;
     for (const auto& [name, value] : detail::ordered_entries(g.witness, a.manipulator.variables)) w.push_back(name + " = " + value);
-    std::vector<std::string> c;
-    for (const auto& e : g.conditions) c.push_back(code(e));
-    out += row({g.part, code(join(g.joints, " ")), g.task, "**" + g.verdict + "**", c.empty() ? "—" : join(c, ", "),
+    const auto c = codes(g.conditions);
+    out += row({prose(g.part), code(join(g.joints, " ")), prose(g.task), "**" + g.verdict + "**", c.empty() ? "—" : join(c, ", "),
                 w.empty() ? "—" : code(join(w, ", "))});
   }
   out += "\n";
   for (const auto& g : a.genericity) {
-    out += "### " + (g.part.empty() ? join(g.joints, " ") : g.part) + ": " + detail::verdict_phrase(g.verdict) + "\n\n";
-    if (!g.explanation.empty()) out += g.explanation + "\n\n";
-    if (!g.certificate.empty()) out += "- certificate: " + g.certificate + "\n";
+    out += "### " + prose(g.part.empty() ? join(g.joints, " ") : g.part) + ": " + detail::verdict_phrase(g.verdict) + "\n\n";
+    if (!g.explanation.empty()) out += prose(g.explanation) + "\n\n";
+    if (!g.certificate.empty()) out += "- certificate: " + prose(g.certificate) + "\n";
     if (!g.witness.empty()) {
       std::vector<std::string> w;
       for (const auto& [name, value] : detail::ordered_entries(g.witness, a.manipulator.variables)) w.push_back(name + " = " + value);
@@ -158,18 +177,17 @@ void genericity_section(std::string& out, const Analysis& a) {
       out += "- witness (det J = 0 and ∇det J = 0): " + code(join(w, ", ")) + extra + "\n";
     }
     if (!g.degenerate_if.empty()) {
-      std::vector<std::string> c;
-      for (const auto& e : g.degenerate_if) c.push_back(code(e));
+      const auto c = codes(g.degenerate_if);
       out += "- assumed away (degenerate): " + join(c, ", ") + "\n";
     }
-    if (!g.method.empty()) out += "- method: " + g.method + "\n";
+    if (!g.method.empty()) out += "- method: " + prose(g.method) + "\n";
     out += "\n";
     if (!g.strata.empty()) {
       out += row({"rank $r$", "codimension $(j-r)(k-r)$", "predicted dimension", "found"}) + rule(4);
       for (const auto& s : g.strata) {
         out += row({std::to_string(s.rank), std::to_string(s.codimension),
                     s.must_be_empty ? std::to_string(s.dimension) + " (must be empty)" : std::to_string(s.dimension),
-                    s.found.empty() ? "—" : s.found});
+                    s.found.empty() ? "—" : prose(s.found)});
       }
       out += "\n";
     }
@@ -185,7 +203,7 @@ void numeric_section(std::string& out, const Analysis& a, const RenderOptions& o
                        "near-singular samples, {} spurious factors.\n\n",
                        n.unexplained_near_singular, n.spurious_factors);
   }
-  for (const auto& note : n.notes) out += "> **" + note + "**\n\n";
+  for (const auto& note : n.notes) out += "> **" + prose(note) + "**\n\n";
   out += row({"quantity", "value"}) + rule(2);
   out += row({"samples", std::to_string(n.samples)});
   out += row({"seed", std::to_string(n.seed)});
@@ -220,13 +238,13 @@ void method_section(std::string& out, const Analysis& a, const RenderOptions& op
   const auto& d = a.determinant;
   out += "## How it was computed\n\n";
   out += fmt::format("- det J: Jacobian expressed in frame {}, about {}{}\n", d.frame,
-                     d.reference_point.empty() ? "the last frame's origin" : d.reference_point,
-                     d.method.empty() ? "." : "; " + d.method);
+                     d.reference_point.empty() ? "the last frame's origin" : prose(d.reference_point),
+                     d.method.empty() ? "." : "; " + prose(d.method));
   for (const auto& g : a.genericity) {
-    if (!g.method.empty()) out += "- genericity of the " + (g.part.empty() ? join(g.joints, " ") : g.part) + ": " + g.method + "\n";
+    if (!g.method.empty()) out += "- genericity of the " + prose(g.part.empty() ? join(g.joints, " ") : g.part) + ": " + prose(g.method) + "\n";
   }
   if (a.complete) {
-    for (const auto& note : a.notes) out += "- note: " + note + "\n";
+    for (const auto& note : a.notes) out += "- note: " + prose(note) + "\n";
   }
   if (options.timings) {
     const auto& t = a.timings;
@@ -240,10 +258,10 @@ void method_section(std::string& out, const Analysis& a, const RenderOptions& op
 }  // namespace
 
 std::string render_markdown(const Analysis& a, const RenderOptions& options) {
-  std::string out = "# Singularity report: " + a.manipulator.name + "\n\n";
+  std::string out = "# Singularity report: " + prose(a.manipulator.name) + "\n\n";
   if (!a.complete) {
     out += "> [!CAUTION]\n> **Partial analysis:** a limit stopped part of it. What is missing:\n";
-    for (const auto& note : a.notes) out += ">\n> - " + note + "\n";
+    for (const auto& note : a.notes) out += ">\n> - " + prose(note) + "\n";
     out += "\n";
   }
   arm_section(out, a);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -18,7 +19,7 @@ namespace {
 
 // Page layout, in SVG user units (px).
 constexpr double page_width = 760;
-constexpr double page_height = 640;
+constexpr double page_height = 720;
 constexpr double plot_left = 90;
 constexpr double plot_top = 78;
 constexpr double plot_size = 460;
@@ -111,28 +112,30 @@ void check_picture(const Analysis& analysis, const SlicePicture& p) {
     fail("factor_values has " + std::to_string(p.factor_values.size()) + " values, expected " + std::to_string(cells));
 }
 
-std::vector<Polyline> zero_set_polylines(const SlicePicture& p) {
-  std::vector<Polyline> lines;
-  const int n = p.resolution;
-  if (n < 2 || p.factor_values.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(n)) return lines;
-  const auto value = [&](int ix, int iy) { return p.factor_values[static_cast<std::size_t>(iy) * n + ix]; };
-  const auto positive = [&](int ix, int iy) { return value(ix, iy) > 0; };
+namespace {
 
-  // Segments between edge ids, cell by cell. Cell edges: bottom, right, top, left.
+/// Marching-squares segments between edge ids for the classification "value > 0", over the cells
+/// for which `use_cell` holds.
+template <class UseCell>
+std::vector<std::pair<long, long>> segments_where_positive(const std::vector<double>& values, int n, UseCell use_cell) {
+  const auto value = [&](int ix, int iy) { return values[static_cast<std::size_t>(iy) * n + ix]; };
+  const auto positive = [&](int ix, int iy) { return value(ix, iy) > 0; };
   std::vector<std::pair<long, long>> segments;
   for (int iy = 0; iy + 1 < n; ++iy) {
     for (int ix = 0; ix + 1 < n; ++ix) {
+      if (!use_cell(ix, iy)) continue;
       const long k = static_cast<long>(iy) * n + ix;
+      // Cell edges: bottom, right, top, left.
       const std::array<long, 4> edge{2 * k, 2 * (k + 1) + 1, 2 * (k + n), 2 * k + 1};
       const bool b00 = positive(ix, iy), b10 = positive(ix + 1, iy);
       const bool b11 = positive(ix + 1, iy + 1), b01 = positive(ix, iy + 1);
       const std::array<bool, 4> cut{b00 != b10, b10 != b11, b01 != b11, b00 != b01};
-      std::vector<int> cuts;
-      for (int e = 0; e < 4; ++e) {
-        if (cut[static_cast<std::size_t>(e)]) cuts.push_back(e);
+      std::vector<std::size_t> cuts;
+      for (std::size_t e = 0; e < 4; ++e) {
+        if (cut[e]) cuts.push_back(e);
       }
       if (cuts.size() == 2) {
-        segments.emplace_back(edge[static_cast<std::size_t>(cuts[0])], edge[static_cast<std::size_t>(cuts[1])]);
+        segments.emplace_back(edge[cuts[0]], edge[cuts[1]]);
       } else if (cuts.size() == 4) {
         // Saddle: 00 and 11 agree, 10 and 01 agree. The mean decides which pair is connected.
         const double mean = (value(ix, iy) + value(ix + 1, iy) + value(ix + 1, iy + 1) + value(ix, iy + 1)) / 4;
@@ -144,6 +147,50 @@ std::vector<Polyline> zero_set_polylines(const SlicePicture& p) {
           segments.emplace_back(edge[1], edge[2]);
         }
       }
+    }
+  }
+  return segments;
+}
+
+}  // namespace
+
+std::vector<Polyline> zero_set_polylines(const SlicePicture& picture) {
+  std::vector<Polyline> lines;
+  const int n = picture.resolution;
+  if (n < 2 || picture.factor_values.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(n)) return lines;
+  // Values within rounding of zero (sin(pi) = 1.2e-16) count as exact zeros.
+  SlicePicture p = picture;
+  double scale = 0;
+  for (double v : p.factor_values) scale = std::max(scale, std::abs(v));
+  bool exact_zeros = false;
+  for (double& v : p.factor_values) {
+    if (std::abs(v) <= 1e-12 * scale) {
+      v = 0;
+      exact_zeros = true;
+    }
+  }
+  // "f > 0" finds the zero set between positive and non-positive values; a zero bordering only
+  // negative values (e.g. sin(q) at q = -pi on the plot's edge) needs the mirror pass "-f > 0",
+  // run on the cells with an exact zero, keeping the segments the first pass did not draw.
+  std::vector<std::pair<long, long>> segments =
+      segments_where_positive(p.factor_values, n, [](int, int) { return true; });
+  if (exact_zeros) {
+    std::vector<double> negated(p.factor_values.size());
+    std::transform(p.factor_values.begin(), p.factor_values.end(), negated.begin(), [](double v) { return -v; });
+    const auto has_zero = [&](int ix, int iy) {
+      const auto at = [&](int i, int j) { return p.factor_values[static_cast<std::size_t>(j) * n + i] == 0; };
+      return at(ix, iy) || at(ix + 1, iy) || at(ix, iy + 1) || at(ix + 1, iy + 1);
+    };
+    const auto key = [&](const std::pair<long, long>& s) {
+      auto a = crossing(p, s.first), b = crossing(p, s.second);
+      if (b < a) std::swap(a, b);
+      return std::make_pair(a, b);
+    };
+    std::set<std::pair<std::pair<double, double>, std::pair<double, double>>> drawn;
+    for (const auto& s : segments) drawn.insert(key(s));
+    for (const auto& s : segments_where_positive(negated, n, has_zero)) {
+      const auto k = key(s);
+      if (k.first != k.second && drawn.insert(k).second) segments.push_back(s);
     }
   }
 
@@ -183,14 +230,15 @@ std::vector<Polyline> zero_set_polylines(const SlicePicture& p) {
 }
 
 std::pair<int, int> sigma_colour_range(const SlicePicture& p) {
-  double lo = HUGE_VAL, hi = 0;
+  std::vector<double> positive;
   for (double s : p.sigma) {
-    if (std::isfinite(s) && s > 0) {
-      lo = std::min(lo, s);
-      hi = std::max(hi, s);
-    }
+    if (std::isfinite(s) && s > 0) positive.push_back(s);
   }
-  if (!(hi > 0)) return {0, 0};
+  if (positive.empty()) return {0, 0};
+  std::sort(positive.begin(), positive.end());
+  // The lowest percent of the grid would stretch the scale over decades few cells use.
+  const double lo = positive[positive.size() / 100];
+  const double hi = positive.back();
   int decade_lo = std::max(-8, static_cast<int>(std::floor(std::log10(lo) + 1e-9)));
   int decade_hi = static_cast<int>(std::ceil(std::log10(hi) - 1e-9));
   if (decade_hi <= decade_lo) decade_hi = decade_lo + 1;
@@ -307,6 +355,9 @@ std::string render_svg(const Analysis& analysis, const SlicePicture& p) {
 
   // Colour bar: decades of normalised sigma_min, singular (dark) at the bottom.
   if (heat) {
+    const bool clipped = std::any_of(p.sigma.begin(), p.sigma.end(), [&](double s) {
+      return std::isfinite(s) && s < std::pow(10.0, decade_lo);
+    });
     const double step = plot_size / colour_levels;
     for (int l = 0; l < colour_levels; ++l) {
       out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" shape-rendering=\"crispEdges\"/>\n",
@@ -319,28 +370,35 @@ std::string render_svg(const Analysis& analysis, const SlicePicture& p) {
       const double y = plot_bottom - (k - decade_lo) * plot_size / (decade_hi - decade_lo);
       out += fmt::format("<path d=\"M{0} {1} L{2} {1}\" stroke=\"#000000\"/>\n", px(bar_left + bar_width), px(y),
                          px(bar_left + bar_width + 5));
-      text(out, bar_left + bar_width + 8, y + 4.5, "start", 12, decade_label(k));
+      text(out, bar_left + bar_width + 8, y + 4.5, "start", 12, (k == decade_lo && clipped ? "\u2264 " : "") + decade_label(k));
     }
     const double lx = bar_left + bar_width + 62, ly = plot_top + plot_size / 2;
     text(out, lx, ly, "middle", 13, "\u03c3_min / \u03c3_max (log scale)",
          fmt::format(" transform=\"rotate(-90 {} {})\"", px(lx), px(ly)));
   }
 
-  // Legend and the fixed joints.
-  double ly = plot_bottom + 76;
+  // Legend and the fixed joints, one line each.
+  double ly = plot_bottom + 78;
   out += fmt::format("<path d=\"M{0} {1} L{2} {1}\" stroke=\"#e8112d\" stroke-width=\"2.2\"/>\n", px(plot_left),
-                     px(ly - 4), px(plot_left + 30));
+                     px(ly - 4.5), px(plot_left + 28));
   text(out, plot_left + 38, ly, "start", 13,
        escape_xml(fmt::format("{} = 0: the arm is singular on this curve", label)));
-  if (!p.witnesses.empty()) {
-    const double wx = plot_left + 370;
-    out += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"6\" fill=\"#ffffff\" stroke=\"#000000\" stroke-width=\"2\"/>\n",
-                       px(wx), px(ly - 4));
-    text(out, wx + 12, ly, "start", 13, "non-genericity witness (det = 0, \u2207det = 0)");
-  }
   ly += 22;
+  if (!p.witnesses.empty()) {
+    out += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"6\" fill=\"#ffffff\" stroke=\"#000000\" stroke-width=\"2\"/>\n",
+                       px(plot_left + 14), px(ly - 4.5));
+    text(out, plot_left + 38, ly, "start", 13, "witness of non-genericity: det J = 0 and \u2207det J = 0 there");
+    ly += 22;
+  }
   if (heat) {
     text(out, plot_left, ly, "start", 13, "Colour: normalised \u03c3_min of J; dark = near-singular, light = well-conditioned");
+    ly += 22;
+    if (analysis.determinant.factors.size() > 1) {
+      text(out, plot_left, ly, "start", 13, "Dark bands without a red curve are the other singularity functions.");
+      ly += 22;
+    }
+  } else {
+    text(out, plot_left, ly, "start", 13, "No \u03c3_min data: the numeric verification did not sample this slice.");
     ly += 22;
   }
   std::vector<std::string> fixed;

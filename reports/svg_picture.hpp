@@ -27,8 +27,8 @@ void check_picture(const Analysis& analysis, const SlicePicture& picture);
 std::vector<Polyline> zero_set_polylines(const SlicePicture& picture);
 
 /// The decades [lo, hi] (log10 of normalised sigma_min) that the colour scale spans: lo is the
-/// floor of the smallest positive value (not below -8), hi the ceiling of the largest (at most 0
-/// when all values are <= 1). nullopt-like {0, 0} when the picture has no positive sigma.
+/// floor of the 1st percentile of the positive values (not below -8; smaller values get the darkest
+/// colour), hi the ceiling of the largest. {0, 0} when the picture has no positive sigma.
 std::pair<int, int> sigma_colour_range(const SlicePicture& picture);
 
 /// The picture as a standalone SVG document: heat map of normalised sigma_min (log colour scale,

@@ -77,7 +77,7 @@ std::vector<std::pair<double, std::string>> axis_ticks(double lo, double hi, boo
   if (angular && span >= pi / 2) {
     for (double candidate : {pi / 4, pi / 2, pi, 2 * pi, 4 * pi, 8 * pi}) {
       step = candidate;
-      if (span / candidate <= 8) break;
+      if (span / candidate <= 5) break;
     }
   } else {
     const double base = std::pow(10.0, std::floor(std::log10(span / 5)));
@@ -193,6 +193,18 @@ std::string factored(const DeterminantReport& determinant, bool tex) {
 std::string factored_text(const DeterminantReport& determinant) { return factored(determinant, false); }
 
 std::string factored_tex(const DeterminantReport& determinant) { return factored(determinant, true); }
+
+bool expression_is_factored_form(const DeterminantReport& determinant) {
+  if (!determinant.expression) return true;
+  const auto squeeze = [](std::string_view text) {
+    std::string out;
+    for (char c : text) {
+      if (c != ' ' && c != '*') out += c;
+    }
+    return out;
+  };
+  return squeeze(determinant.expression->text) == squeeze(factored_text(determinant));
+}
 
 std::string factor_label(std::size_t index) { return "s" + std::to_string(index + 1); }
 

@@ -34,7 +34,7 @@ std::vector<std::pair<std::string, std::string>> ordered_entries(
     const std::map<std::string, double>& values, const std::vector<std::string>& order,
     std::string (*format_value)(double, bool), bool tex);
 
-/// Axis ticks over [lo, hi]: for an angular axis multiples of pi/4, pi/2, pi or 2 pi (at most 9
+/// Axis ticks over [lo, hi]: for an angular axis multiples of pi/4, pi/2, pi or 2 pi (at most 6
 /// ticks, labelled by format_angle), else 1-2-5 decimal steps. Each tick is (value, label).
 std::vector<std::pair<double, std::string>> axis_ticks(double lo, double hi, bool angular, bool tex);
 
@@ -59,6 +59,10 @@ std::string factored_text(const DeterminantReport& determinant);
 
 /// The factored determinant as LaTeX math (without the surrounding $).
 std::string factored_tex(const DeterminantReport& determinant);
+
+/// Whether det J's expression is just its factored form again (equal up to spaces and "*" signs),
+/// so that printing it a second time as "expanded" would add nothing.
+bool expression_is_factored_form(const DeterminantReport& determinant);
 
 /// The numbered name of factor i (0-based) as used across the report: "s1", "s2", ...
 std::string factor_label(std::size_t index);

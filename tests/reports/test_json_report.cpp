@@ -1,0 +1,177 @@
+// The JSON report: it validates against the schema in reports/schema (checked by Python's
+// jsonschema, an independent implementation), reads back to the same JSON, and the reader
+// rejects malformed reports with a message that names the key.
+#define BOOST_TEST_MODULE reports_json
+#include <boost/test/unit_test.hpp>
+
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "reports/json_report.hpp"
+#include "report_test_support.hpp"
+#include "sample_analyses.hpp"
+
+namespace {
+
+using namespace singscope;
+using namespace singscope::test;
+
+std::filesystem::path schema_path() { return source_dir() / "reports/schema/singscope.report.schema.json"; }
+
+/// Runs the validator over `json`; returns its exit status and messages.
+CommandResult validate(const std::string& json) {
+  ScratchDir dir("singscope-json");
+  const auto report = dir.path() / "report.json";
+  write_file(report, json);
+  return run("/usr/bin/python3 " + quoted(source_dir() / "tests/reports/validate_report.py") + " " +
+             quoted(schema_path()) + " " + quoted(report));
+}
+
+std::string invalid_argument_message(const std::string& json) {
+  try {
+    analysis_from_json(json);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(validator_is_installed) {
+  const auto r = run("/usr/bin/python3 -c 'import jsonschema, jsonschema.validators'");
+  BOOST_REQUIRE_MESSAGE(r.status == 0, "python3-jsonschema is missing (apt-get install python3-jsonschema, or run "
+                                       "scripts/setup-debian.sh): " + r.output);
+}
+
+BOOST_AUTO_TEST_CASE(reports_validate_against_the_schema) {
+  for (const Analysis& a : {puma560(), scara()}) {
+    for (bool timings : {false, true}) {
+      const auto r = validate(render_json(a, RenderOptions{timings, ""}));
+      BOOST_TEST(r.status == 0, a.manipulator.name << ": " << r.output);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(schema_rejects_reports_missing_contract_keys) {
+  auto json = nlohmann::json::parse(render_json(puma560()));
+  json["determinant"]["factors"][0].erase("class");
+  json["genericity"][0]["verdict"] = "maybe";
+  json["numeric"].erase("seed");
+  const auto r = validate(json.dump(2));
+  BOOST_TEST(r.status == 1, r.output);
+  BOOST_TEST(r.output.find("class") != std::string::npos, r.output);
+  BOOST_TEST(r.output.find("maybe") != std::string::npos, r.output);
+  BOOST_TEST(r.output.find("seed") != std::string::npos, r.output);
+
+  auto non_square = nlohmann::json::parse(render_json(puma560()));
+  non_square["determinant"]["square"] = false;  // a non-square report must omit the expression
+  BOOST_TEST(validate(non_square.dump()).status == 1);
+}
+
+BOOST_AUTO_TEST_CASE(contract_keys_and_order) {
+  const auto json = nlohmann::ordered_json::parse(render_json(puma560()));
+  BOOST_TEST(json.begin().key() == "schema");
+  BOOST_TEST(json["schema"] == "singscope.report/1");
+  BOOST_TEST(json["manipulator"]["joints"] == 6);
+  BOOST_TEST(json["manipulator"]["parameters"]["a2"] == "2159/5000");
+  BOOST_TEST(json["determinant"]["constant"] == "-a2");
+  BOOST_TEST(json["determinant"]["factors"].size() == 3u);
+  BOOST_TEST(json["determinant"]["factors"][2]["class"] == "shoulder");
+  BOOST_TEST(json["genericity"][0]["verdict"] == "non-generic");
+  BOOST_TEST(json["genericity"][0]["witness"]["q2"] == "pi/2");
+  BOOST_TEST(json["genericity"][1]["witness"].is_object());
+  BOOST_TEST(json["numeric"]["seed"] == 1);
+  const auto scara_json = nlohmann::json::parse(render_json(scara()));
+  BOOST_TEST(scara_json["manipulator"]["parameters"]["a2"].is_null());
+  BOOST_TEST(scara_json["genericity"][0]["conditions"] == nlohmann::json::array({"a2 = 0"}));
+  BOOST_TEST(!scara_json.contains("numeric"));
+}
+
+BOOST_AUTO_TEST_CASE(format_is_pretty_and_reproducible) {
+  const std::string json = render_json(puma560());
+  BOOST_TEST(json == render_json(puma560()));
+  BOOST_TEST(json.rfind("{\n  \"schema\": \"singscope.report/1\",\n", 0) == 0);
+  BOOST_TEST(json.back() == '\n');
+  // Run details stay out unless asked for: same seed, same report, whatever the threads.
+  BOOST_TEST(json.find("seconds") == std::string::npos);
+  BOOST_TEST(json.find("threads") == std::string::npos);
+  const std::string timed = render_json(puma560(), RenderOptions{true, ""});
+  BOOST_TEST(timed.find("\"total_seconds\"") != std::string::npos);
+  BOOST_TEST(timed.find("\"threads\": 2") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(doubles_round_trip_exactly) {
+  Analysis a = puma560();
+  a.numeric->min_sigma = 0.1 + 0.2;  // 0.30000000000000004
+  a.numeric->near_singular_threshold = 1.0 / 3.0;
+  a.determinant.factors[0].direction->self_motion = {std::sqrt(0.5), -1e-300, 6.02214076e23};
+  const Analysis back = analysis_from_json(render_json(a));
+  BOOST_TEST(back.numeric->min_sigma == a.numeric->min_sigma);
+  BOOST_TEST(back.numeric->near_singular_threshold == a.numeric->near_singular_threshold);
+  BOOST_TEST(back.determinant.factors[0].direction->self_motion == a.determinant.factors[0].direction->self_motion);
+}
+
+BOOST_AUTO_TEST_CASE(reading_back_gives_the_same_json) {
+  for (const Analysis& a : {puma560(), scara()}) {
+    const std::string json = render_json(a);
+    const Analysis back = analysis_from_json(json);
+    BOOST_TEST(render_json(back) == json, a.manipulator.name);
+    const std::string timed = render_json(a, RenderOptions{true, ""});
+    BOOST_TEST(render_json(analysis_from_json(timed), RenderOptions{true, ""}) == timed, a.manipulator.name);
+  }
+  const Analysis back = analysis_from_json(render_json(puma560()));
+  BOOST_TEST(back.determinant.factors[1].expression.tex == "a_{3} s_{3} + d_{4} c_{3}");
+  BOOST_TEST(*back.genericity[0].witness_rank == 1);
+  BOOST_TEST(back.manipulator.joints[2].d.text == "d3");
+  BOOST_TEST(back.pictures.empty());
+}
+
+BOOST_AUTO_TEST_CASE(a_minimal_contract_report_is_readable) {
+  const std::string minimal = R"json({"schema": "singscope.report/1",
+    "manipulator": {"name": "two-link", "convention": "standard", "joints": 2, "variables": ["q1", "q2"],
+                    "parameters": {"a1": "1", "a2": null}},
+    "task": {"rows": ["vx", "vy"]},
+    "determinant": {"square": true, "expression": "a1*a2*sin(q2)", "constant": "a1*a2",
+                    "factors": [{"expression": "sin(q2)", "multiplicity": 1, "variables": ["q2"], "class": "elbow"}]},
+    "genericity": []})json";
+  const Analysis a = analysis_from_json(minimal);
+  BOOST_TEST(a.manipulator.variables.size() == 2u);
+  BOOST_TEST(!a.manipulator.parameters[1].value.has_value());
+  BOOST_TEST(a.determinant.factors[0].klass == "elbow");
+  BOOST_TEST(!a.numeric.has_value());
+  BOOST_TEST(validate(render_json(a)).status == 0);
+}
+
+BOOST_AUTO_TEST_CASE(malformed_reports_are_rejected_with_the_key_path) {
+  const auto message = invalid_argument_message;
+  BOOST_TEST(message("{").find("not valid JSON") != std::string::npos);
+  BOOST_TEST(message("[1, 2]").find("expected a JSON object") != std::string::npos);
+  BOOST_TEST(message(R"({"schema": "singscope.report/2"})").find("schema: expected \"singscope.report/1\"") != std::string::npos);
+  BOOST_TEST(message(R"({"schema": "singscope.report/1"})").find("missing required key \"manipulator\"") != std::string::npos);
+
+  auto json = nlohmann::json::parse(render_json(puma560()));
+  auto broken = json;
+  broken["determinant"]["factors"][1]["multiplicity"] = "two";
+  BOOST_TEST(message(broken.dump()).find("determinant.factors[1].multiplicity: expected an integer, got string") !=
+             std::string::npos, message(broken.dump()));
+  broken = json;
+  broken["genericity"][0].erase("witness");
+  BOOST_TEST(message(broken.dump()).find("genericity[0]: missing required key \"witness\"") != std::string::npos);
+  broken = json;
+  broken["genericity"][1]["verdict"] = "probably";
+  BOOST_TEST(message(broken.dump()).find("genericity[1].verdict") != std::string::npos);
+  broken = json;
+  broken["manipulator"]["joints"] = 5;
+  BOOST_TEST(message(broken.dump()).find("manipulator.joints") != std::string::npos);
+  broken = json;
+  broken["determinant"].erase("expression");
+  BOOST_TEST(message(broken.dump()).find("\"expression\"") != std::string::npos);
+  broken = json;
+  broken["numeric"]["seed"] = -1;
+  BOOST_TEST(message(broken.dump()).find("numeric.seed") != std::string::npos);
+  broken = json;
+  broken["manipulator"]["parameters"]["a2"] = 0.4318;
+  BOOST_TEST(message(broken.dump()).find("manipulator.parameters.a2: expected a string") != std::string::npos);
+}

@@ -1,0 +1,148 @@
+// The text and Markdown renderers and the format dispatcher: Markdown snapshots of two arms
+// (byte for byte; SINGSCOPE_UPDATE_SNAPSHOTS=1 rewrites them), content order, partial analyses
+// labelled in every format, no timings unless asked for.
+#define BOOST_TEST_MODULE reports_render
+#include <boost/test/unit_test.hpp>
+
+#include <cstdlib>
+
+#include "reports/json_report.hpp"
+#include "reports/render.hpp"
+#include "report_test_support.hpp"
+#include "sample_analyses.hpp"
+
+namespace {
+
+using namespace singscope;
+using namespace singscope::test;
+
+/// Compares `actual` with the stored snapshot, or rewrites it when SINGSCOPE_UPDATE_SNAPSHOTS=1.
+void check_snapshot(const std::string& name, const std::string& actual) {
+  const auto path = source_dir() / "tests/reports/snapshots" / name;
+  const char* update = std::getenv("SINGSCOPE_UPDATE_SNAPSHOTS");
+  if (update != nullptr && std::string(update) == "1") {
+    write_file(path, actual);
+    BOOST_TEST_MESSAGE("rewrote " << path);
+    return;
+  }
+  BOOST_REQUIRE_MESSAGE(std::filesystem::exists(path), "missing snapshot " << path
+                                                           << " (run with SINGSCOPE_UPDATE_SNAPSHOTS=1 to create it)");
+  const std::string expected = read_file(path);
+  if (expected == actual) return;
+  std::size_t at = 0;
+  while (at < expected.size() && at < actual.size() && expected[at] == actual[at]) ++at;
+  const std::size_t line = static_cast<std::size_t>(std::count(actual.begin(), actual.begin() + static_cast<long>(at), '\n')) + 1;
+  BOOST_ERROR("output differs from " << path << " at line " << line << ":\n  expected: "
+              << expected.substr(at - std::min<std::size_t>(at, 40), 120) << "\n  actual:   "
+              << actual.substr(at - std::min<std::size_t>(at, 40), 120)
+              << "\n(rerun with SINGSCOPE_UPDATE_SNAPSHOTS=1 if the change is intended)");
+}
+
+std::size_t position(const std::string& text, const std::string& what) {
+  const auto at = text.find(what);
+  BOOST_TEST(at != std::string::npos, "missing: " << what);
+  return at;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(markdown_snapshots) {
+  check_snapshot("puma560.md", render_markdown(puma560(), RenderOptions{false, "puma560"}));
+  check_snapshot("scara.md", render_markdown(scara(), RenderOptions{false, "scara"}));
+}
+
+BOOST_AUTO_TEST_CASE(text_snapshots) {
+  check_snapshot("puma560.txt", render_text(puma560()));
+  check_snapshot("scara.txt", render_text(scara()));
+}
+
+BOOST_AUTO_TEST_CASE(markdown_content_and_order) {
+  const std::string md = render_markdown(puma560(), RenderOptions{false, "puma"});
+  const auto arm = position(md, "## The arm");
+  const auto det = position(md, "## Singularities");
+  const auto gen = position(md, "## Genericity");
+  const auto num = position(md, "## Numeric verification");
+  const auto how = position(md, "## How it was computed");
+  BOOST_TEST((arm < det && det < gen && gen < num && num < how));
+  position(md, "$$\\det J = -a_{2} \\, s_{5} \\, \\left(a_{3} s_{3} + d_{4} c_{3}\\right)");
+  position(md, "![s3 = 0 in the (q2, q3) slice, over normalised σ_min](puma-factor3.svg)");
+  position(md, "![s1 = 0 in the (q4, q5) slice, over normalised σ_min](puma-factor1.svg)");
+  position(md, "| `q3` | R | $a_{3}$ | $-\\frac{\\pi}{2}$ | $d_{3}$ | $0$ | `[-pi, pi]` |");
+  position(md, "`q2 = pi/2, q3 = -atan(4318/203)`; rank of J there: 1; inside the joint limits");
+  BOOST_TEST(md.find("> [!WARNING]") == std::string::npos);  // the numeric check agrees
+  // Without a picture stem there are no file references (nothing was written beside a report).
+  BOOST_TEST(render_markdown(puma560()).find("![") == std::string::npos);
+  // A '|' in text is escaped inside table cells... and kept as is in prose.
+  const std::string scara_md = render_markdown(scara());
+  position(scara_md, "The two links are in line | stretched");
+  position(scara_md, "| **conditional** |");
+}
+
+BOOST_AUTO_TEST_CASE(disagreement_is_loud) {
+  Analysis a = puma560();
+  a.numeric->unexplained_near_singular = 3;
+  a.numeric->spurious_factors = 1;
+  a.numeric->notes = {"3 near-singular samples lie on no factor's zero set"};
+  const std::string md = render_markdown(a);
+  position(md, "> [!WARNING]\n> **The numeric check disagrees with the symbolic result:** 3 unexplained");
+  position(md, "| unexplained near-singular samples | **3** |");
+  const std::string text = render_text(a);
+  position(text, "!! DISAGREEMENT: 3 unexplained near-singular samples, 1 spurious factors");
+  position(text, "!! 3 near-singular samples lie on no factor's zero set");
+  position(render_latex(a), "\\textbf{The numeric check disagrees with the symbolic result:}");
+}
+
+BOOST_AUTO_TEST_CASE(partial_analysis_is_labelled_at_the_top_of_every_format) {
+  Analysis a = scara();
+  a.complete = false;
+  a.notes = {"genericity: --timeout 5 reached during elimination"};
+  const std::string text = render_text(a);
+  BOOST_TEST(text.find("!! PARTIAL ANALYSIS") < text.find("Arm\n"));
+  const std::string md = render_markdown(a);
+  BOOST_TEST(md.find("**Partial analysis:**") < md.find("## The arm"));
+  position(md, "> - genericity: --timeout 5 reached during elimination");
+  const std::string tex = render_latex(a);
+  BOOST_TEST(tex.find("\\textbf{Partial analysis:}") < tex.find("\\section{The arm}"));
+  const std::string json = render_json(a);
+  BOOST_TEST(json.find("\"complete\": false") < json.find("\"manipulator\""));
+  BOOST_TEST(render_text(scara()).find("PARTIAL") == std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(timings_only_when_asked_and_output_is_reproducible) {
+  const Analysis a = puma560();
+  for (Format f : {Format::text, Format::md, Format::tex, Format::json}) {
+    const std::string plain = render(a, f);
+    BOOST_TEST(plain == render(a, f), format_name(f));
+    BOOST_TEST(plain.find("timings") == std::string::npos, format_name(f));
+    BOOST_TEST(plain.find("0.0645") == std::string::npos, format_name(f));
+    const std::string timed = render(a, f, RenderOptions{true, ""});
+    BOOST_TEST(timed.find("0.0645") != std::string::npos, format_name(f));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(format_names) {
+  BOOST_TEST((format_from_string("text") == Format::text));
+  BOOST_TEST((format_from_string("md") == Format::md));
+  BOOST_TEST((format_from_string("markdown") == Format::md));
+  BOOST_TEST((format_from_string("tex") == Format::tex));
+  BOOST_TEST((format_from_string("latex") == Format::tex));
+  BOOST_TEST((format_from_string("json") == Format::json));
+  BOOST_TEST(!format_from_string("html").has_value());
+  BOOST_TEST(!format_from_string("").has_value());
+  for (Format f : {Format::text, Format::md, Format::tex, Format::json})
+    BOOST_TEST((format_from_string(format_name(f)) == f));
+  BOOST_TEST(render(puma560(), Format::json) == render_json(puma560()));
+  BOOST_TEST(picture_file_name("out/report", puma560().pictures[0]) == "out/report-factor3.svg");
+}
+
+BOOST_AUTO_TEST_CASE(text_report_is_aligned_and_complete) {
+  const std::string text = render_text(puma560(), RenderOptions{false, "puma"});
+  position(text, "singscope report: PUMA 560\n");
+  position(text, "  det J = -a2 * sin(q5) * (a3*sin(q3)+d4*cos(q3)) * (a2*cos(q2)+a3*cos(q2+q3)-d4*sin(q2+q3))\n");
+  position(text, "  s1  sin(q5)                                 wrist     q5      1\n");
+  position(text, "  positioning (q1 q2 q3; task position): NOT generic\n");
+  position(text, "      witness: q2 = pi/2, q3 = -atan(4318/203), rank 1, inside the joint limits\n");
+  position(text, "picture: puma-factor3.svg");
+  for (std::size_t at = text.find(" \n"); at != std::string::npos; at = std::string::npos)
+    BOOST_ERROR("trailing blank at offset " << at);
+}
