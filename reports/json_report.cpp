@@ -444,7 +444,8 @@ std::string render_json(const Analysis& analysis, const RenderOptions& options) 
   out["genericity"] = genericity;
   if (analysis.numeric) out["numeric"] = numeric_json(*analysis.numeric, options.timings);
   if (options.timings) out["timings"] = timings_json(analysis.timings);
-  return out.dump(2) + "\n";
+  // Invalid UTF-8 (say, from a mis-encoded DH file) is replaced rather than thrown on.
+  return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 Analysis analysis_from_json(const std::string& text) {

@@ -122,6 +122,20 @@ std::string variable_tex(std::string_view name) {
   return body + "_{" + std::string(name.substr(digits)) + "}";
 }
 
+/// A number as LaTeX math (without $): format_number's digits, "1e-05" as 10^{-5}, "3.2e-05" as
+/// 3.2 \cdot 10^{-5}.
+std::string tex_number(double value, int digits = 4) {
+  const std::string text = format_number(value, digits);
+  const auto e = text.find('e');
+  if (e == std::string::npos) return text == "n/a" ? "\\text{n/a}" : text;
+  const std::string mantissa = text.substr(0, e);
+  const int exponent = std::stoi(text.substr(e + 1));
+  const std::string power = "10^{" + std::to_string(exponent) + "}";
+  if (mantissa == "1") return power;
+  if (mantissa == "-1") return "-" + power;
+  return mantissa + " \\cdot " + power;
+}
+
 std::string tex_row(const std::vector<std::string>& cells) { return join(cells, " & ") + " \\\\\n"; }
 
 void arm_section(std::string& out, const Analysis& a) {
@@ -182,7 +196,8 @@ void picture(std::string& out, const Analysis& a, const SlicePicture& p) {
          variable_tex(p.y_variable) + "$" + (y_angular ? " (rad)" : "") + "},\n";
   out += "  xtick={" + ticks(xt, true) + "}, xticklabels={" + ticks(xt, false) + "},\n";
   out += "  ytick={" + ticks(yt, true) + "}, yticklabels={" + ticks(yt, false) + "},\n";
-  out += "  legend style={at={(0.5,-0.16)}, anchor=north, legend columns=-1, font=\\small},\n";
+  out += "  legend style={at={(0.5,-0.16)}, anchor=north, legend columns=-1, font=\\small,\n"
+         "    /tikz/every even column/.append style={column sep=1em}},\n";
   if (heat) {
     std::vector<std::string> decade_ticks, decade_labels;
     for (int k = lo; k <= hi; ++k) {
@@ -222,7 +237,7 @@ void picture(std::string& out, const Analysis& a, const SlicePicture& p) {
     if (l == 0) out += "\\addlegendentry{$" + label.substr(0, 1) + "_{" + label.substr(1) + "} = 0$ (singular)}\n";
   }
   if (!p.witnesses.empty()) {
-    out += "\\addplot[only marks, mark=otimes*, mark size=3.5pt, mark options={fill=white, draw=black}] coordinates {";
+    out += "\\addplot[only marks, mark=otimes*, mark size=4.5pt, mark options={fill=white, draw=black}] coordinates {";
     for (const auto& [x, y] : p.witnesses) out += fmt::format(" ({:.5f},{:.5f})", x, y);
     out += " };\n\\addlegendentry{non-genericity witness}\n";
   }
@@ -249,7 +264,8 @@ void determinant_section(std::string& out, const Analysis& a) {
                     "of the singular set) is\n";
   out += "\\begin{equation*}\n" + std::string(d.square ? "\\det J = " : "") + detail::factored_tex(d) + "\n\\end{equation*}\n";
   if (!detail::expression_is_factored_form(d) && !d.expression->tex.empty()) {
-    out += "Expanded:\n\\begin{multline*}\n\\det J = " + d.expression->tex + "\n\\end{multline*}\n";
+    // Inline math, so that TeX may break a long expansion after its + and - signs.
+    out += "{\\raggedright Expanded: $\\det J = " + d.expression->tex + "$\\par}\n\n";
   }
   if (!d.degenerate_if.empty()) {
     std::vector<std::string> c;
@@ -290,7 +306,7 @@ void determinant_section(std::string& out, const Analysis& a) {
       for (const auto& [name, value] : detail::ordered_entries(r.configuration, a.manipulator.variables,
                                                                [](double v, bool tex) { return detail::format_angle(v, tex); }, true))
         q.push_back(variable_tex(name) + " = " + value);
-      out += "\\item at $" + join(q, ",\\ ") + "$: $\\sigma_{\\min}/\\sigma_{\\max} = " + format_number(r.sigma_min) + "$\n";
+      out += "\\item at $" + join(q, ",\\ ") + "$: $\\sigma_{\\min}/\\sigma_{\\max} = " + tex_number(r.sigma_min) + "$\n";
       if (!r.degenerate_direction.empty())
         out += "\\item degenerate direction (" + tt(join(a.task_rows, " ")) + "): " + tt(detail::format_vector(r.degenerate_direction)) + "\n";
       if (!r.self_motion.empty())
@@ -370,10 +386,10 @@ void numeric_section(std::string& out, const Analysis& a, const RenderOptions& o
   out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{lr}\n\\toprule\nquantity & value \\\\\n\\midrule\n";
   out += tex_row({"samples", std::to_string(n.samples)});
   out += tex_row({"seed", std::to_string(n.seed)});
-  out += tex_row({"near-singular threshold on $\\sigma_{\\min}/\\sigma_{\\max}$", format_number(n.near_singular_threshold)});
-  out += tex_row({"distance tolerance to a zero set", format_number(n.distance_tolerance)});
-  out += tex_row({"length scale of the translational rows", format_number(n.length_scale)});
-  out += tex_row({"smallest $\\sigma_{\\min}/\\sigma_{\\max}$", format_number(n.min_sigma)});
+  out += tex_row({"near-singular threshold on $\\sigma_{\\min}/\\sigma_{\\max}$", "$" + tex_number(n.near_singular_threshold) + "$"});
+  out += tex_row({"distance tolerance to a zero set", "$" + tex_number(n.distance_tolerance) + "$"});
+  out += tex_row({"length scale of the translational rows", "$" + tex_number(n.length_scale) + "$"});
+  out += tex_row({"smallest $\\sigma_{\\min}/\\sigma_{\\max}$", "$" + tex_number(n.min_sigma) + "$"});
   out += tex_row({"near-singular samples", std::to_string(n.near_singular)});
   out += tex_row({"unexplained near-singular samples", n.unexplained_near_singular > 0 ? "\\textbf{" + std::to_string(n.unexplained_near_singular) + "}" : "0"});
   out += tex_row({"spurious factors", n.spurious_factors > 0 ? "\\textbf{" + std::to_string(n.spurious_factors) + "}" : "0"});
@@ -389,7 +405,7 @@ void numeric_section(std::string& out, const Analysis& a, const RenderOptions& o
     out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{lrl}\n\\toprule\n$\\sigma_{\\min}/\\sigma_{\\max}$ & samples & \\\\\n\\midrule\n";
     for (const auto& b : n.sigma_histogram) {
       const double width = 6.0 * static_cast<double>(b.count) / static_cast<double>(peak);
-      out += tex_row({"$[" + format_number(b.lo, 2) + ", " + format_number(b.hi, 2) + ")$", std::to_string(b.count),
+      out += tex_row({"$[" + tex_number(b.lo, 2) + ", " + tex_number(b.hi, 2) + ")$", std::to_string(b.count),
                       fmt::format("\\rule{{{:.2f}cm}}{{1.2ex}}", width)});
     }
     out += "\\bottomrule\n\\end{tabular}\n\\caption{Distribution of the normalised smallest singular value over the "

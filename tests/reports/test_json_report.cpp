@@ -175,3 +175,11 @@ BOOST_AUTO_TEST_CASE(malformed_reports_are_rejected_with_the_key_path) {
   broken["manipulator"]["parameters"]["a2"] = 0.4318;
   BOOST_TEST(message(broken.dump()).find("manipulator.parameters.a2: expected a string") != std::string::npos);
 }
+
+BOOST_AUTO_TEST_CASE(invalid_utf8_is_replaced_not_thrown) {
+  Analysis a = scara();
+  a.manipulator.name = "arm \xff\xfe name";
+  const std::string json = render_json(a);
+  BOOST_TEST(json.find("arm \xef\xbf\xbd\xef\xbf\xbd name") != std::string::npos);
+  BOOST_TEST(analysis_from_json(json).manipulator.name == "arm \xef\xbf\xbd\xef\xbf\xbd name");
+}
