@@ -1,0 +1,146 @@
+// Runs the built singscope program: list, --help, --version, and the exit codes and messages of
+// bad input (CONTRACT 3: exit 2, `FILE:LINE:COL: error: ...` on stderr).
+#define BOOST_TEST_MODULE cli
+#include <boost/test/unit_test.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "manipulators/catalogue.hpp"
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+const std::filesystem::path scratch = std::filesystem::temp_directory_path() / "singscope-test-cli";
+
+/// Runs `singscope <args>` (args are passed through the shell as written), stdin from `input`.
+Run run(const std::string& args, const std::string& input = "") {
+  std::filesystem::create_directories(scratch);
+  const auto in = scratch / "stdin", out = scratch / "stdout", err = scratch / "stderr";
+  std::ofstream(in) << input;
+  const std::string command = std::string("'") + SINGSCOPE_EXE + "' " + args + " <'" + in.string() + "' >'" +
+                              out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  Run r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::string write_file(const std::string& name, const std::string& text) {
+  std::filesystem::create_directories(scratch);
+  const auto path = scratch / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(list_shows_every_built_in_arm_in_aligned_columns) {
+  const Run r = run("list");
+  BOOST_TEST(r.code == 0);
+  BOOST_TEST(r.err.empty());
+  std::istringstream lines(r.out);
+  std::size_t count = 0, description_column = 0;
+  for (std::string line; std::getline(lines, line); ++count) {
+    const auto& e = singscope::catalogue().at(count);
+    BOOST_TEST(line.starts_with(e.name + " "), line);
+    BOOST_TEST(line.ends_with(e.description), line);
+    const std::size_t column = line.size() - e.description.size();
+    if (count == 0) description_column = column;
+    BOOST_TEST(column == description_column, line);
+    std::ostringstream joints;  // (string + to_string trips a false -Wrestrict in GCC 12)
+    joints << ' ' << e.joints << "  ";
+    BOOST_TEST(line.find(joints.str()) != std::string::npos, line);
+  }
+  BOOST_TEST(count == singscope::catalogue().size());
+}
+
+BOOST_AUTO_TEST_CASE(help_and_version) {
+  const Run help = run("--help");
+  BOOST_TEST(help.code == 0);
+  BOOST_TEST(help.out.find("list") != std::string::npos);
+  // verbs appear when they work: every subcommand line of --help names a registered verb
+  std::istringstream lines(help.out);
+  bool in_subcommands = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.starts_with("Subcommands:")) in_subcommands = true;
+    else if (in_subcommands && line.starts_with("  ")) {
+      const std::string verb = line.substr(2, line.find(' ', 2) - 2);
+      BOOST_TEST(run(verb + " --help").code == 0, verb);
+    }
+  }
+  BOOST_TEST(in_subcommands);
+  BOOST_TEST(run("list --help").code == 0);
+  const Run version = run("--version");
+  BOOST_TEST(version.code == 0);
+  BOOST_TEST(version.out.starts_with("singscope "));
+  BOOST_TEST(run("").code == 0);
+}
+
+BOOST_AUTO_TEST_CASE(usage_errors_exit_2) {
+  BOOST_TEST(run("frobnicate").code == 2);
+  BOOST_TEST(run("--no-such-option").code == 2);
+  BOOST_TEST(run("list extra").code == 2);
+}
+
+// The verbs that take ROBOT (analyze, jacobian) are the lead's; run the first that exists.
+namespace {
+std::string robot_verb() {
+  const Run help = run("--help");
+  for (const char* verb : {"jacobian", "analyze", "check", "sample"})
+    if (help.out.find(std::string("  ") + verb + " ") != std::string::npos) return verb;
+  return {};
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_malformed_file_gets_file_line_col_and_exit_2) {
+  const std::string verb = robot_verb();
+  if (verb.empty()) return;  // no verb reads a ROBOT yet
+  const std::string path = write_file("bad.yaml",
+                                      "name: bad\nconvention: standard\nparameters: {a2: 1}\n"
+                                      "joints:\n  - {type: R, a: a22}\n  - {type: Q}\n");
+  const Run r = run(verb + " '" + path + "'");
+  BOOST_TEST(r.code == 2, r.err);
+  BOOST_TEST(r.out.empty(), r.out);
+  BOOST_TEST(r.err.find(path + ":5:18: error: joint 1 a: unknown name 'a22'") != std::string::npos, r.err);
+  BOOST_TEST(r.err.find("did you mean 'a2'?") != std::string::npos, r.err);
+  BOOST_TEST(r.err.find(path + ":6:12: error: joint 2 has unknown type 'Q'") != std::string::npos, r.err);
+
+  const Run syntax = run(verb + " '" + write_file("syntax.yaml", "name: [\n") + "'");
+  BOOST_TEST(syntax.code == 2);
+  BOOST_TEST(syntax.err.find("syntax.yaml:2:1: error: invalid YAML") != std::string::npos, syntax.err);
+
+  const Run stdin_input = run(verb + " -", "name: x\nconvention: sideways\njoints: [{type: R}]\n");
+  BOOST_TEST(stdin_input.code == 2);
+  BOOST_TEST(stdin_input.err.find("<stdin>:2:13: error: unknown convention 'sideways'") != std::string::npos,
+             stdin_input.err);
+}
+
+BOOST_AUTO_TEST_CASE(an_unknown_built_in_name_or_missing_file_exits_2) {
+  const std::string verb = robot_verb();
+  if (verb.empty()) return;
+  const Run r = run(verb + " puma650");
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find("error: unknown robot 'puma650'") != std::string::npos, r.err);
+  BOOST_TEST(r.err.find("puma560") != std::string::npos, r.err);
+  const Run missing = run(verb + " missing/arm.yaml");
+  BOOST_TEST(missing.code == 2);
+  BOOST_TEST(missing.err.find("no such file 'missing/arm.yaml'") != std::string::npos, missing.err);
+}
