@@ -180,7 +180,8 @@ std::map<std::string, Table> published_tables() {
   t["planar3r"] = {false, {{'R', 1, 0, 0, 0}, {'R', 0.8, 0, 0, 0}, {'R', 0.5, 0, 0, 0}}};
   t["scara"] = {false, {{'R', 0.425, 0, 0.4, 0}, {'R', 0.375, pi, 0, 0}, {'P', 0, 0, 0, 0}}};
   t["scara-rrpr"] = {false, {{'R', 0.425, 0, 0.4, 0}, {'R', 0.375, pi, 0, 0}, {'P', 0, 0, 0, 0}, {'R', 0, 0, 0, 0}}};
-  t["ppr"] = {false, {{'P', 0, pi / 3, 0, 0}, {'P', 0, pi / 4, 0, pi / 6}, {'R', 0.5, 0, 0, 0}}};
+  t["ppr"] = {false, {{'P', 0, std::atan(0.75), 0, 0}, {'P', 0, std::atan(5.0 / 12), 0, std::atan(4.0 / 3)},
+                      {'R', 0.5, 0, 0, 0}}};
   t["elbow"] = {false, {{'R', 0, h, 1, 0}, {'R', 2, 0, 0, 0}, {'R', 1, 0, 0, 0}}};
   t["wrist"] = {false, {{'R', 0, -h, 0, 0}, {'R', 0, h, 0, 0}, {'R', 0, 0, 0, 0}}};
   t["cylindrical"] = {false, {{'R', 0, 0, 0.5, 0}, {'P', 0, -h, 0, 0}, {'P', 0, 0, 0, 0}}};
@@ -215,7 +216,8 @@ std::map<std::string, std::function<double(const std::vector<double>&)>> publish
   f["scara"] = [](const auto& q) { return 0.425 * 0.375 * sin(q[1]); };
   f["scara-rrpr"] = f["scara"];
   f["ppr"] = [](const auto& q) {
-    return 0.5 * sin(pi / 3) * (cos(pi / 6) * sin(q[2]) + cos(pi / 4) * sin(pi / 6) * cos(q[2]));
+    // a3 sin(alpha1) (cos(theta2) sin(q3) + cos(alpha2) sin(theta2) cos(q3)), exact trig values
+    return 0.5 * (3.0 / 5) * ((3.0 / 5) * sin(q[2]) + (12.0 / 13) * (4.0 / 5) * cos(q[2]));
   };
   f["elbow"] = [](const auto& q) { return -2.0 * 1.0 * sin(q[2]) * (2 * cos(q[1]) + cos(q[1] + q[2])); };
   f["wrist"] = [](const auto& q) { return -sin(q[1]); };
