@@ -37,19 +37,19 @@ void check_numeric(const AnalysedArm& a, int configurations, unsigned seed = 7) 
       BOOST_TEST(std::abs(num - sym) <= 1e-10 * std::max(std::abs(num), hadamard(J)),
                  a.chain->name << ": det " << sym << " vs numeric " << num);
     } else {  // maximal minors over column subsets in lexicographic order (wide J)
-      const Eigen::Index k = J.rows(), n = J.cols();
-      std::vector<Eigen::Index> pick(static_cast<std::size_t>(k));
-      for (Eigen::Index i = 0; i < k; ++i) pick[static_cast<std::size_t>(i)] = i;
+      const Eigen::Index rows = J.rows(), n = J.cols();
+      std::vector<Eigen::Index> pick(static_cast<std::size_t>(rows));
+      for (Eigen::Index i = 0; i < rows; ++i) pick[static_cast<std::size_t>(i)] = i;
       for (const GiNaC::ex& minor : a.det.minors) {
-        Eigen::MatrixXd sub(k, k);
-        for (Eigen::Index c = 0; c < k; ++c) sub.col(c) = J.col(pick[static_cast<std::size_t>(c)]);
+        Eigen::MatrixXd sub(rows, rows);
+        for (Eigen::Index c = 0; c < rows; ++c) sub.col(c) = J.col(pick[static_cast<std::size_t>(c)]);
         const double num = sub.determinant(), sym = evaluate(minor, point);
         BOOST_TEST(std::abs(num - sym) <= 1e-10 * std::max(std::abs(num), hadamard(sub)), a.chain->name << ": minor");
-        Eigen::Index i = k;
-        while (i > 0 && pick[static_cast<std::size_t>(i - 1)] == n - k + i - 1) --i;
+        Eigen::Index i = rows;
+        while (i > 0 && pick[static_cast<std::size_t>(i - 1)] == n - rows + i - 1) --i;
         if (i == 0) break;
         ++pick[static_cast<std::size_t>(i - 1)];
-        for (Eigen::Index j = i; j < k; ++j) pick[static_cast<std::size_t>(j)] = pick[static_cast<std::size_t>(j - 1)] + 1;
+        for (Eigen::Index j = i; j < rows; ++j) pick[static_cast<std::size_t>(j)] = pick[static_cast<std::size_t>(j - 1)] + 1;
       }
     }
     for (const auto& f : a.det.factors)  // the display form evaluates to the same number
