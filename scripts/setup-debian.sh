@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package that building, testing and the reports of singscope need.
 # Non-interactive and idempotent: packages already present are skipped; quiet on success.
-# Usage: scripts/setup-debian.sh [--with-latex]   (LaTeX is needed by the report tests)
+# Usage: scripts/setup-debian.sh   (run as root or with sudo available)
 set -euo pipefail
 
 packages=(
@@ -10,10 +10,8 @@ packages=(
   libeigen3-dev libboost-test-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libbenchmark-dev liborocos-kdl-dev
   python3-jsonschema
+  texlive-latex-base texlive-latex-recommended texlive-pictures librsvg2-bin
 )
-if [[ "${1:-}" == "--with-latex" || "${SINGSCOPE_WITH_LATEX:-0}" == 1 ]]; then
-  packages+=(texlive-latex-base texlive-latex-recommended texlive-pictures librsvg2-bin)
-fi
 
 missing=()
 for p in "${packages[@]}"; do
