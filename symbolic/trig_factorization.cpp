@@ -128,7 +128,8 @@ class HalfAngleSpace {
 
   const fmpz_mpoly_ctx_struct* ctx() const { return ctx_; }
   std::size_t npairs() const { return pairs_.size(); }
-  std::size_t nvars() const { return pairs_.size() + plain_.size(); }
+  /// Number of FLINT variables (at least 1: FLINT contexts have one even for constants).
+  std::size_t nvars() const { return std::max<std::size_t>(1, pairs_.size() + plain_.size()); }
   const TrigVariable& pair(std::size_t i) const { return *pairs_[i]; }
 
   /// Formal degree m_i of e in each pair: max over terms of deg c_i + deg s_i.
