@@ -1,7 +1,7 @@
 // Genericity section of the analysis: which sub-manipulators Pai & Leu's Theorem 2 applies to,
 // the calls into symbolic/genericity, and the report entries (verdict, witness, rank, strata).
-#include <cmath>
-#include <numbers>
+#include <chrono>
+#include <utility>
 
 #include "cli/pipeline_detail.hpp"
 #include "manipulators/errors.hpp"
@@ -17,6 +17,9 @@ using GiNaC::ex;
 
 namespace {
 
+/// Time given to the corank-1 test of an arm Pai & Leu's theorem does not cover.
+constexpr int kCorank1Seconds = 5;
+
 struct Part {
   std::string part, task;
   std::vector<int> joints;
@@ -30,6 +33,8 @@ std::vector<symbolic::GenericityJoint> genericity_joints(const Part& p, const Ch
     const std::string& name = chain.joints[static_cast<std::size_t>(j)].variable;
     if (const auto* pair = ring.joint_pair(j)) out.push_back(symbolic::GenericityJoint::revolute(name, pair->cos, pair->sin));
     else out.push_back(symbolic::GenericityJoint::prismatic(name, *ring.joint_plain(j)));
+    const Joint& joint = chain.joints[static_cast<std::size_t>(j)];
+    out.back().limits = std::pair{to_double(joint.limits.lo, chain), to_double(joint.limits.hi, chain)};
   }
   return out;
 }
@@ -56,32 +61,6 @@ std::vector<symbolic::GenericityParameter> genericity_parameters(const ex& D, co
   return out;
 }
 
-/// Whether the witness lies inside the joint limits (angles modulo 2 pi).
-bool inside_limits(const symbolic::Verdict& v, const Part& p, const Chain& chain, const symbolic::TrigRing& ring) {
-  auto num = [&](const ex& e) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double(); };
-  for (int j : p.joints) {
-    const Joint& joint = chain.joints[static_cast<std::size_t>(j)];
-    const double lo = to_double(joint.limits.lo, chain), hi = to_double(joint.limits.hi, chain);
-    double value;
-    if (const auto* pair = ring.joint_pair(j)) {
-      if (!v.witness_point.count(pair->cos) || !v.witness_point.count(pair->sin)) continue;  // any value works
-      value = std::atan2(num(v.witness_point.at(pair->sin)), num(v.witness_point.at(pair->cos)));
-      bool ok = false;
-      for (int k = -2; k <= 2 && !ok; ++k) {
-        const double shifted = value + 2 * std::numbers::pi * k;
-        ok = shifted >= lo - 1e-12 && shifted <= hi + 1e-12;
-      }
-      if (!ok) return false;
-    } else {
-      const GiNaC::symbol q = *ring.joint_plain(j);
-      if (!v.witness_point.count(q)) continue;
-      value = num(v.witness_point.at(q));
-      if (value < lo - 1e-12 || value > hi + 1e-12) return false;
-    }
-  }
-  return true;
-}
-
 std::vector<RankStratum> strata(int j, int k, std::optional<int> witness_rank) {
   std::vector<RankStratum> out;
   for (int r = std::min(j, k) - 1; r >= 0; --r) {
@@ -105,10 +84,15 @@ std::string explain(const GenericityReport& g) {
     return s;
   }() + ")";
   if (g.verdict == "generic")
-    return who + " is generic: wherever det J = 0 its gradient is non-zero, so the singular set is a smooth surface.";
+    return who + " is generic: wherever det J = 0 its gradient is non-zero, so the singular set is a smooth " +
+           (g.joints.size() == 3 ? "surface." : "hypersurface of the joint space.");
   if (g.verdict == "non-generic")
     return who + " is non-generic: at the witness det J and its gradient vanish together" +
-           (g.witness_rank ? ", and the rank of J drops to " + std::to_string(*g.witness_rank) : std::string()) + ".";
+           (g.witness_rank ? ", and the rank of J drops to " + std::to_string(*g.witness_rank) : std::string()) +
+           (g.witness_inside_limits ? (*g.witness_inside_limits ? "; this happens inside the joint limits"
+                                                                : "; no such configuration lies inside the joint limits")
+                                    : std::string()) +
+           ".";
   if (g.verdict == "conditional")
     return who + " is generic except when its parameters satisfy the listed conditions.";
   return who + ": genericity could not be decided (" + g.method + ").";
@@ -134,6 +118,7 @@ GenericityReport decide(const Part& p, const Chain& chain, const symbolic::TrigR
   for (int j : p.joints) g.joints.push_back(chain.joints[static_cast<std::size_t>(j)].variable);
   g.verdict = symbolic::to_string(design.kind);
   g.method = design.method;
+  if (!design.limits_method.empty()) g.method += "; joint limits: " + design.limits_method;
   g.certificate = design.certificate;
   g.conditions = family.conditions;
   g.degenerate_if = family.degenerate_if;
@@ -145,7 +130,7 @@ GenericityReport decide(const Part& p, const Chain& chain, const symbolic::TrigR
       for (std::size_t c = 0; c < p.block.size(); ++c)
         M(static_cast<unsigned>(r), static_cast<unsigned>(c)) = p.block[r][c].subs(values);
     g.witness_rank = symbolic::exact_rank_at(M, design.witness_point);
-    g.witness_inside_limits = inside_limits(design, p, chain, ring);
+    g.witness_inside_limits = design.witness_inside_limits;
   }
   g.strata = strata(static_cast<int>(p.joints.size()), static_cast<int>(p.block.size()), g.witness_rank);
   g.explanation = explain(g);
@@ -177,9 +162,27 @@ void add_genericity(Analysis& a, const Chain& chain, symbolic::TrigRing& ring, c
       parts.push_back({"orienting part", "orientation", {3, 4, 5}, D, dD});
     }
   }
+  bool corank1 = false;
+  if (parts.empty()) {
+    // Any other square arm: the corank-1 test grad det != 0 on det = 0 on the whole arm (issue 4
+    // item 5), bounded in time because the ideal has up to 2n variables.
+    const auto J = symbolic::geometric_jacobian(kin, 0);
+    std::vector<int> all(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j) all[static_cast<std::size_t>(j)] = j;
+    parts.push_back({"whole arm (corank-1 test)", task_name(det.rows), all, symbolic::select_rows(J, det.rows), det.determinant});
+    corank1 = true;
+  }
   for (const Part& p : parts) {
     try {
-      a.genericity.push_back(decide(p, chain, ring, deadline));
+      symbolic::Deadline part_deadline = deadline;
+      if (corank1) {
+        const auto bound = std::chrono::steady_clock::now() + std::chrono::seconds(kCorank1Seconds);
+        if (!part_deadline || *part_deadline > bound) part_deadline = bound;
+      }
+      a.genericity.push_back(decide(p, chain, ring, part_deadline));
+      if (corank1 && a.genericity.back().verdict == "undecided")
+        a.genericity.back().method += " (the corank-1 test of an arm that is neither a 3-joint arm with a 3-D task nor a "
+                                      "spherical-wrist 6R is given " + std::to_string(kCorank1Seconds) + " s)";
     } catch (const LimitError& e) {
       GenericityReport g;
       g.part = p.part;
@@ -196,9 +199,10 @@ void add_genericity(Analysis& a, const Chain& chain, symbolic::TrigRing& ring, c
       !symbolic::factor_trig(parts[1].D, ring).factors.empty())
     a.notes.push_back("the 6-joint map itself is non-generic: where a positioning and an orienting singularity "
                       "occur together, det J = det(positioning) det(orienting) has zero gradient (Pai & Leu, App. B)");
-  if (parts.empty() && !det.factors.empty())
-    a.notes.push_back("Pai & Leu's genericity test applies to 3-joint arms with a 3-D task and to the halves of "
-                      "6-joint arms with a spherical wrist; this arm is neither, so no genericity verdict is given");
+  if (corank1)
+    a.notes.push_back("Pai & Leu's Theorem 2 applies to 3-joint arms with a 3-D task and to the halves of 6-joint arms "
+                      "with a spherical wrist; for this arm the genericity entry is the corank-1 test (grad det J != 0 "
+                      "wherever det J = 0) on the whole arm");
 }
 
 }  // namespace singscope::pipeline::detail

@@ -2,8 +2,10 @@
 // (genericity.hpp states the method; DESIGN.md item 5 the rules: no verdict without a reason).
 #include "symbolic/genericity.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <numbers>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -274,12 +276,354 @@ bool vanishes_at(const std::vector<ex>& polys, const exmap& point, bool exact) {
   return true;
 }
 
+// ---- Joint limits: placing witnesses, and deciding whether any non-generic point is inside ----
+
+enum class Placement { inside, outside, unclear };
+
+/// Where a joint value lies relative to its limits: inside within 1e-12 (closed interval),
+/// outside by more than 1e-9, else unclear. Revolute values are compared modulo 2 pi.
+Placement place(double value, const GenericityJoint& joint) {
+  if (!joint.limits) return Placement::inside;
+  const auto [lo, hi] = *joint.limits;
+  Placement best = Placement::outside;
+  const int turns = joint.type == JointType::revolute ? 4 : 0;
+  for (int k = -turns; k <= turns; ++k) {
+    const double v = value + 2 * std::numbers::pi * k;
+    if (v >= lo - 1e-12 && v <= hi + 1e-12) return Placement::inside;
+    if (v >= lo - 1e-9 && v <= hi + 1e-9) best = Placement::unclear;
+  }
+  return best;
+}
+
+/// True when the limits do not restrict the joint (none, or a revolute range of at least 2 pi).
+bool unrestricted(const GenericityJoint& j) {
+  return !j.limits || (j.type == JointType::revolute && j.limits->second - j.limits->first >= 2 * std::numbers::pi - 1e-12);
+}
+
+double to_double_value(const ex& e) { return static_cast<double>(to_long_double(GiNaC::ex_to<numeric>(e))); }
+
+/// The joint's value at `point` (atan2 for a pair), if the point fixes it.
+std::optional<double> joint_value(const exmap& point, const GenericityJoint& j) {
+  if (j.type == JointType::revolute) {
+    const auto c = point.find(j.cos), s = point.find(j.sin);
+    if (c == point.end() || s == point.end()) return std::nullopt;
+    return std::atan2(to_double_value(s->second), to_double_value(c->second));
+  }
+  const auto v = point.find(j.variable);
+  if (v == point.end()) return std::nullopt;
+  return to_double_value(v->second);
+}
+
+/// The placement of a point of the joints it fixes: inside only if every joint is inside.
+Placement place_point(const exmap& point, const std::vector<GenericityJoint>& joints) {
+  Placement result = Placement::inside;
+  for (const auto& j : joints) {
+    const auto v = joint_value(point, j);
+    if (!v) continue;
+    const Placement p = place(*v, j);
+    if (p == Placement::outside) return Placement::outside;
+    if (p == Placement::unclear) result = Placement::unclear;
+  }
+  return result;
+}
+
+/// A rational near x (continued-fraction convergent with denominator <= 10^6).
+numeric rational_near(double x) {
+  const long long scale = 1000000;
+  return numeric(static_cast<long>(std::llround(x * scale)), static_cast<long>(scale));
+}
+
+/// Exact values of a joint inside its limits to slice at: the special angles (lengths) inside
+/// the limits, then points at 1/4, 1/2, 3/4 of the range (a rational tan(q/2) for an angle).
+std::vector<exmap> values_inside(const GenericityJoint& j) {
+  std::vector<exmap> out;
+  if (j.type == JointType::revolute) {
+    for (const auto& [c, s] : special_angles()) {
+      if (place(std::atan2(s.to_double(), c.to_double()), j) == Placement::inside) out.push_back({{j.cos, c}, {j.sin, s}});
+    }
+    if (j.limits) {
+      for (double f : {0.25, 0.5, 0.75}) {
+        const double q = j.limits->first + f * (j.limits->second - j.limits->first);
+        if (std::abs(std::cos(q / 2)) < 1e-3) continue;
+        const numeric t = rational_near(std::tan(q / 2));
+        const numeric c = (1 - t * t) / (1 + t * t), s = 2 * t / (1 + t * t);
+        if (place(std::atan2(s.to_double(), c.to_double()), j) == Placement::inside) out.push_back({{j.cos, c}, {j.sin, s}});
+      }
+    }
+  } else {
+    for (const auto& v : special_lengths()) {
+      if (place(v.to_double(), j) == Placement::inside) out.push_back({{j.variable, v}});
+    }
+    if (j.limits) {
+      for (double f : {0.25, 0.5, 0.75}) {
+        const numeric v = rational_near(j.limits->first + f * (j.limits->second - j.limits->first));
+        if (place(v.to_double(), j) == Placement::inside) out.push_back({{j.variable, v}});
+      }
+    }
+  }
+  return out;
+}
+
+/// All real zeros of a zero-dimensional ideal (the rational univariate representation of
+/// zero_dimensional_real_point, every real root of f), or an empty result with `reason`.
+struct AllRealPoints {
+  bool complete = false;
+  std::vector<RealSearch> points;
+  std::string reason;
+};
+
+AllRealPoints zero_dimensional_real_points(const std::vector<ex>& generators, const std::vector<symbol>& variables,
+                                           const std::vector<ex>& eliminants, Deadline deadline) {
+  AllRealPoints all;
+  std::vector<ex> radical = generators;
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    if (eliminants[i].is_zero()) {
+      all.reason = "no univariate eliminant in " + text_of(variables[i]);
+      return all;
+    }
+    const ex f = eliminants[i];
+    const ex g = GiNaC::gcd(f, f.diff(variables[i]));
+    radical.push_back(GiNaC::quo(f, g, variables[i]).expand());
+  }
+  static const int lambda_sets[5][6] = {{1, 2, 3, 5, 7, 11}, {1, -3, 7, 2, -5, 13}, {3, 1, -4, 1, 5, -9},
+                                        {2, 7, 1, -8, 2, 8}, {1, 10, 100, -7, 31, 17}};
+  const symbol t("t");
+  std::vector<symbol> with_t = variables;
+  with_t.push_back(t);
+  for (const auto& lambdas : lambda_sets) {
+    ex separating = 0;
+    for (std::size_t i = 0; i < variables.size(); ++i) separating += lambdas[i % 6] * (i / 6 + 1) * variables[i];
+    std::vector<ex> system = radical;
+    system.push_back(t - separating);
+    const auto basis = groebner_basis(system, with_t, MonomialOrder::elimination, variables.size(), deadline);
+    if (basis.size() == 1 && basis.front().is_equal(1)) {
+      all.complete = true;
+      return all;
+    }
+    if (basis.size() != variables.size() + 1) continue;
+    std::optional<ex> f;
+    exmap parametrisation;
+    bool shape = true;
+    for (const auto& b : basis) {
+      if (is_univariate_in(b, t, variables)) {
+        if (f) shape = false;
+        f = b;
+        continue;
+      }
+      int which = -1;
+      for (std::size_t i = 0; i < variables.size() && shape; ++i) {
+        if (!b.has(variables[i])) continue;
+        if (which >= 0 || b.degree(variables[i]) != 1) shape = false;
+        which = static_cast<int>(i);
+      }
+      if (!shape || which < 0) {
+        shape = false;
+        break;
+      }
+      const symbol& x = variables[static_cast<std::size_t>(which)];
+      const ex a = b.coeff(x, 1);
+      if (!GiNaC::is_a<numeric>(a) || parametrisation.count(x)) {
+        shape = false;
+        break;
+      }
+      parametrisation[x] = (-(b - a * x) / a).expand();
+    }
+    if (!shape || !f || parametrisation.size() != variables.size()) continue;
+    const auto rational = rational_roots(*f, t);
+    for (const auto& root : isolate_real_roots(*f, t)) {
+      numeric t0;
+      bool exact = false;
+      for (const auto& r : rational) {
+        if (r >= root.lower && r <= root.upper) {
+          t0 = r;
+          exact = true;
+        }
+      }
+      if (!exact) {
+        const auto refined = refine_real_root(*f, t, root, numeric(1, 10).power(45));
+        t0 = (refined.lower + refined.upper) / 2;
+      }
+      RealSearch point = found_at({}, exact);
+      for (const auto& [x, g] : parametrisation) {
+        point.point[x] = g.subs(t == t0).expand();
+        if (!g.has(t)) point.exact_coordinates.insert(x);
+      }
+      all.points.push_back(point);
+    }
+    all.complete = true;
+    return all;
+  }
+  all.reason = "no separating linear form in shape position was found";
+  return all;
+}
+
+/// Eliminant of each variable (0 where the elimination ideal is zero).
+std::vector<ex> univariate_eliminants(const std::vector<ex>& basis, const std::vector<symbol>& variables,
+                                      Deadline deadline) {
+  std::vector<ex> eliminants(variables.size(), 0);
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    std::vector<symbol> others;
+    for (std::size_t j = 0; j < variables.size(); ++j) {
+      if (j != i) others.push_back(variables[j]);
+    }
+    const auto elimination = eliminate(basis, others, {variables[i]}, deadline);
+    if (!elimination.empty()) eliminants[i] = elimination.front();
+  }
+  return eliminants;
+}
+
+/// Approximate real roots of p (refined to 1e-30).
+std::vector<double> real_root_values(const ex& p, const symbol& x) {
+  std::vector<double> out;
+  for (auto r : isolate_real_roots(p, x)) {
+    if (!r.exact()) r = refine_real_root(p, x, r, numeric(1, 10).power(30));
+    out.push_back(to_double_value((r.lower + r.upper) / 2));
+  }
+  return out;
+}
+
+/// A real zero of <generators> inside the limits of `joints` (those whose symbols are among
+/// `variables`), or the proof that none is inside, or why that is unknown. Zero-dimensional:
+/// every real zero is enumerated. Positive-dimensional: a joint whose projection (the real roots
+/// of its eliminants) lies wholly outside its limits proves there is none; else slices at exact
+/// values inside the limits are searched.
+RealSearch real_point_inside(const std::vector<ex>& generators, const std::vector<symbol>& variables,
+                             const std::vector<GenericityJoint>& joints, int& budget, Deadline deadline) {
+  --budget;
+  const auto summary = summarize_ideal(generators, variables, deadline);
+  if (summary.dimension < 0) return none_because("no complex point at all (basis {1})");
+  std::vector<GenericityJoint> here;  // joints still variable
+  for (const auto& j : joints) {
+    for (const auto& v : variables) {
+      if (v.is_equal(j.type == JointType::revolute ? j.cos : j.variable)) here.push_back(j);
+    }
+  }
+  const auto eliminants = univariate_eliminants(summary.basis, variables, deadline);
+  auto index_of = [&](const symbol& x) {
+    for (std::size_t i = 0; i < variables.size(); ++i) {
+      if (variables[i].is_equal(x)) return i;
+    }
+    return variables.size();
+  };
+  if (summary.dimension == 0) {
+    const auto all = zero_dimensional_real_points(summary.basis, variables, eliminants, deadline);
+    if (!all.complete) return unknown_because("zero-dimensional, but " + all.reason);
+    std::optional<RealSearch> best;
+    bool unclear = false;
+    for (const auto& p : all.points) {
+      const Placement where = place_point(p.point, here);
+      if (where == Placement::unclear) unclear = true;
+      if (where == Placement::inside && (!best || (p.exact && !best->exact))) best = p;
+    }
+    if (best) return *best;
+    if (unclear) return unknown_because("a real point lies within 1e-9 of a joint limit");
+    return none_because("all " + std::to_string(all.points.size()) +
+                        " real points of the zero-dimensional set were enumerated (rational univariate representation, Sturm isolation) and lie outside the limits");
+  }
+  // Projections: candidate values of each limited joint.
+  for (const auto& j : here) {
+    if (unrestricted(j)) continue;
+    std::vector<double> candidates;
+    bool known = false;
+    if (j.type == JointType::revolute) {
+      const ex& fc = eliminants[index_of(j.cos)];
+      const ex& fs = eliminants[index_of(j.sin)];
+      if (!fc.is_zero()) {
+        known = true;
+        for (double r : real_root_values(fc, j.cos)) {
+          if (r < -1 - 1e-12 || r > 1 + 1e-12) continue;
+          const double a = std::acos(std::max(-1.0, std::min(1.0, r)));
+          candidates.push_back(a);
+          candidates.push_back(-a);
+        }
+      } else if (!fs.is_zero()) {
+        known = true;
+        for (double r : real_root_values(fs, j.sin)) {
+          if (r < -1 - 1e-12 || r > 1 + 1e-12) continue;
+          const double a = std::asin(std::max(-1.0, std::min(1.0, r)));
+          candidates.push_back(a);
+          candidates.push_back(std::numbers::pi - a);
+        }
+      }
+    } else {
+      const ex& f = eliminants[index_of(j.variable)];
+      if (!f.is_zero()) {
+        known = true;
+        candidates = real_root_values(f, j.variable);
+      }
+    }
+    if (!known) continue;
+    bool all_outside = true;
+    for (double v : candidates) all_outside = all_outside && place(v, j) == Placement::outside;
+    if (all_outside) {
+      const ex& f = j.type == JointType::revolute
+                        ? (eliminants[index_of(j.cos)].is_zero() ? eliminants[index_of(j.sin)] : eliminants[index_of(j.cos)])
+                        : eliminants[index_of(j.variable)];
+      std::ostringstream range;
+      range << "[" << j.limits->first << ", " << j.limits->second << "]";
+      return none_because("on every real point " + j.name + " is a root of " + text_of(GiNaC::factor(f)) +
+                          ", and all of them lie outside its limits " + range.str());
+    }
+  }
+  // Slices at exact values inside the limits.
+  for (const auto& j : here) {
+    for (const auto& fix : values_inside(j)) {
+      if (budget <= 0) break;
+      std::vector<ex> sliced;
+      for (const auto& g : summary.basis) sliced.push_back(g.subs(fix).expand());
+      std::vector<symbol> remaining;
+      for (const auto& v : variables) {
+        if (!fix.count(v)) remaining.push_back(v);
+      }
+      RealSearch result;
+      if (remaining.empty()) {
+        bool zero = true;
+        for (const auto& g : sliced) zero = zero && g.is_zero();
+        if (!zero) continue;
+        result = found_at({}, true);
+      } else {
+        std::vector<GenericityJoint> rest;
+        for (const auto& k : here) {
+          if (k.name != j.name) rest.push_back(k);
+        }
+        result = real_point_inside(sliced, remaining, rest, budget, deadline);
+      }
+      if (result.status == RealSearch::Status::found) {
+        for (const auto& [v, value] : fix) {
+          result.point[v] = value;
+          result.exact_coordinates.insert(v);
+        }
+        return result;
+      }
+    }
+  }
+  return unknown_because("the non-generic set has dimension " + std::to_string(summary.dimension) +
+                         " and no joint's projection excludes the limits; no point inside them was found on slices");
+}
+
+/// A value inside the joint's limits for a joint the determinant does not involve (any value
+/// is a witness): 0 when allowed, else a special angle or an exact point inside.
+exmap free_joint_value(const GenericityJoint& j) {
+  const auto inside = values_inside(j);
+  if (!inside.empty()) {
+    for (const auto& v : inside) {
+      const auto it = v.find(j.type == JointType::revolute ? j.sin : j.variable);
+      if (it != v.end() && it->second.is_zero() &&
+          (j.type != JointType::revolute || v.at(j.cos).is_equal(1))) return v;
+    }
+    return inside.front();
+  }
+  if (j.type == JointType::revolute) return {{j.cos, 1}, {j.sin, 0}};
+  return {{j.variable, 0}};
+}
+
 /// An approximate real point with some coordinates near special values (angles 0, ±pi/2, pi;
 /// integer lengths): fixes those exactly and solves again for the others. The result, if any,
 /// is verified by the caller like any witness; the fixed coordinates become exact.
 RealSearch snap_to_special_values(const RealSearch& approximate, const std::vector<ex>& basis,
                                   const std::vector<symbol>& variables, const std::vector<SliceVariable>& slices,
-                                  int& budget, Deadline deadline) {
+                                  int& budget, Deadline deadline,
+                                  const std::vector<GenericityJoint>* inside_of = nullptr) {
   const numeric close = numeric(1, 10).power(20);
   exmap fix;
   std::vector<SliceVariable> rest;
@@ -317,7 +661,8 @@ RealSearch snap_to_special_values(const RealSearch& approximate, const std::vect
   for (const auto& v : variables) {
     if (!fix.count(v)) remaining.push_back(v);
   }
-  auto result = find_real_point(sliced, remaining, rest, budget, deadline);
+  auto result = inside_of ? real_point_inside(sliced, remaining, *inside_of, budget, deadline)
+                          : find_real_point(sliced, remaining, rest, budget, deadline);
   if (result.status != RealSearch::Status::found) return approximate;
   for (const auto& [v, value] : fix) {
     result.point[v] = value;
@@ -326,8 +671,10 @@ RealSearch snap_to_special_values(const RealSearch& approximate, const std::vect
   return result;
 }
 
-/// Fills the witness of `verdict` from a real point of the present joints; absent joints get 0.
+/// Fills the witness of `verdict` from a real point of the present joints; joints absent from D
+/// (any value is a witness) get 0, or an exact value inside their limits when 0 is not.
 void set_witness(Verdict& verdict, const RealSearch& point, const std::vector<GenericityJoint>& joints) {
+  verdict.witness.clear();
   verdict.witness_exact = point.exact;
   verdict.witness_point = point.point;
   for (const auto& j : joints) {
@@ -340,8 +687,11 @@ void set_witness(Verdict& verdict, const RealSearch& point, const std::vector<Ge
         w.exact = point.exact || (point.exact_coordinates.count(j.cos) && point.exact_coordinates.count(j.sin));
         w.text = w.exact ? angle_text(c, s) : decimal_angle(c, s);
       } else {
-        verdict.witness_point[j.cos] = 1;
-        verdict.witness_point[j.sin] = 0;
+        const exmap any = free_joint_value(j);
+        const numeric c = GiNaC::ex_to<numeric>(any.at(j.cos)), s = GiNaC::ex_to<numeric>(any.at(j.sin));
+        verdict.witness_point[j.cos] = c;
+        verdict.witness_point[j.sin] = s;
+        w.text = angle_text(c, s);
       }
     } else {
       const auto it = point.point.find(j.variable);
@@ -350,11 +700,136 @@ void set_witness(Verdict& verdict, const RealSearch& point, const std::vector<Ge
         w.exact = point.exact || point.exact_coordinates.count(j.variable);
         w.text = w.exact ? text_of(v) : to_decimal(v, 18);
       } else {
-        verdict.witness_point[j.variable] = 0;
+        const exmap any = free_joint_value(j);
+        verdict.witness_point[j.variable] = any.at(j.variable);
+        w.text = text_of(any.at(j.variable));
       }
     }
     verdict.witness.push_back(w);
   }
+}
+
+/// Settles Verdict::witness_inside_limits for a non-generic verdict: keeps a witness inside the
+/// limits; else (when `search`) looks for a real point of V(system) inside them, verified on
+/// `equations` (D and grad D), or proves there is none.
+void settle_limits(Verdict& verdict, const std::vector<ex>& system, const std::vector<ex>& equations,
+                   const std::vector<symbol>& joint_symbols, const std::vector<GenericityJoint>& present,
+                   const std::vector<GenericityJoint>& joints, bool search, Deadline deadline) {
+  bool any_limits = false, restricting = false;
+  for (const auto& j : joints) {
+    any_limits = any_limits || j.limits.has_value();
+    restricting = restricting || !unrestricted(j);
+  }
+  if (!any_limits) return;
+  if (!restricting) {
+    verdict.witness_inside_limits = true;
+    verdict.limits_method = "no joint limit excludes any configuration";
+    return;
+  }
+  if (place_point(verdict.witness_point, present) == Placement::inside) {
+    verdict.witness_inside_limits = true;
+    verdict.limits_method = "the witness lies inside the joint limits";
+    return;
+  }
+  if (!search) {
+    verdict.limits_method = "the witness (valid for every parameter value) lies outside the joint limits; other non-generic points were not examined";
+    return;
+  }
+  try {
+    int budget = 48;
+    RealSearch point = real_point_inside(system, joint_symbols, present, budget, deadline);
+    if (point.status == RealSearch::Status::found && !point.exact) {
+      std::vector<SliceVariable> slices;
+      for (const auto& j : present) {
+        SliceVariable sv;
+        sv.pair = j.type == JointType::revolute;
+        sv.cos = j.cos;
+        sv.sin = j.sin;
+        sv.plain = j.variable;
+        slices.push_back(sv);
+      }
+      const auto snapped = snap_to_special_values(point, system, joint_symbols, slices, budget, deadline, &present);
+      if (snapped.status == RealSearch::Status::found && vanishes_at(equations, snapped.point, snapped.exact) &&
+          place_point(snapped.point, present) == Placement::inside) {
+        point = snapped;
+      }
+    }
+    switch (point.status) {
+      case RealSearch::Status::found:
+        if (!vanishes_at(equations, point.point, point.exact) || place_point(point.point, present) != Placement::inside) {
+          verdict.limits_method = "a candidate point inside the joint limits failed the substitution check; whether one exists is undecided";
+          return;
+        }
+        set_witness(verdict, point, joints);
+        verdict.witness_inside_limits = true;
+        verdict.limits_method = "the first witness found lay outside the joint limits; this one, a real point of V(D, grad D) inside them, replaced it (checked by substitution)";
+        return;
+      case RealSearch::Status::none:
+        verdict.witness_inside_limits = false;
+        verdict.limits_method = "no real point of V(D, grad D) lies inside the joint limits: " + point.reason;
+        return;
+      case RealSearch::Status::unknown:
+        verdict.limits_method = "whether a non-generic point lies inside the joint limits is undecided: " + point.reason;
+        return;
+    }
+  } catch (const LimitError& e) {
+    verdict.limits_method = std::string("whether a non-generic point lies inside the joint limits is undecided: ") + e.what();
+  }
+}
+
+/// One piece of a parameter zero set as text: its generators minus those implied by the others
+/// and the angle relations, each "g = 0", joined by " and ".
+std::string piece_text(const std::vector<ex>& piece, const std::vector<ex>& circles, const std::vector<symbol>& variables,
+                       Deadline deadline) {
+  std::vector<ex> kept = piece;
+  // Try to drop the longest generators first, so that "cos(alpha2) = 0" stays rather than
+  // "sin(alpha2)^2 - 1 = 0".
+  std::stable_sort(kept.begin(), kept.end(), [](const ex& a, const ex& b) {
+    return a.nops() != b.nops() ? a.nops() > b.nops() : text_of(a).size() > text_of(b).size();
+  });
+  for (std::size_t i = 0; i < kept.size();) {
+    std::vector<ex> others = circles;
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      if (k != i) others.push_back(kept[k]);
+    }
+    if (in_radical(kept[i], others, variables, deadline)) {
+      kept.erase(kept.begin() + static_cast<long>(i));
+    } else {
+      ++i;
+    }
+  }
+  std::string text;
+  for (const auto& g : kept) text += (text.empty() ? "" : " and ") + text_of(GiNaC::factor(g)) + " = 0";
+  return text;
+}
+
+/// The pieces of V(generators) (zero_set_pieces, angle pairs kept whole), each with the angle
+/// relations added back.
+std::vector<std::vector<ex>> parameter_pieces(const std::vector<ex>& generators, const std::vector<ex>& circles,
+                                              const std::vector<symbol>& variables, const std::vector<Pair>& angle_pairs,
+                                              Deadline deadline) {
+  std::vector<ex> all = generators;
+  all.insert(all.end(), circles.begin(), circles.end());
+  std::vector<std::vector<symbol>> keep;
+  for (const auto& p : angle_pairs) keep.push_back({p.cos, p.sin});
+  return zero_set_pieces(all, variables, keep, deadline);
+}
+
+/// The distinct non-constant irreducible factors of e.
+std::vector<ex> distinct_factors(const ex& e) {
+  const ex f = GiNaC::factor(e.expand());
+  std::vector<ex> operands;
+  if (GiNaC::is_a<GiNaC::mul>(f)) {
+    for (const auto& op : f) operands.push_back(op);
+  } else {
+    operands.push_back(f);
+  }
+  std::vector<ex> out;
+  for (auto op : operands) {
+    if (GiNaC::is_a<GiNaC::power>(op)) op = op.op(0);
+    if (!GiNaC::is_a<numeric>(op)) out.push_back(op);
+  }
+  return out;
 }
 
 /// Coefficients of e as a polynomial in the joint symbols (monomial -> coefficient).
@@ -401,7 +876,6 @@ std::pair<ex, ex> exact_cos_sin(const ex& angle) {
   return {GiNaC::cos(angle).eval(), GiNaC::sin(angle).eval()};
 }
 
-std::string equation(const ex& e) { return text_of(GiNaC::factor(e)) + " = 0"; }
 
 }  // namespace
 
@@ -583,6 +1057,7 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
         verdict.kind = VerdictKind::non_generic;
         verdict.method = why + "; there D = 0 and grad D = 0 (checked by substitution)";
         set_witness(verdict, point, joints);
+        settle_limits(verdict, system, equations, joint_symbols, present, joints, true, options.deadline);
         return true;
       };
       for (std::size_t i = 0; i < joint_factors.size(); ++i) {
@@ -592,19 +1067,28 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
           return verdict;
         }
       }
+      // Pairs of factors, the smallest first (their common zeros are found fastest and are
+      // most often exact, e.g. sin(q3) = sin(q5) = 0 rather than a shoulder factor).
+      std::vector<std::pair<std::size_t, std::size_t>> factor_pairs;
       for (std::size_t i = 0; i < joint_factors.size(); ++i) {
-        for (std::size_t k = i + 1; k < joint_factors.size(); ++k) {
-          if (try_structure({joint_factors[i], joint_factors[k]}, "the factors " + text_of(joint_factors[i]) +
-                                                                    " and " + text_of(joint_factors[k]) +
-                                                                    " have a common real zero")) {
-            return verdict;
-          }
+        for (std::size_t k = i + 1; k < joint_factors.size(); ++k) factor_pairs.emplace_back(i, k);
+      }
+      auto size_of = [&](const std::pair<std::size_t, std::size_t>& p) {
+        return text_of(joint_factors[p.first]).size() + text_of(joint_factors[p.second]).size();
+      };
+      std::stable_sort(factor_pairs.begin(), factor_pairs.end(),
+                       [&](const auto& x, const auto& y) { return size_of(x) < size_of(y); });
+      for (const auto& [i, k] : factor_pairs) {
+        if (try_structure({joint_factors[i], joint_factors[k]}, "the factors " + text_of(joint_factors[i]) +
+                                                                  " and " + text_of(joint_factors[k]) +
+                                                                  " have a common real zero")) {
+          return verdict;
         }
       }
       const auto summary = summarize_ideal(system, joint_symbols, options.deadline);
       if (summary.dimension < 0) {
         verdict.kind = VerdictKind::generic;
-        verdict.method = "the reduced Groebner basis of <D, grad D, circle relations> is {1}: no complex point has D = 0 and grad D = 0 (Pai & Leu Thm 2)";
+        verdict.method = "the reduced Groebner basis of <D, grad D, circle relations> is {1}: no complex point has D = 0 and grad D = 0 (Pai & Leu Thm 2; the corank-1 test for any number of joints)";
         verdict.certificate = "reduced Groebner basis {1}";
         return verdict;
       }
@@ -626,6 +1110,7 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
                              (point.exact ? "exact" : "approximated within 1e-40") + ", checked by substitution)";
             verdict.certificate = "reduced Groebner basis " + list_text(summary.basis);
             set_witness(verdict, point, joints);
+            settle_limits(verdict, system, equations, joint_symbols, present, joints, true, options.deadline);
             return verdict;
           }
           verdict.method = "a candidate real point failed the substitution check; no verdict";
@@ -643,17 +1128,17 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
     ex content = 0;
     for (const auto& c : coefficients) content = GiNaC::gcd(content, c);
     const bool content_constant = GiNaC::is_a<numeric>(content);
-    if (!content_constant) verdict.degenerate_if.push_back(equation(content));
+    std::vector<Pair> angle_pairs(pairs.begin(), pairs.end() - static_cast<long>(joint_pairs.size()));
+    // Degenerate designs, as alternatives: each factor of the content, then each piece of the
+    // zero set of the coefficients of D/h not already inside V(content).
+    const std::vector<ex> content_factors = content_constant ? std::vector<ex>{} : distinct_factors(content);
+    for (const auto& f : content_factors) verdict.degenerate_if.push_back(text_of(f) + " = 0");
     std::vector<ex> rest_coefficients;
     for (const auto& c : coefficients) rest_coefficients.push_back(GiNaC::normal(c / content).expand());
-    std::vector<ex> coefficient_ideal = rest_coefficients;
-    coefficient_ideal.insert(coefficient_ideal.end(), parameter_circles.begin(), parameter_circles.end());
-    if (!is_unit_ideal(coefficient_ideal, free_parameters, options.deadline)) {
-      std::string all;
-      for (std::size_t i = 0; i < rest_coefficients.size(); ++i) {
-        all += (i ? " and " : "") + equation(rest_coefficients[i]);
-      }
-      verdict.degenerate_if.push_back(all);
+    for (const auto& piece : parameter_pieces(rest_coefficients, parameter_circles, free_parameters, angle_pairs, options.deadline)) {
+      bool covered = false;
+      for (const auto& f : content_factors) covered = covered || in_radical(f, piece, free_parameters, options.deadline);
+      if (!covered) verdict.degenerate_if.push_back(piece_text(piece, parameter_circles, free_parameters, options.deadline));
     }
     const symbol y("y");
     std::vector<ex> saturated = system;
@@ -701,45 +1186,17 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
         verdict.certificate = "elimination ideal <0>";
         const RealSearch point = found_at(at, true);
         set_witness(verdict, point, joints);
+        settle_limits(verdict, system, equations, joint_symbols, present, joints, false, options.deadline);
         return verdict;
       }
       verdict.method = "undecided: eliminating the joint variables gives the zero ideal (complex non-generic points for every parameter value), but no configuration valid for all parameter values was found";
       verdict.certificate = "elimination ideal <0>";
       return verdict;
     }
-    // Non-generic parameter values that all make D/h vanish identically are degenerate designs:
-    // V(E) is inside V(coefficients of D/h) iff each coefficient k is in rad(E), i.e.
-    // 1 ∈ E + <1 - z k> (Rabinowitsch).
-    {
-      const symbol z("z");
-      std::vector<symbol> with_z = free_parameters;
-      with_z.push_back(z);
-      bool inside = true;
-      for (const auto& k : rest_coefficients) {
-        if (!inside) break;
-        std::vector<ex> test = elimination;
-        test.push_back(1 - z * k);
-        inside = is_unit_ideal(test, with_z, options.deadline);
-      }
-      if (inside) {
-        verdict.kind = VerdictKind::generic;
-        verdict.method = "eliminating the joint variables leaves only parameter values under which det J vanishes identically: every non-degenerate design is generic";
-        verdict.certificate = "elimination ideal " + list_text(elimination) + ", whose radical contains every coefficient of D/h";
-        return verdict;
-      }
-    }
-    std::vector<ex> conditions;
-    for (const auto& e : elimination) {
-      bool is_circle = false;
-      for (const auto& c : parameter_circles) {
-        const ex ratio = GiNaC::normal(e / c);
-        is_circle = is_circle || GiNaC::is_a<numeric>(ratio);
-      }
-      if (!is_circle) conditions.push_back(e);
-    }
-    for (const auto& c : conditions) verdict.conditions.push_back(equation(c));
+    // The pieces of V(E): a piece on which every coefficient of D/h vanishes holds degenerate
+    // designs only (k ∈ rad P for every coefficient k, Rabinowitsch), and a piece without real
+    // points holds no real design; the others are the conditions.
     verdict.certificate = "elimination ideal " + list_text(elimination);
-    // No real parameter value satisfies the conditions: generic for all real designs.
     std::vector<SliceVariable> parameter_slices;
     for (const auto& p : parameters) {
       if (p.value) continue;
@@ -753,14 +1210,31 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
       }
       parameter_slices.push_back(s);
     }
-    int budget = options.slice_budget;
-    std::vector<ex> condition_system = elimination;
-    condition_system.insert(condition_system.end(), parameter_circles.begin(), parameter_circles.end());
-    const auto real = find_real_point(condition_system, free_parameters, parameter_slices, budget, options.deadline);
-    if (real.status == RealSearch::Status::none) {
+    int degenerate_pieces = 0, unreal_pieces = 0;
+    std::string unreal_reason;
+    for (const auto& piece : parameter_pieces(elimination, parameter_circles, free_parameters, angle_pairs, options.deadline)) {
+      bool degenerate = true;
+      for (const auto& k : rest_coefficients) degenerate = degenerate && in_radical(k, piece, free_parameters, options.deadline);
+      if (degenerate) {
+        ++degenerate_pieces;
+        continue;
+      }
+      int budget = options.slice_budget;
+      const auto real = find_real_point(piece, free_parameters, parameter_slices, budget, options.deadline);
+      if (real.status == RealSearch::Status::none) {
+        ++unreal_pieces;
+        unreal_reason = real.reason;
+        continue;
+      }
+      verdict.conditions.push_back(piece_text(piece, parameter_circles, free_parameters, options.deadline));
+    }
+    if (verdict.conditions.empty()) {
       verdict.kind = VerdictKind::generic;
-      verdict.method = "the parameter conditions for non-genericity have no real solution: " + real.reason;
-      verdict.conditions.clear();
+      verdict.method = std::string("eliminating the joint variables from <D, grad D, circle relations> leaves parameter values ") +
+                       (unreal_pieces == 0 ? "under which det J vanishes identically only"
+                                           : (degenerate_pieces == 0 ? "without real solutions only (" + unreal_reason + ")"
+                                                                     : "that are degenerate or not real only (" + unreal_reason + ")")) +
+                       ": every non-degenerate real design is generic";
       return verdict;
     }
     verdict.kind = VerdictKind::conditional;

@@ -13,6 +13,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "manipulators/kinds.hpp"
@@ -27,6 +28,9 @@ struct GenericityJoint {
   JointType type = JointType::revolute;
   GiNaC::symbol cos, sin;  ///< revolute
   GiNaC::symbol variable;  ///< prismatic
+  /// Joint limits [lo, hi] (radians for revolute joints, compared modulo 2 pi; lengths for
+  /// prismatic ones); nullopt: unlimited. Only used to place witnesses (Verdict::witness_inside_limits).
+  std::optional<std::pair<double, double>> limits;
 
   static GenericityJoint revolute(std::string name, const GiNaC::symbol& cos, const GiNaC::symbol& sin);
   static GenericityJoint prismatic(std::string name, const GiNaC::symbol& variable);
@@ -81,8 +85,20 @@ struct Verdict {
   /// rationals when `witness_exact`, else rational approximations within 1e-40.
   GiNaC::exmap witness_point;
   bool witness_exact = false;
-  std::vector<std::string> conditions;     ///< equations on the parameters ("a2 = 0"), conjunction
-  std::vector<std::string> degenerate_if;  ///< parameter conditions under which D vanishes identically
+  /// Parameter conditions under which the family is non-generic, as alternatives: each entry
+  /// one equation ("a2 = 0") or a conjunction ("a3 = 0 and d4 = 0"), one per piece of the zero
+  /// set of the elimination ideal (zero_set_pieces), in CONTRACT 4.2 expression syntax.
+  std::vector<std::string> conditions;
+  /// Parameter conditions under which D vanishes identically, as alternatives in the same form:
+  /// each irreducible factor of the joint-free content, then the pieces of the zero set of the
+  /// coefficients of D / content.
+  std::vector<std::string> degenerate_if;
+  /// non_generic with joint limits given: true when the witness lies inside every joint's limits
+  /// (decide_genericity then prefers such a witness), false when no real point of the
+  /// non-generic set lies inside them (every branch found was checked), nullopt when that could
+  /// not be decided; `limits_method` says how it was decided, or why not.
+  std::optional<bool> witness_inside_limits;
+  std::string limits_method;
 };
 
 /// Pai & Leu 1992, Thm 2, on D = det J given in the ring (pairs cos(q)/sin(q), prismatic
@@ -93,6 +109,10 @@ struct Verdict {
 /// (non_generic only with a witness valid for all values), else `conditional` with the equations
 /// of the elimination ideal (I + <1 - y h>) ∩ Q[parameters], h the joint-free content of D, whose
 /// vanishing, like that of all coefficients of D/h, makes the arm degenerate (`degenerate_if`).
+/// The test itself is the corank-1 test "grad D != 0 on D = 0" and is sound for any number of
+/// joints (Pai & Leu's Theorem 2 for 3 joints and a 3-D task). When some joint has limits and
+/// the verdict is non_generic, the witness is moved inside the limits if any real point of
+/// V(D, grad D) lies there, and `witness_inside_limits` records the outcome.
 Verdict decide_genericity(const GiNaC::ex& determinant, const std::vector<GenericityJoint>& joints,
                           const std::vector<GenericityParameter>& parameters = {},
                           const std::vector<DeterminantFactor>& factors = {},

@@ -66,4 +66,22 @@ int dimension(const std::vector<GiNaC::ex>& generators, const std::vector<GiNaC:
 bool is_unit_ideal(const std::vector<GiNaC::ex>& generators,
                    const std::vector<GiNaC::symbol>& variables, Deadline deadline = {});
 
+/// True iff `f` vanishes on every complex zero of <generators>, i.e. f ∈ rad<generators>:
+/// 1 ∈ <generators, 1 - z f> with a fresh variable z (Rabinowitsch).
+bool in_radical(const GiNaC::ex& f, const std::vector<GiNaC::ex>& generators,
+                const std::vector<GiNaC::symbol>& variables, Deadline deadline = {});
+
+/// The zero set of <generators> as a union of pieces V(P_1) ∪ ... ∪ V(P_m), each P_k a reduced
+/// degrevlex basis whose elements are irreducible over Q, none contained in another (no
+/// V(P_k) ⊆ V(P_l)): the factorising Groebner algorithm (a basis element f = g h splits the set
+/// into V(I + <g>) ∪ V(I + <h>)), with the pieces' inclusions tested by in_radical(). Elements
+/// that involve only variables listed in `keep_whole` (e.g. the pair of an angle, whose relation
+/// c^2 + s^2 - 1 would otherwise split into sign cases) are not split. The pieces are the minimal
+/// primes when every P_k is prime, which is the case for the parameter conditions of arm
+/// families; the unit ideal gives no piece, the zero ideal one empty piece.
+std::vector<std::vector<GiNaC::ex>> zero_set_pieces(const std::vector<GiNaC::ex>& generators,
+                                                    const std::vector<GiNaC::symbol>& variables,
+                                                    const std::vector<std::vector<GiNaC::symbol>>& keep_whole = {},
+                                                    Deadline deadline = {});
+
 }  // namespace singscope::symbolic

@@ -383,4 +383,103 @@ bool is_unit_ideal(const std::vector<GiNaC::ex>& generators, const std::vector<G
   return basis.size() == 1 && basis.front().is_equal(1);
 }
 
+bool in_radical(const GiNaC::ex& f, const std::vector<GiNaC::ex>& generators,
+                const std::vector<GiNaC::symbol>& variables, Deadline deadline) {
+  const GiNaC::symbol z("rabinowitsch_z");
+  std::vector<GiNaC::ex> test = generators;
+  test.push_back(1 - z * f);
+  std::vector<GiNaC::symbol> with_z = variables;
+  with_z.push_back(z);
+  return is_unit_ideal(test, with_z, deadline);
+}
+
+namespace {
+
+/// True iff all variables of `e` belong to one group of `keep_whole`.
+bool kept_whole(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& variables,
+                const std::vector<std::vector<GiNaC::symbol>>& keep_whole) {
+  for (const auto& group : keep_whole) {
+    bool inside = true;
+    for (const auto& v : variables) {
+      if (!e.has(v)) continue;
+      bool member = false;
+      for (const auto& g : group) member = member || g.is_equal(v);
+      inside = inside && member;
+    }
+    if (inside) return true;
+  }
+  return false;
+}
+
+/// The non-constant irreducible factors of e over Q (GiNaC factor), each expanded once.
+std::vector<GiNaC::ex> irreducible_factors(const GiNaC::ex& e) {
+  const GiNaC::ex f = GiNaC::factor(e.expand());
+  std::vector<GiNaC::ex> operands;
+  if (GiNaC::is_a<GiNaC::mul>(f)) {
+    for (const auto& op : f) operands.push_back(op);
+  } else {
+    operands.push_back(f);
+  }
+  std::vector<GiNaC::ex> out;
+  for (auto op : operands) {
+    if (GiNaC::is_a<GiNaC::power>(op)) op = op.op(0);
+    if (GiNaC::is_a<GiNaC::numeric>(op)) continue;
+    out.push_back(op.expand());
+  }
+  return out;
+}
+
+void split_pieces(const std::vector<GiNaC::ex>& generators, const std::vector<GiNaC::symbol>& variables,
+                  const std::vector<std::vector<GiNaC::symbol>>& keep_whole, Deadline deadline, int depth,
+                  std::vector<std::vector<GiNaC::ex>>& out) {
+  const auto basis = groebner_basis(generators, variables, MonomialOrder::degrevlex, 0, deadline);
+  if (basis.size() == 1 && basis.front().is_equal(1)) return;
+  if (depth < 24) {
+    for (const auto& b : basis) {
+      if (kept_whole(b, variables, keep_whole)) continue;
+      const auto factors = irreducible_factors(b);
+      // Irreducible already (a constant multiple of its only factor): nothing to split.
+      if (factors.size() == 1 && GiNaC::is_a<GiNaC::numeric>(GiNaC::normal(b / factors.front()))) continue;
+      for (const auto& g : factors) {
+        std::vector<GiNaC::ex> next = basis;
+        next.push_back(g);
+        split_pieces(next, variables, keep_whole, deadline, depth + 1, out);
+      }
+      return;
+    }
+  }
+  out.push_back(basis);
+}
+
+}  // namespace
+
+std::vector<std::vector<GiNaC::ex>> zero_set_pieces(const std::vector<GiNaC::ex>& generators,
+                                                    const std::vector<GiNaC::symbol>& variables,
+                                                    const std::vector<std::vector<GiNaC::symbol>>& keep_whole,
+                                                    Deadline deadline) {
+  std::vector<std::vector<GiNaC::ex>> raw;
+  split_pieces(generators, variables, keep_whole, deadline, 0, raw);
+  // Drop duplicates and pieces whose zero set lies inside another's: V(P) ⊆ V(Q) iff every
+  // element of Q is in rad P.
+  auto contained = [&](const std::vector<GiNaC::ex>& p, const std::vector<GiNaC::ex>& q) {
+    for (const auto& g : q) {
+      if (!in_radical(g, p, variables, deadline)) return false;
+    }
+    return true;
+  };
+  std::vector<bool> dropped(raw.size(), false);
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    for (std::size_t k = 0; k < raw.size() && !dropped[i]; ++k) {
+      if (k == i || dropped[k]) continue;
+      // Mutual containment (equal sets): keep the first.
+      if (contained(raw[i], raw[k]) && (k < i || !contained(raw[k], raw[i]))) dropped[i] = true;
+    }
+  }
+  std::vector<std::vector<GiNaC::ex>> out;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    if (!dropped[i]) out.push_back(raw[i]);
+  }
+  return out;
+}
+
 }  // namespace singscope::symbolic

@@ -8,3 +8,7 @@ if(TARGET singscope::symbolic)
   singscope_add_test(singularity_functions SOURCES test_singularity_functions.cpp
                      LIBS singscope::symbolic Eigen3::Eigen)
 endif()
+if(TARGET singscope::pipeline)
+  singscope_add_test(genericity_catalogue SOURCES test_genericity_catalogue.cpp
+                     LIBS singscope::pipeline singscope::manipulators)
+endif()

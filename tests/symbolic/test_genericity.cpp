@@ -6,6 +6,7 @@
 #define BOOST_TEST_MODULE genericity
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -236,8 +237,10 @@ BOOST_AUTO_TEST_CASE(elbow_family_is_non_generic_for_all_lengths) {
   const auto v = decide_genericity(d, joints, {GenericityParameter::plain("a2", sym("a2")), GenericityParameter::plain("a3", sym("a3"))});
   BOOST_TEST_INFO(v.method);
   check_witness(d, joints, v);
-  BOOST_REQUIRE(v.degenerate_if.size() >= 1u);
-  BOOST_TEST((v.degenerate_if.front() == "a2*a3 = 0" || v.degenerate_if.front() == "a3*a2 = 0"));
+  // One alternative per factor of the content a2 a3.
+  BOOST_REQUIRE(v.degenerate_if.size() == 2u);
+  BOOST_TEST((std::count(v.degenerate_if.begin(), v.degenerate_if.end(), "a2 = 0") == 1));
+  BOOST_TEST((std::count(v.degenerate_if.begin(), v.degenerate_if.end(), "a3 = 0") == 1));
 }
 
 BOOST_AUTO_TEST_CASE(puma_positioning_is_non_generic) {
@@ -272,7 +275,9 @@ BOOST_AUTO_TEST_CASE(scara_is_generic_with_basis_one) {
                                         {GenericityParameter::plain("a1", sym("a1")), GenericityParameter::plain("a2", sym("a2"))});
   BOOST_TEST(family.kind == VerdictKind::generic);
   BOOST_TEST(family.conditions.empty());
-  BOOST_TEST((family.degenerate_if.front() == "a1*a2 = 0" || family.degenerate_if.front() == "a2*a1 = 0"));
+  BOOST_REQUIRE(family.degenerate_if.size() == 2u);
+  BOOST_TEST((std::count(family.degenerate_if.begin(), family.degenerate_if.end(), "a1 = 0") == 1));
+  BOOST_TEST((std::count(family.degenerate_if.begin(), family.degenerate_if.end(), "a2 = 0") == 1));
 }
 
 BOOST_AUTO_TEST_CASE(pai_scara_type_rrp_is_non_generic_iff_a2_zero) {
@@ -287,8 +292,17 @@ BOOST_AUTO_TEST_CASE(pai_scara_type_rrp_is_non_generic_iff_a2_zero) {
   BOOST_TEST(v.kind == VerdictKind::conditional);
   BOOST_REQUIRE(v.conditions.size() == 1u);
   BOOST_TEST(v.conditions.front() == "a2 = 0");
-  BOOST_REQUIRE(!v.degenerate_if.empty());
-  BOOST_TEST((v.degenerate_if.front() == "a1*cos(alpha2) = 0" || v.degenerate_if.front() == "cos(alpha2)*a1 = 0"));
+  BOOST_TEST_INFO("degenerate if: " << [&] {
+    std::string all;
+    for (const auto& e : v.degenerate_if) all += e + "; ";
+    return all;
+  }());
+  // a1 cos(alpha2) = 0 (the content), or a2 = sin(alpha2) = 0 (then D/h vanishes identically).
+  BOOST_REQUIRE(v.degenerate_if.size() == 3u);
+  BOOST_TEST((std::count(v.degenerate_if.begin(), v.degenerate_if.end(), "a1 = 0") == 1));
+  BOOST_TEST((std::count(v.degenerate_if.begin(), v.degenerate_if.end(), "cos(alpha2) = 0") == 1));
+  BOOST_TEST((std::count(v.degenerate_if.begin(), v.degenerate_if.end(), "sin(alpha2) = 0 and a2 = 0") +
+              std::count(v.degenerate_if.begin(), v.degenerate_if.end(), "a2 = 0 and sin(alpha2) = 0")) == 1);
   // The designs: a2 = 0 is non-generic, a2 = 1/2 generic (twist atan(3/4), a1 = 1).
   const ex twist = GiNaC::atan(ex(numeric(3, 4)));
   for (const auto& [a2, expected] : {std::pair{numeric(0), VerdictKind::non_generic}, std::pair{numeric(1, 2), VerdictKind::generic}}) {
@@ -425,3 +439,69 @@ BOOST_AUTO_TEST_CASE(deadline_turns_into_undecided) {
   BOOST_TEST(v.kind == VerdictKind::undecided);
   BOOST_TEST(v.method.find("time limit") != std::string::npos);
 }
+
+BOOST_AUTO_TEST_CASE(puma_family_degenerate_designs_read_as_equations) {
+  // D = a2 (a3 s3 + d4 c3)(a2 c2 + a3 c23 - d4 s23): degenerate iff a2 = 0, or a3 = d4 = 0.
+  const ex a2 = sym("a2"), a3 = sym("a3"), d4 = sym("d4");
+  const ex c23 = c(2) * c(3) - s(2) * s(3), s23 = s(2) * c(3) + c(2) * s(3);
+  const ex d = a2 * (a3 * s(3) + d4 * c(3)) * (a2 * c(2) + a3 * c23 - d4 * s23);
+  const auto v = decide_genericity(d, {rev(1), rev(2), rev(3)},
+                                   {GenericityParameter::plain("a2", sym("a2")), GenericityParameter::plain("a3", sym("a3")),
+                                    GenericityParameter::plain("d4", sym("d4"))});
+  BOOST_TEST_INFO(v.method);
+  BOOST_REQUIRE(v.degenerate_if.size() == 2u);
+  BOOST_TEST(v.degenerate_if[0] == "a2 = 0");
+  BOOST_TEST((v.degenerate_if[1] == "a3 = 0 and d4 = 0" || v.degenerate_if[1] == "d4 = 0 and a3 = 0"));
+}
+
+BOOST_AUTO_TEST_CASE(puma_witness_moves_inside_the_joint_limits) {
+  const numeric a2(4318, 10000), a3(203, 10000), d4(4318, 10000);
+  const ex c23 = c(2) * c(3) - s(2) * s(3), s23 = s(2) * c(3) + c(2) * s(3);
+  const ex elbow = a3 * s(3) + d4 * c(3), shoulder = a2 * c(2) + a3 * c23 - d4 * s23;
+  const ex d = a2 * elbow * shoulder;
+  std::vector<GenericityJoint> joints{rev(1), rev(2), rev(3)};
+  const double pi = std::acos(-1.0);
+  joints[0].limits = std::pair{-160 * pi / 180, 160 * pi / 180};
+  joints[1].limits = std::pair{-pi / 4, 5 * pi / 4};
+  joints[2].limits = std::pair{-5 * pi / 4, pi / 4};
+  const auto v = decide_genericity(d, joints, {}, {{elbow, 1}, {shoulder, 1}});
+  BOOST_TEST_INFO(v.method << " | " << v.limits_method);
+  check_witness(d, joints, v);
+  BOOST_TEST(witness_of(v, "q2") == "pi/2");
+  BOOST_TEST(v.witness_inside_limits.value_or(false));
+  // With q2 limited to [-pi/4, pi/4] no non-generic point is inside: all branches enumerated.
+  joints[1].limits = std::pair{-pi / 4, pi / 4};
+  const auto outside = decide_genericity(d, joints, {}, {{elbow, 1}, {shoulder, 1}});
+  BOOST_TEST_INFO(outside.limits_method);
+  BOOST_TEST(outside.kind == VerdictKind::non_generic);
+  BOOST_REQUIRE(outside.witness_inside_limits.has_value());
+  BOOST_TEST(!*outside.witness_inside_limits);
+  BOOST_TEST(outside.limits_method.find("enumerated") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(stanford_boom_limits_exclude_the_repeated_factor) {
+  const ex d = -q(3) * q(3) * s(2);
+  std::vector<GenericityJoint> joints{rev(1), rev(2), pri(3)};
+  joints[2].limits = std::pair{0.3, 1.3};
+  const auto v = decide_genericity(d, joints, {}, {{s(2), 1}, {q(3), 2}});
+  BOOST_TEST_INFO(v.limits_method);
+  check_witness(d, joints, v);
+  BOOST_REQUIRE(v.witness_inside_limits.has_value());
+  BOOST_TEST(!*v.witness_inside_limits);
+}
+
+BOOST_AUTO_TEST_CASE(corank_1_test_on_a_four_joint_determinant) {
+  // UR-like det a2 a3 s3 s5 (shoulder): s3 = s5 = 0 is a common zero of two factors.
+  const ex shoulder = -numeric(17, 40) * c(2) - numeric(2, 5) * (c(2) * c(3) - s(2) * s(3)) + numeric(1, 10) * s(4);
+  const ex d = numeric(1, 7) * s(3) * s(5) * shoulder;
+  const std::vector<GenericityJoint> joints{rev(2), rev(3), rev(4), rev(5)};
+  const auto v = decide_genericity(d, joints, {}, {{s(3), 1}, {s(5), 1}, {shoulder, 1}});
+  BOOST_TEST_INFO(v.method);
+  check_witness(d, joints, v);
+  BOOST_TEST(v.witness_exact);
+  BOOST_TEST(v.method.find("sin(q3) and sin(q5)") != std::string::npos);
+  // planar 2R: l1 l2 s2 is generic.
+  const auto planar = decide_genericity(numeric(3, 2) * s(2), {rev(1), rev(2)});
+  BOOST_TEST(planar.kind == VerdictKind::generic);
+}
+
