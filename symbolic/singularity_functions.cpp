@@ -74,8 +74,9 @@ JointRoles joint_roles(const Kinematics& kin, const std::vector<TaskRow>& rows) 
   const Chain& chain = kin.chain();
   const int n = static_cast<int>(chain.size());
   JointRoles roles;
-  const bool orientation_only = std::all_of(rows.begin(), rows.end(), [](TaskRow r) { return row_index(r) >= 3; });
-  const int arm_count = orientation_only ? 0 : std::min(3, n);
+  // As many arm (positioning) joints as the task has linear rows, at most three.
+  const int linear = static_cast<int>(std::count_if(rows.begin(), rows.end(), [](TaskRow r) { return row_index(r) < 3; }));
+  const int arm_count = std::min({3, n, linear});
   for (int j = 0; j < n; ++j) (j < arm_count ? roles.arm : roles.wrist).push_back(j);
   // Elbow: the last revolute arm joint whose axis is parallel to the previous revolute joint's.
   for (int j = arm_count - 1; j >= 1 && !roles.elbow; --j) {

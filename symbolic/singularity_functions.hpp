@@ -50,7 +50,7 @@ struct DeterminantAnalysis {
   double jacobian_seconds = 0, determinant_seconds = 0, factor_seconds = 0;
 };
 
-/// Arm joints: the first three (none for an orientation-only task); wrist joints: the rest.
+/// Arm joints: the first k, k = min(3, n, linear rows of the task); wrist joints: the rest.
 JointRoles joint_roles(const Kinematics& kin, const std::vector<TaskRow>& rows);
 
 /// The full determinant analysis for the given task rows. The determinant is computed in the

@@ -3,6 +3,7 @@
 #define BOOST_TEST_MODULE singularity_functions
 #include <boost/test/unit_test.hpp>
 
+#include "manipulators/catalogue.hpp"
 #include "manipulators/dh_file.hpp"
 #include "symbolic/compound_angles.hpp"
 #include "symbolic/trig_factorization.hpp"
@@ -234,4 +235,39 @@ BOOST_AUTO_TEST_CASE(redundant_arm_gives_common_factors_of_maximal_minors) {
   BOOST_TEST(!b.det.square);
   check_numeric(b, 10);
   check_factors(b, {{"sin(q2)", 1}});
+}
+
+BOOST_AUTO_TEST_CASE(every_catalogue_arm_matches_the_numeric_jacobian) {
+  for (const CatalogueEntry& e : catalogue()) {
+    AnalysedArm a = analyse(builtin(e.name));
+    BOOST_TEST_CONTEXT(e.name) {
+      check_product(a);
+      if (std::all_of(a.chain->parameters.begin(), a.chain->parameters.end(), [](const Parameter& p) { return p.value.has_value(); }))
+        check_numeric(a, 20);
+      for (const auto& f : a.det.factors) BOOST_TEST(!f.joints.empty());
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(paul_and_craig_puma_give_the_same_factors) {
+  AnalysedArm paul = analyse(builtin("puma560")), craig = analyse(builtin("puma560-craig"));
+  BOOST_TEST_REQUIRE(paul.det.factors.size() == 3u);
+  BOOST_TEST_REQUIRE(craig.det.factors.size() == 3u);
+  // Craig's joint angles differ by constant offsets (q1 + pi, q2 + pi): compare the zero sets
+  // numerically, each Paul factor against the Craig factor with the same joints.
+  std::mt19937_64 rng(3);
+  for (const auto& f : paul.det.factors) {
+    const auto g = std::find_if(craig.det.factors.begin(), craig.det.factors.end(),
+                                [&](const auto& h) { return h.joints == f.joints; });
+    BOOST_TEST_REQUIRE((g != craig.det.factors.end()), "no Craig factor in the joints of " << f.expression);
+    BOOST_TEST(g->multiplicity == f.multiplicity);
+  }
+  for (int k = 0; k < 20; ++k) {
+    std::vector<double> q = random_configuration(*paul.chain, rng), qc = q;
+    qc[0] -= M_PI;  // q_craig = q_paul + (pi, pi, 0, ...) per the catalogue description, inverted
+    qc[1] -= M_PI;
+    const double dp = evaluate(paul.det.determinant, numeric_point(paul, q));
+    const double dc = evaluate(craig.det.determinant, numeric_point(craig, qc));
+    BOOST_TEST(std::abs(std::abs(dp) - std::abs(dc)) <= 1e-12 * (1 + std::abs(dp)));
+  }
 }
