@@ -1,6 +1,8 @@
 #include "symbolic/numeric_form.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <sstream>
 
 #include "manipulators/errors.hpp"
@@ -52,6 +54,11 @@ NumericTrigPolynomial to_numeric_polynomial(const GiNaC::ex& f, const TrigRing& 
     term.coefficient = GiNaC::ex_to<GiNaC::numeric>(c).to_double();
     out.terms.push_back(std::move(term));
   }
+  // GiNaC's term order changes between processes; a fixed order keeps the floating-point sums
+  // (and so every report) reproducible.
+  std::sort(out.terms.begin(), out.terms.end(), [](const NumericTrigTerm& a, const NumericTrigTerm& b) {
+    return std::tie(a.cos_power, a.sin_power, a.plain_power) < std::tie(b.cos_power, b.sin_power, b.plain_power);
+  });
   return out;
 }
 

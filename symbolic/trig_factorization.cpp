@@ -1,6 +1,7 @@
 #include "symbolic/trig_factorization.hpp"
 
 #include "symbolic/compound_angles.hpp"
+#include "symbolic/expression_text.hpp"
 
 #include <flint/fmpz.h>
 #include <flint/fmpz_mpoly.h>
@@ -24,11 +25,7 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // GiNaC <-> FLINT
 
-std::string str(const ex& e) {
-  std::ostringstream os;
-  os << e;
-  return os.str();
-}
+std::string str(const ex& e) { return to_text(e); }
 
 /// Replaces every atom that is neither a symbol nor a rational number (sqrt(2), Pi as a length,
 /// cos(pi/7)) by a local symbol, so the input is a polynomial over Q.

@@ -2,3 +2,8 @@
 singscope_add_test(cli SOURCES test_cli.cpp LIBS singscope::manipulators)
 target_compile_definitions(test_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
 add_dependencies(test_cli singscope)
+
+singscope_add_test(end_to_end SOURCES test_end_to_end.cpp LIBS singscope::manipulators nlohmann_json::nlohmann_json)
+target_compile_definitions(test_end_to_end PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+add_dependencies(test_end_to_end singscope)
+set_tests_properties(end_to_end PROPERTIES TIMEOUT 900)

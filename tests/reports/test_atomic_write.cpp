@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "reports/atomic_write.hpp"
-#include "report_test_support.hpp"
+#include "tests/support/test_support.hpp"
 
 namespace {
 

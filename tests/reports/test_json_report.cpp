@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reports/json_report.hpp"
-#include "report_test_support.hpp"
+#include "tests/support/test_support.hpp"
 #include "sample_analyses.hpp"
 
 namespace {

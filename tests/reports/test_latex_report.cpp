@@ -4,7 +4,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "reports/render.hpp"
-#include "report_test_support.hpp"
+#include "tests/support/test_support.hpp"
 #include "sample_analyses.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 
 #include "reports/json_report.hpp"
 #include "reports/render.hpp"
-#include "report_test_support.hpp"
+#include "tests/support/test_support.hpp"
 #include "sample_analyses.hpp"
 
 namespace {

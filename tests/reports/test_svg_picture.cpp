@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "reports/svg_picture.hpp"
-#include "report_test_support.hpp"
+#include "tests/support/test_support.hpp"
 #include "sample_analyses.hpp"
 
 namespace {

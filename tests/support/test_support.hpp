@@ -1,5 +1,6 @@
-// Helpers of the report tests: scratch directories, files, and running the external checkers
-// (Python's jsonschema and xml.etree, pdflatex) whose absence must fail the test, not skip it.
+// Helpers shared by the tests: scratch directories, files, and running programs (singscope itself
+// and the external checkers: Python's jsonschema and xml.etree, pdflatex, whose absence must fail
+// the test, not skip it).
 #pragma once
 
 #include <sys/wait.h>
@@ -65,6 +66,24 @@ inline CommandResult run(const std::string& command) {
   const int status = ::pclose(pipe);
   result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+/// Result of a command with its streams apart.
+struct SplitResult {
+  int status = -1;
+  std::string out, err;
+};
+
+/// Runs `command` through the shell with stdout and stderr captured separately (via files in
+/// `scratch`).
+inline SplitResult run_split(const std::string& command, const std::filesystem::path& scratch) {
+  const auto out = scratch / "stdout", err = scratch / "stderr";
+  const int status = std::system((command + " >'" + out.string() + "' 2>'" + err.string() + "'").c_str());
+  SplitResult r;
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = read_file(out);
+  r.err = read_file(err);
+  return r;
 }
 
 /// The path in single quotes for the shell.

@@ -1,0 +1,163 @@
+// The singscope program end to end over the built-in catalogue: reports validate against the
+// schema, numeric agreement holds for every arm, output is byte-identical for any thread count,
+// LaTeX compiles, -o is atomic, and `check` passes and fails on the right arms (CONTRACT 2-5).
+#define BOOST_TEST_MODULE end_to_end
+#include <boost/test/unit_test.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "manipulators/catalogue.hpp"
+#include "tests/support/test_support.hpp"
+
+using namespace singscope::test;
+
+namespace {
+
+const std::string exe = quoted(SINGSCOPE_EXE);
+
+SplitResult run_singscope(const std::string& args, const ScratchDir& dir) {
+  return run_split(exe + " " + args, dir.path());
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(every_catalogue_arm_reports_valid_json_with_numeric_agreement) {
+  ScratchDir dir("singscope-e2e");
+  std::string reports;
+  for (const singscope::CatalogueEntry& e : singscope::catalogue()) {
+    const SplitResult r = run_singscope("analyze " + e.name + " --format json --samples 4000", dir);
+    BOOST_TEST_CONTEXT(e.name << ": " << r.err) {
+      BOOST_TEST_REQUIRE(r.status == 0);
+      const auto j = nlohmann::json::parse(r.out);
+      BOOST_TEST(j["schema"] == "singscope.report/1");
+      BOOST_TEST(j["manipulator"]["joints"].get<int>() == e.joints);
+      if (j.contains("numeric")) {
+        BOOST_TEST(j["numeric"]["unexplained_near_singular"].get<long>() == 0);
+        BOOST_TEST(j["numeric"]["spurious_factors"].get<long>() == 0);
+      }
+      const auto path = dir.path() / (e.name + ".json");
+      write_file(path, r.out);
+      reports += " " + quoted(path);
+    }
+  }
+  const CommandResult v = run("/usr/bin/python3 " + quoted(source_dir() / "tests/reports/validate_report.py") + " " +
+                              quoted(source_dir() / "reports/schema/singscope.report.schema.json") + reports);
+  BOOST_TEST(v.status == 0, v.output);
+}
+
+BOOST_AUTO_TEST_CASE(same_seed_gives_byte_identical_reports_for_any_thread_count) {
+  ScratchDir dir("singscope-e2e");
+  for (const char* format : {"json", "md", "text", "tex"}) {
+    const std::string args = std::string("analyze puma560 --samples 20000 --seed 7 --format ") + format;
+    const SplitResult one = run_singscope(args + " --threads 1", dir), two = run_singscope(args + " --threads 2", dir),
+                      again = run_singscope(args + " --threads 2", dir);
+    BOOST_TEST(one.status == 0);
+    BOOST_TEST((one.out == two.out), format);
+    BOOST_TEST((two.out == again.out), format);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(latex_reports_compile) {
+  ScratchDir dir("singscope-e2e");
+  for (const char* arm : {"puma560", "scara", "ur5"}) {
+    const auto tex = dir.path() / (std::string(arm) + ".tex");
+    const SplitResult r = run_singscope(std::string("analyze ") + arm + " --format tex --samples 2000 -o " + quoted(tex), dir);
+    BOOST_TEST_REQUIRE(r.status == 0, r.err);
+    const CommandResult pdf = run("cd " + quoted(dir.path()) + " && pdflatex -halt-on-error -interaction=nonstopmode " +
+                                  quoted(tex) + " >/dev/null");
+    BOOST_TEST(pdf.status == 0, arm << ": " << pdf.output);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(markdown_with_pictures_beside_it) {
+  ScratchDir dir("singscope-e2e");
+  const auto md = dir.path() / "puma.md";
+  const SplitResult r = run_singscope("analyze puma560 --format md --samples 2000 -o " + quoted(md), dir);
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  const std::string text = read_file(md);
+  for (int k = 1; k <= 3; ++k) {
+    const std::string picture = "puma-factor" + std::to_string(k) + ".svg";
+    BOOST_TEST(text.find(picture) != std::string::npos, picture);
+    BOOST_TEST(std::filesystem::exists(dir.path() / picture), picture);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_failing_run_leaves_an_existing_report_intact) {
+  ScratchDir dir("singscope-e2e");
+  const auto out = dir.path() / "report.json";
+  write_file(out, "previous report\n");
+  const auto bad = dir.path() / "bad.yaml";
+  write_file(bad, "name: x\nconvention: standard\njoints:\n  - {type: Q}\n");
+  const SplitResult r = run_singscope("analyze " + quoted(bad) + " --format json -o " + quoted(out), dir);
+  BOOST_TEST(r.status == 2);
+  BOOST_TEST(r.err.find("bad.yaml:4:") != std::string::npos, r.err);
+  BOOST_TEST(read_file(out) == "previous report\n");
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& f : std::filesystem::directory_iterator(dir.path())) ++files;
+  BOOST_TEST(files == 4u);  // bad.yaml, report.json, and run_split's stdout/stderr: no temp files
+}
+
+BOOST_AUTO_TEST_CASE(check_passes_and_fails_on_the_right_arms) {
+  ScratchDir dir("singscope-e2e");
+  const SplitResult puma = run_singscope("check puma560 --require generic --no-numeric", dir);
+  BOOST_TEST(puma.status == 1);
+  BOOST_TEST(puma.out.find("FAIL generic: positioning part") != std::string::npos, puma.out);
+  BOOST_TEST(run_singscope("check orthogonal3r --require generic --no-numeric", dir).status == 0);
+  const SplitResult planar = run_singscope("check planar3r --task position --require not-degenerate --no-numeric", dir);
+  BOOST_TEST(planar.status == 1);
+  BOOST_TEST(planar.out.find("FAIL not-degenerate") != std::string::npos, planar.out);
+  BOOST_TEST(run_singscope("check puma560 --require not-degenerate --require agreement --samples 4000", dir).status == 0);
+  BOOST_TEST(run_singscope("check puma560 --require fast", dir).status == 2);
+  BOOST_TEST(run_singscope("check puma560", dir).status == 2);
+  const SplitResult verbose = run_singscope("check scara --require generic --require not-degenerate --verbose --no-numeric", dir);
+  BOOST_TEST(verbose.status == 0);
+  BOOST_TEST(verbose.out.find("PASS generic") != std::string::npos, verbose.out);
+  BOOST_TEST(verbose.out.find("PASS not-degenerate") != std::string::npos, verbose.out);
+}
+
+BOOST_AUTO_TEST_CASE(baseline_accepts_its_own_report_and_names_a_change) {
+  ScratchDir dir("singscope-e2e");
+  const auto baseline = dir.path() / "puma.json";
+  BOOST_TEST_REQUIRE(run_singscope("analyze puma560 --format json --no-numeric -o " + quoted(baseline), dir).status == 0);
+  const SplitResult same = run_singscope("check puma560 --no-numeric --baseline " + quoted(baseline), dir);
+  BOOST_TEST(same.status == 0, same.out);
+  // The same arm with d4 = 0: the elbow factor becomes sin(q3), the shoulder factor changes.
+  const singscope::CatalogueEntry* puma = singscope::find_builtin("puma560");
+  BOOST_TEST_REQUIRE(puma != nullptr);
+  std::string yaml(puma->yaml);
+  const auto at = yaml.find("d4: 0.4318");
+  BOOST_TEST_REQUIRE(at != std::string::npos);
+  yaml.replace(at, 10, "d4: 0");
+  const auto changed = dir.path() / "changed.yaml";
+  write_file(changed, yaml);
+  const SplitResult diff = run_singscope("check " + quoted(changed) + " --no-numeric --baseline " + quoted(baseline), dir);
+  BOOST_TEST(diff.status == 0, "with d4 symbolic the structure is the same: " << diff.out);
+  const SplitResult other = run_singscope("check ur5 --no-numeric --baseline " + quoted(baseline), dir);
+  BOOST_TEST(other.status == 1);
+  BOOST_TEST(other.out.find("FAIL baseline") != std::string::npos, other.out);
+  BOOST_TEST(other.out.find("appeared") != std::string::npos, other.out);
+  BOOST_TEST(other.out.find("vanished") != std::string::npos, other.out);
+}
+
+BOOST_AUTO_TEST_CASE(jacobian_and_sample_follow_the_contract) {
+  ScratchDir dir("singscope-e2e");
+  const SplitResult j = run_singscope("jacobian puma560 --format json --frame 6", dir);
+  BOOST_TEST_REQUIRE(j.status == 0, j.err);
+  const auto jj = nlohmann::json::parse(j.out);
+  BOOST_TEST(jj["schema"] == "singscope.jacobian/1");
+  BOOST_TEST(jj["frame"] == 6);
+  BOOST_TEST(jj["matrix"].size() == 6u);
+  BOOST_TEST(run_singscope("jacobian puma560 --frame 9", dir).status == 2);
+  const SplitResult s = run_singscope("sample puma560 --samples 20000 --format json", dir);
+  BOOST_TEST_REQUIRE(s.status == 0, s.err);
+  const auto sj = nlohmann::json::parse(s.out);
+  for (const char* key : {"schema", "manipulator", "samples", "threads", "seconds", "samples_per_second", "min_sigma",
+                          "near_singular", "threshold"})
+    BOOST_TEST(sj.contains(key), key);
+  BOOST_TEST(sj["samples"] == 20000);
+  const auto free = dir.path() / "free.yaml";
+  write_file(free, "name: free\nconvention: standard\nparameters: {l: ~}\njoints:\n  - {type: R, a: l}\n  - {type: R, a: 1}\n");
+  const SplitResult r = run_singscope("sample " + quoted(free), dir);
+  BOOST_TEST(r.status == 2);
+  BOOST_TEST(r.err.find("'l' has no value") != std::string::npos, r.err);
+}
