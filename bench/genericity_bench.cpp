@@ -1,12 +1,20 @@
 // Cost of Pai & Leu's Theorem 2 test (symbolic/genericity.hpp) on the determinants of
 // published.md: PUMA 560's two halves (target: both together <= 20 ms), the elbow arm and the
-// orthogonal 3R (basis not {1}, real-root certificate).
+// orthogonal 3R (basis not {1}, real-root certificate); and the whole built-in catalogue
+// (target <= 1 s): every arm's genericity entries as the analysis makes them (Pai & Leu on
+// 3-joint arms and on both halves of spherical-wrist 6R arms, the corank-1 test on the other
+// square arms), design values with joint limits, determinants computed outside the timed loop.
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <utility>
 
+#include "manipulators/catalogue.hpp"
 #include "manipulators/symbols.hpp"
+#include "manipulators/to_numeric.hpp"
+#include "symbolic/determinant.hpp"
 #include "symbolic/genericity.hpp"
+#include "symbolic/singularity_functions.hpp"
 
 namespace {
 
@@ -60,6 +68,80 @@ void orthogonal_3r(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(decide_genericity(d, arm));
 }
 BENCHMARK(orthogonal_3r)->Unit(benchmark::kMillisecond);
+
+/// One genericity test of the catalogue run: the determinant, its factors, joints and parameters.
+struct CatalogueCase {
+  ex determinant;
+  std::vector<DeterminantFactor> factors;
+  std::vector<GenericityJoint> joints;
+  std::vector<GenericityParameter> parameters;
+};
+
+std::vector<CatalogueCase> catalogue_cases() {
+  std::vector<CatalogueCase> cases;
+  for (const auto& name : singscope::builtin_names()) {
+    if (name == "cartesian") continue;  // constant det J: factor_trig crashes on it (reported)
+    const singscope::Chain chain = singscope::builtin(name);
+    TrigRing ring(chain);
+    Kinematics kin(chain, ring);
+    const auto rows = resolve_task(chain, geometric_jacobian(kin, 0));
+    const auto det = analyze_determinant(kin, rows);
+    if (!det.square || det.degenerate) continue;
+    const int n = static_cast<int>(chain.size());
+    std::vector<std::pair<ex, std::vector<int>>> parts;
+    if (n == 6 && rows.size() == 6 && det.wrist_frame) {
+      const auto J = geometric_jacobian(kin, det.frame, det.wrist_frame);
+      ExMatrix A(3, std::vector<ex>(3)), D(3, std::vector<ex>(3));
+      for (std::size_t r = 0; r < 3; ++r)
+        for (std::size_t c = 0; c < 3; ++c) {
+          A[r][c] = J.m[r][c];
+          D[r][c] = J.m[r + 3][c + 3];
+        }
+      parts.push_back({determinant(A, ring), {0, 1, 2}});
+      parts.push_back({determinant(D, ring), {3, 4, 5}});
+    } else {
+      std::vector<int> all;
+      for (int j = 0; j < n; ++j) all.push_back(j);
+      parts.push_back({det.determinant, all});
+    }
+    for (const auto& [d, joints] : parts) {
+      CatalogueCase c;
+      c.determinant = d;
+      for (const auto& f : factor_trig(d, ring).factors) c.factors.push_back({f.expression, f.multiplicity});
+      for (int j : joints) {
+        const auto& joint = chain.joints[static_cast<std::size_t>(j)];
+        if (const auto* pair = ring.joint_pair(j)) c.joints.push_back(GenericityJoint::revolute(joint.variable, pair->cos, pair->sin));
+        else c.joints.push_back(GenericityJoint::prismatic(joint.variable, *ring.joint_plain(j)));
+        c.joints.back().limits = std::pair{singscope::to_double(joint.limits.lo, chain), singscope::to_double(joint.limits.hi, chain)};
+      }
+      for (const auto& t : ring.trig_variables()) {
+        if (t.joint >= 0 || !(d.has(t.cos) || d.has(t.sin))) continue;
+        std::optional<ex> value;
+        if (GiNaC::is_a<GiNaC::symbol>(t.angle)) {
+          for (const auto& p : chain.parameters)
+            if (t.angle.is_equal(symbol_named(p.name))) value = p.value;
+        }
+        c.parameters.push_back(GenericityParameter::angle_pair("angle", t.cos, t.sin, value));
+      }
+      for (const auto& p : chain.parameters) {
+        if (d.has(symbol_named(p.name))) c.parameters.push_back(GenericityParameter::plain(p.name, symbol_named(p.name), p.value));
+      }
+      cases.push_back(std::move(c));
+    }
+  }
+  return cases;
+}
+
+void whole_catalogue_genericity(benchmark::State& state) {
+  const auto cases = catalogue_cases();
+  for (auto _ : state) {
+    for (const auto& c : cases) {
+      benchmark::DoNotOptimize(decide_genericity(c.determinant, c.joints, c.parameters, c.factors));
+    }
+  }
+  state.counters["tests"] = static_cast<double>(cases.size());
+}
+BENCHMARK(whole_catalogue_genericity)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
