@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "manipulators/errors.hpp"
+#include "symbolic/expression_text.hpp"
 #include "symbolic/real_roots.hpp"
 
 namespace singscope::symbolic {
@@ -22,11 +23,8 @@ using GiNaC::exmap;
 using GiNaC::numeric;
 using GiNaC::symbol;
 
-std::string text_of(const ex& e) {
-  std::ostringstream out;
-  out << e;
-  return out.str();
-}
+/// Reproducible text (GiNaC's own printing orders terms differently from run to run).
+std::string text_of(const ex& e) { return to_text(e); }
 
 std::string list_text(const std::vector<ex>& polys) {
   std::string text = "{";
