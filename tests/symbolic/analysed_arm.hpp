@@ -107,10 +107,11 @@ inline Eigen::MatrixXd numeric_task_jacobian(const AnalysedArm& a, const std::ve
   return out;
 }
 
-/// Hadamard bound of a square matrix: product of column norms (the scale of its determinant).
+/// Scale of a determinant for error bounds: the Hadamard bound (product of column norms), each
+/// norm taken at least 1 so that rounding noise in zero columns (degenerate arms) is allowed for.
 inline double hadamard(const Eigen::MatrixXd& m) {
   double h = 1;
-  for (Eigen::Index c = 0; c < m.cols(); ++c) h *= std::max(m.col(c).norm(), 1e-300);
+  for (Eigen::Index c = 0; c < m.cols(); ++c) h *= std::max(m.col(c).norm(), 1.0);
   return h;
 }
 

@@ -5,6 +5,7 @@
 
 #include "manipulators/catalogue.hpp"
 #include "manipulators/dh_file.hpp"
+#include "manipulators/errors.hpp"
 #include "symbolic/compound_angles.hpp"
 #include "symbolic/trig_factorization.hpp"
 #include "tests/symbolic/analysed_arm.hpp"
@@ -269,5 +270,59 @@ BOOST_AUTO_TEST_CASE(paul_and_craig_puma_give_the_same_factors) {
     const double dp = evaluate(paul.det.determinant, numeric_point(paul, q));
     const double dc = evaluate(craig.det.determinant, numeric_point(craig, qc));
     BOOST_TEST(std::abs(std::abs(dp) - std::abs(dc)) <= 1e-12 * (1 + std::abs(dp)));
+  }
+}
+
+namespace {
+
+/// A random DH table as a DH file: both conventions, R and P joints, twists 0, +-pi/2, pi and
+/// atan(3/4)-type angles, zero lengths drawn on purpose, some lengths as named parameters.
+std::string random_arm(std::mt19937_64& rng, int joints) {
+  auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
+  static const char* twists[] = {"0", "pi/2", "-pi/2", "pi", "atan(3/4)", "-atan(5/12)"};
+  static const char* lengths[] = {"0", "0", "1/2", "3/10", "-2/5", "L"};
+  std::string yaml = "name: random\nconvention: " + std::string(pick(2) ? "standard" : "modified") +
+                     "\nparameters: {L: 0.35}\njoints:\n";
+  for (int j = 0; j < joints; ++j) {
+    const bool prismatic = pick(5) == 0;
+    yaml += "  - {type: " + std::string(prismatic ? "P" : "R") + ", a: " + lengths[pick(6)] +
+            ", alpha: " + twists[pick(6)] + (prismatic ? ", theta: " + std::string(twists[pick(4)]) : ", d: " + std::string(lengths[pick(6)])) +
+            (prismatic ? ", limits: [0.2, 1.2]" : "") + "}\n";
+  }
+  return yaml;
+}
+
+/// Seed and count from the command line: test_singularity_functions -- --seed S --count N.
+std::pair<unsigned, int> seed_and_count() {
+  unsigned seed = 1;
+  int count = 120;
+  const auto& suite = boost::unit_test::framework::master_test_suite();
+  for (int i = 1; i + 1 < suite.argc; ++i) {
+    if (std::string(suite.argv[i]) == "--seed") seed = static_cast<unsigned>(std::stoul(suite.argv[i + 1]));
+    if (std::string(suite.argv[i]) == "--count") count = std::stoi(suite.argv[i + 1]);
+  }
+  return {seed, count};
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(random_dh_tables_factor_exactly_and_match_the_numeric_jacobian) {
+  const auto [seed, count] = seed_and_count();
+  std::mt19937_64 rng(seed);
+  for (int k = 0; k < count; ++k) {
+    const int joints = 2 + static_cast<int>(rng() % 3);  // 2 .. 4 joints
+    const std::string yaml = random_arm(rng, joints) + (joints == 3 ? "task: position\n" : "");
+    BOOST_TEST_CONTEXT("seed " << seed << ", arm " << k << ":\n" << yaml) {
+      Chain chain;
+      try {
+        chain = parse_dh(yaml, "random.yaml");
+      } catch (const InputError& e) {
+        BOOST_FAIL("generated arm does not parse: " << e.what());
+      }
+      if (joints != 3) chain.task = joints == 2 ? named_task("planar-position") : named_task("position");
+      AnalysedArm a = analyse(std::move(chain));
+      check_product(a);
+      check_numeric(a, 6, seed + static_cast<unsigned>(k));
+    }
   }
 }
