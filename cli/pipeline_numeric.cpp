@@ -168,6 +168,7 @@ void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring
   r.spurious_factors = agree.spurious_factors;
   r.manipulability_mean = s.manipulability_mean;
   r.manipulability_max = s.manipulability_max;
+  r.condition_min = s.condition_min;
   const int lowest = numeric::SigmaHistogram::lowest_decade;
   for (std::size_t k = 0; k < s.histogram.counts.size(); ++k) {
     HistogramBin b;

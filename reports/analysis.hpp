@@ -114,7 +114,7 @@ struct NumericReport {
   long long unexplained_near_singular = 0;
   long long spurious_factors = 0;
   double manipulability_mean = 0, manipulability_max = 0;
-  double condition_median = 0;
+  double condition_min = 0;          ///< smallest sigma_max / sigma_min over the samples
   std::vector<HistogramBin> sigma_histogram;
   std::vector<std::string> notes;  ///< loud messages (unexplained samples, spurious factors)
 };

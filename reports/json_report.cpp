@@ -157,7 +157,7 @@ Json numeric_json(const NumericReport& n, bool timings) {
   out["length_scale"] = number(n.length_scale);
   out["manipulability_mean"] = number(n.manipulability_mean);
   out["manipulability_max"] = number(n.manipulability_max);
-  out["condition_median"] = number(n.condition_median);
+  out["condition_min"] = number(n.condition_min);
   Json bins = Json::array();
   for (const auto& b : n.sigma_histogram) {
     bins.push_back(Json{{"lo", number(b.lo)}, {"hi", number(b.hi)}, {"count", b.count}});
@@ -415,7 +415,7 @@ NumericReport read_numeric(const Node& node) {
   n.length_scale = node.real_or("length_scale", 1);
   n.manipulability_mean = node.real_or("manipulability_mean", 0);
   n.manipulability_max = node.real_or("manipulability_max", 0);
-  n.condition_median = node.real_or("condition_median", 0);
+  n.condition_min = node.real_or("condition_min", 0);
   if (node.has("sigma_histogram")) {
     for (const auto& item : node.at("sigma_histogram").items()) {
       n.sigma_histogram.push_back(HistogramBin{item.at("lo").real(), item.at("hi").real(), item.at("count").integer()});

@@ -394,7 +394,7 @@ void numeric_section(std::string& out, const Analysis& a, const RenderOptions& o
   out += tex_row({"unexplained near-singular samples", n.unexplained_near_singular > 0 ? "\\textbf{" + std::to_string(n.unexplained_near_singular) + "}" : "0"});
   out += tex_row({"spurious factors", n.spurious_factors > 0 ? "\\textbf{" + std::to_string(n.spurious_factors) + "}" : "0"});
   out += tex_row({"manipulability mean / max", format_number(n.manipulability_mean) + " / " + format_number(n.manipulability_max)});
-  out += tex_row({"median condition number", format_number(n.condition_median)});
+  out += tex_row({"smallest condition number", format_number(n.condition_min)});
   if (options.timings) {
     out += tex_row({"threads", std::to_string(n.threads)});
     out += tex_row({"sampling time (s)", format_number(n.seconds)});

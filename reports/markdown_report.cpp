@@ -215,7 +215,7 @@ void numeric_section(std::string& out, const Analysis& a, const RenderOptions& o
   out += row({"unexplained near-singular samples", (n.unexplained_near_singular > 0 ? "**" + std::to_string(n.unexplained_near_singular) + "**" : "0")});
   out += row({"spurious factors", (n.spurious_factors > 0 ? "**" + std::to_string(n.spurious_factors) + "**" : "0")});
   out += row({"manipulability mean / max", format_number(n.manipulability_mean) + " / " + format_number(n.manipulability_max)});
-  out += row({"median condition number", format_number(n.condition_median)});
+  out += row({"smallest condition number", format_number(n.condition_min)});
   if (options.timings) {
     out += row({"threads", std::to_string(n.threads)});
     out += row({"sampling time (s)", format_number(n.seconds)});

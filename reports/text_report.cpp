@@ -118,8 +118,8 @@ void numeric_section(std::string& out, const Analysis& a, const RenderOptions& o
     out += "  agreement: every near-singular sample lies on a factor's zero set, every factor is a rank drop\n";
   }
   for (const auto& note : n.notes) out += "  !! " + note + "\n";
-  out += fmt::format("  manipulability mean {} max {}; median condition number {}\n", format_number(n.manipulability_mean),
-                     format_number(n.manipulability_max), format_number(n.condition_median));
+  out += fmt::format("  manipulability mean {} max {}; smallest condition number {}\n", format_number(n.manipulability_mean),
+                     format_number(n.manipulability_max), format_number(n.condition_min));
   if (!n.sigma_histogram.empty()) {
     const long long peak = detail::histogram_peak(n);
     std::vector<std::vector<std::string>> rows;

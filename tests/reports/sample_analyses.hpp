@@ -153,7 +153,7 @@ inline Analysis puma560() {
   n.near_singular = 42;
   n.manipulability_mean = 0.0517;
   n.manipulability_max = 0.1234;
-  n.condition_median = 12.5;
+  n.condition_min = 12.5;
   n.sigma_histogram = {{1e-5, 1e-4, 2}, {1e-4, 1e-3, 40}, {1e-3, 1e-2, 310}, {1e-2, 1e-1, 3100}, {1e-1, 1, 6548}};
   a.numeric = n;
 
