@@ -92,84 +92,31 @@ bool is_univariate_in(const ex& p, const symbol& x, const std::vector<symbol>& v
   return true;
 }
 
-/// Real zero of a zero-dimensional ideal through a rational univariate representation: with
+/// All real zeros of a zero-dimensional ideal through a rational univariate representation: with
 /// the square-free parts of all univariate eliminants added (Seidenberg: the ideal is then
 /// radical) and t = sum lambda_i x_i separating, the reduced basis for dp(x) > dp(t) is
 /// {a_i x_i - g_i(t), f(t)}, and the real zeros correspond one to one to the real roots of f
-/// (Rouillier 1999). Real roots of f are certified by Sturm counting.
+/// (Rouillier 1999), certified by Sturm counting. `complete` false: not found, see `reason`;
+/// with no real zero, `certificate` says why.
+struct AllRealPoints {
+  bool complete = false;
+  std::vector<RealSearch> points;
+  std::string reason;
+  std::string certificate;
+};
+AllRealPoints zero_dimensional_real_points(const std::vector<ex>& generators, const std::vector<symbol>& variables,
+                                           const std::vector<ex>& eliminants, Deadline deadline);
+
+/// One real zero of a zero-dimensional ideal (a rational one when there is one), or a proof
+/// that there is none (see zero_dimensional_real_points).
 RealSearch zero_dimensional_real_point(const std::vector<ex>& generators, const std::vector<symbol>& variables,
                                        const std::vector<ex>& eliminants, Deadline deadline) {
-  std::vector<ex> radical = generators;
-  for (std::size_t i = 0; i < variables.size(); ++i) {
-    const ex f = eliminants[i];
-    const ex g = GiNaC::gcd(f, f.diff(variables[i]));
-    radical.push_back(GiNaC::quo(f, g, variables[i]).expand());
-  }
-  static const int lambda_sets[5][6] = {{1, 2, 3, 5, 7, 11}, {1, -3, 7, 2, -5, 13}, {3, 1, -4, 1, 5, -9},
-                                        {2, 7, 1, -8, 2, 8}, {1, 10, 100, -7, 31, 17}};
-  const symbol t("t");
-  std::vector<symbol> with_t = variables;
-  with_t.push_back(t);
-  for (const auto& lambdas : lambda_sets) {
-    ex separating = 0;
-    for (std::size_t i = 0; i < variables.size(); ++i) separating += lambdas[i % 6] * (i / 6 + 1) * variables[i];
-    std::vector<ex> system = radical;
-    system.push_back(t - separating);
-    const auto basis = groebner_basis(system, with_t, MonomialOrder::elimination, variables.size(), deadline);
-    if (basis.size() == 1 && basis.front().is_equal(1)) {
-      return none_because("reduced Groebner basis {1}");
-    }
-    if (basis.size() != variables.size() + 1) continue;
-    std::optional<ex> f;
-    exmap parametrisation;  // x_i -> g_i(t) / a_i
-    bool shape = true;
-    for (const auto& b : basis) {
-      if (is_univariate_in(b, t, variables)) {
-        if (f) shape = false;
-        f = b;
-        continue;
-      }
-      int which = -1;
-      for (std::size_t i = 0; i < variables.size() && shape; ++i) {
-        if (!b.has(variables[i])) continue;
-        if (which >= 0 || b.degree(variables[i]) != 1) shape = false;
-        which = static_cast<int>(i);
-      }
-      if (!shape || which < 0) {
-        shape = false;
-        break;
-      }
-      const symbol& x = variables[static_cast<std::size_t>(which)];
-      const ex a = b.coeff(x, 1);
-      if (!GiNaC::is_a<numeric>(a) || parametrisation.count(x)) {
-        shape = false;
-        break;
-      }
-      parametrisation[x] = (-(b - a * x) / a).expand();
-    }
-    if (!shape || !f || parametrisation.size() != variables.size()) continue;
-    const auto roots = isolate_real_roots(*f, t);
-    if (roots.empty()) {
-      return none_because("rational univariate representation with t = " + text_of(separating) + ": " + text_of(*f) +
-                  " = 0 has no real root (Sturm count 0)");
-    }
-    // Prefer a rational root (exact witness), else the first isolated root refined to 1e-45.
-    const auto rational = rational_roots(*f, t);
-    RealSearch found = found_at({}, !rational.empty());
-    numeric t0;
-    if (!rational.empty()) {
-      t0 = rational.front();
-    } else {
-      const auto refined = refine_real_root(*f, t, roots.front(), numeric(1, 10).power(45));
-      t0 = (refined.lower + refined.upper) / 2;
-    }
-    for (const auto& [x, g] : parametrisation) {
-      found.point[x] = g.subs(t == t0).expand();
-      if (!g.has(t)) found.exact_coordinates.insert(x);
-    }
-    return found;
-  }
-  return unknown_because("zero-dimensional, but no separating linear form in shape position was found");
+  const AllRealPoints all = zero_dimensional_real_points(generators, variables, eliminants, deadline);
+  if (!all.complete) return unknown_because("zero-dimensional, but " + all.reason);
+  if (all.points.empty()) return none_because(all.certificate);
+  for (const RealSearch& p : all.points)
+    if (p.exact) return p;
+  return all.points.front();
 }
 
 /// Special values tried when slicing a positive-dimensional set.
@@ -362,14 +309,6 @@ std::vector<exmap> values_inside(const GenericityJoint& j) {
   return out;
 }
 
-/// All real zeros of a zero-dimensional ideal (the rational univariate representation of
-/// zero_dimensional_real_point, every real root of f), or an empty result with `reason`.
-struct AllRealPoints {
-  bool complete = false;
-  std::vector<RealSearch> points;
-  std::string reason;
-};
-
 AllRealPoints zero_dimensional_real_points(const std::vector<ex>& generators, const std::vector<symbol>& variables,
                                            const std::vector<ex>& eliminants, Deadline deadline) {
   AllRealPoints all;
@@ -396,6 +335,7 @@ AllRealPoints zero_dimensional_real_points(const std::vector<ex>& generators, co
     const auto basis = groebner_basis(system, with_t, MonomialOrder::elimination, variables.size(), deadline);
     if (basis.size() == 1 && basis.front().is_equal(1)) {
       all.complete = true;
+      all.certificate = "reduced Groebner basis {1}";
       return all;
     }
     if (basis.size() != variables.size() + 1) continue;
@@ -428,7 +368,11 @@ AllRealPoints zero_dimensional_real_points(const std::vector<ex>& generators, co
     }
     if (!shape || !f || parametrisation.size() != variables.size()) continue;
     const auto rational = rational_roots(*f, t);
-    for (const auto& root : isolate_real_roots(*f, t)) {
+    const auto roots = isolate_real_roots(*f, t);
+    if (roots.empty())
+      all.certificate = "rational univariate representation with t = " + text_of(separating) + ": " + text_of(*f) +
+                        " = 0 has no real root (Sturm count 0)";
+    for (const auto& root : roots) {
       numeric t0;
       bool exact = false;
       for (const auto& r : rational) {

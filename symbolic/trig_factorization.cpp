@@ -184,31 +184,22 @@ class HalfAngleSpace {
   ex to_trig(const Poly& p, const std::vector<int>& at_infinity) const {
     std::vector<int> m(npairs());
     for (std::size_t i = 0; i < npairs(); ++i) m[i] = (degree_in(p, i) + at_infinity[i]) / 2;
-    ex out = 0;
-    fmpz_t c;
-    fmpz_init(c);
-    std::vector<ulong> exps(nvars());
-    for (slong k = 0; k < fmpz_mpoly_length(p.get(), ctx_); ++k) {
-      fmpz_mpoly_get_term_coeff_fmpz(c, p.get(), k, ctx_);
-      fmpz_mpoly_get_term_exp_ui(exps.data(), p.get(), k, ctx_);
-      ex term = from_fmpz(c);
-      for (std::size_t i = 0; i < npairs(); ++i) {
-        const int e = static_cast<int>(exps[i]);
-        const ex half_minus = (1 - pairs_[i]->cos) / 2, half_plus = (1 + pairs_[i]->cos) / 2;
-        if (e % 2 == 0)
-          term *= GiNaC::pow(half_minus, e / 2) * GiNaC::pow(half_plus, m[i] - e / 2);
-        else
-          term *= pairs_[i]->sin / 2 * GiNaC::pow(half_minus, (e - 1) / 2) * GiNaC::pow(half_plus, m[i] - (e + 1) / 2);
-      }
-      for (std::size_t j = 0; j < plain_.size(); ++j) term *= GiNaC::pow(plain_[j], static_cast<int>(exps[npairs() + j]));
-      out += term;
-    }
-    fmpz_clear(c);
-    return out;
+    return sum_of_terms(p, [&](std::size_t i, int e) -> ex {
+      const ex half_minus = (1 - pairs_[i]->cos) / 2, half_plus = (1 + pairs_[i]->cos) / 2;
+      if (e % 2 == 0) return GiNaC::pow(half_minus, e / 2) * GiNaC::pow(half_plus, m[i] - e / 2);
+      return pairs_[i]->sin / 2 * GiNaC::pow(half_minus, (e - 1) / 2) * GiNaC::pow(half_plus, m[i] - (e + 1) / 2);
+    });
   }
 
   /// p as an expression in "tan(q/2)" symbols (for naming components).
   ex to_tangent_expression(const Poly& p) const {
+    return sum_of_terms(p, [&](std::size_t i, int e) { return GiNaC::pow(tangent_symbol(i), e); });
+  }
+
+ private:
+  /// sum over the terms of p of coefficient * prod_i pair_power(i, e_i) * prod_j x_j^e_j, where
+  /// e_i is the term's exponent of t_i: the two ways back from half-angle form share this walk.
+  ex sum_of_terms(const Poly& p, const std::function<ex(std::size_t, int)>& pair_power) const {
     ex out = 0;
     fmpz_t c;
     fmpz_init(c);
@@ -217,7 +208,7 @@ class HalfAngleSpace {
       fmpz_mpoly_get_term_coeff_fmpz(c, p.get(), k, ctx_);
       fmpz_mpoly_get_term_exp_ui(exps.data(), p.get(), k, ctx_);
       ex term = from_fmpz(c);
-      for (std::size_t i = 0; i < npairs(); ++i) term *= GiNaC::pow(tangent_symbol(i), static_cast<int>(exps[i]));
+      for (std::size_t i = 0; i < npairs(); ++i) term *= pair_power(i, static_cast<int>(exps[i]));
       for (std::size_t j = 0; j < plain_.size(); ++j) term *= GiNaC::pow(plain_[j], static_cast<int>(exps[npairs() + j]));
       out += term;
     }
@@ -225,7 +216,6 @@ class HalfAngleSpace {
     return out;
   }
 
- private:
   /// (1 - t^2)^a (2t)^b (1 + t^2)^(m - a - b) in variable t_i, cached.
   const Poly& substitution(std::size_t i, int a, int b, int m) {
     const auto key = std::make_tuple(i, a, b, m);
