@@ -32,3 +32,5 @@ endif()
 if(SINGSCOPE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+include(SingscopeInstall)  # cmake --install: program, libraries, headers, find_package(singscope)

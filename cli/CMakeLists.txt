@@ -7,7 +7,8 @@ add_library(singscope_pipeline
   pipeline_numeric.cpp
 )
 add_library(singscope::pipeline ALIAS singscope_pipeline)
-target_include_directories(singscope_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(singscope_pipeline PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/singscope>)
 target_link_libraries(singscope_pipeline
   PUBLIC singscope::symbolic singscope::reports
   PRIVATE singscope::numeric singscope::warnings)

@@ -1,0 +1,25 @@
+# Packaging: the installed tree is a working CMake package (examples/consumer builds and passes
+# its ctest against it), and singscope_add_design_check works in-tree.
+
+# Installs this build into a temporary prefix, then configures, builds and tests
+# examples/consumer against it. It needs the singscope program and the libraries it links, i.e.
+# a complete `cmake --build`; a consumer build takes about a minute on two cores.
+add_test(NAME packaging_consumer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh
+          $<TARGET_FILE:singscope> ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/consumer
+          ${CMAKE_CURRENT_BINARY_DIR}/consumer ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND})
+set_tests_properties(packaging_consumer PROPERTIES TIMEOUT 1200 PROCESSORS 2 LABELS packaging)
+
+# The function in-tree (it runs the `singscope` target of this build).
+include(SingscopeDesignCheck)
+singscope_add_design_check(NAME design_check_orthogonal3r_generic
+  ROBOT orthogonal3r REQUIRE generic not-degenerate OPTIONS --no-numeric)
+singscope_add_design_check(NAME design_check_puma560_not_generic
+  ROBOT puma560 REQUIRE generic OPTIONS --no-numeric WILL_FAIL)
+# WILL_FAIL expects exit 1 (a requirement fails), so a design check whose input is wrong (exit 2)
+# does not pass as an expected failure: this test fails, as CTest's own WILL_FAIL expects.
+singscope_add_design_check(NAME design_check_missing_file_is_not_an_expected_failure
+  ROBOT ${CMAKE_CURRENT_SOURCE_DIR}/no-such-arm.yaml REQUIRE generic WILL_FAIL)
+set_tests_properties(design_check_missing_file_is_not_an_expected_failure PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(design_check_orthogonal3r_generic design_check_puma560_not_generic
+  design_check_missing_file_is_not_an_expected_failure PROPERTIES LABELS "singscope;packaging")
