@@ -12,6 +12,7 @@ endif()
 
 option(SINGSCOPE_BUILD_TESTS "Build the Boost.Test suite" ON)
 option(SINGSCOPE_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(SINGSCOPE_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SingscopeDependencies)
@@ -31,6 +32,9 @@ if(SINGSCOPE_BUILD_TESTS)
 endif()
 if(SINGSCOPE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SINGSCOPE_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(SingscopeInstall)  # cmake --install: program, libraries, headers, find_package(singscope)
