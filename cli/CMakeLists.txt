@@ -5,6 +5,7 @@ add_library(singscope_pipeline
   pipeline.cpp
   pipeline_genericity.cpp
   pipeline_numeric.cpp
+  pipeline_parallel.cpp
 )
 add_library(singscope::pipeline ALIAS singscope_pipeline)
 target_include_directories(singscope_pipeline PUBLIC
@@ -20,6 +21,7 @@ add_executable(singscope
   analyze_verb.cpp
   check_verb.cpp
   requirements.cpp
+  parallel_input.cpp
   jacobian_verb.cpp
   list_verb.cpp
   sample_verb.cpp

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/analysis_options.hpp"
+#include "cli/parallel_input.hpp"
 #include "cli/robot_input.hpp"
 #include "cli/verbs.hpp"
 #include "reports/render.hpp"
@@ -19,11 +20,12 @@ Verb add_analyze_verb(CLI::App& app) {
   add_robot_options(*command, *robot);
   add_analysis_options(*command, *opts);
   return {command, [robot, opts] {
-            const Chain chain = load_robot(*robot);
             const Format format = parse_format(opts->format, {Format::text, Format::md, Format::tex, Format::json});
             pipeline::AnalyzeOptions options = to_pipeline_options(*opts);
             options.pictures = !opts->output.empty() && (format == Format::md || format == Format::tex);
-            const Analysis analysis = pipeline::analyze(chain, options);
+            const auto mechanism = load_parallel(robot->robot);
+            const Analysis analysis =
+                mechanism ? pipeline::analyze(*mechanism, options) : pipeline::analyze(load_robot(*robot), options);
             emit_report(analysis, format, *opts);
             return analysis.complete ? 0 : 3;
           }};

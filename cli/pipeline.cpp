@@ -128,6 +128,14 @@ Analysis analyze(const Chain& input, const AnalyzeOptions& options) {
   return a;
 }
 
+Analysis analyze(const ParallelMechanism& mechanism, const AnalyzeOptions& options) {
+  options.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  Analysis a = detail::analyze_parallel(mechanism, options);
+  a.timings.total_seconds = seconds_since(t0);
+  return a;
+}
+
 JacobianView jacobian_view(const Chain& chain, int frame) {
   symbolic::TrigRing ring(chain);
   symbolic::Kinematics kin(chain, ring);

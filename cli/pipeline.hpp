@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "manipulators/chain.hpp"
+#include "manipulators/parallel.hpp"
 #include "reports/analysis.hpp"
 #include "symbolic/singularity_functions.hpp"
 
@@ -32,6 +33,10 @@ Chain with_task(const Chain& chain, const std::optional<std::vector<TaskRow>>& t
 
 /// The whole analysis. Throws InputError for input problems (e.g. a task the arm cannot have).
 Analysis analyze(const Chain& chain, const AnalyzeOptions& options);
+
+/// The analysis of a parallel mechanism: constraint Jacobians Jx, Jq, det Jq and det Jx
+/// factored and classified, numeric verification (CONTRACT 7).
+Analysis analyze(const ParallelMechanism& mechanism, const AnalyzeOptions& options);
 
 /// The Jacobian for `singscope jacobian`: rows per the task, in frame K.
 struct JacobianView {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cli/pipeline.hpp"
+#include "manipulators/parallel.hpp"
 #include "symbolic/ideal.hpp"
 #include "symbolic/singularity_functions.hpp"
 
@@ -19,6 +20,9 @@ void add_genericity(Analysis& a, const Chain& chain, symbolic::TrigRing& ring, c
 /// SVD sampling, two-way agreement, degenerate directions and (optionally) the slice pictures.
 void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
                  const symbolic::DeterminantAnalysis& det, const AnalyzeOptions& options);
+
+/// The analysis of a `kind: parallel` mechanism (CONTRACT 7).
+Analysis analyze_parallel(const ParallelMechanism& mechanism, const AnalyzeOptions& options);
 
 }  // namespace detail
 }  // namespace singscope::pipeline

@@ -24,6 +24,21 @@ add_custom_command(OUTPUT ${catalogue_cpp}
   COMMENT "Embedding the built-in catalogue (manipulators/catalogue/*.yaml)"
   VERBATIM)
 
+# The built-in parallel mechanisms (kind: parallel), embedded the same way.
+set(singscope_parallel_mechanisms delta rpr3)
+set(parallel_yaml_files "")
+foreach(m IN LISTS singscope_parallel_mechanisms)
+  list(APPEND parallel_yaml_files ${CMAKE_CURRENT_SOURCE_DIR}/catalogue/parallel/${m}.yaml)
+endforeach()
+string(REPLACE ";" "|" parallel_yaml_arg "${parallel_yaml_files}")
+set(parallel_cpp ${CMAKE_CURRENT_BINARY_DIR}/parallel_files.cpp)
+add_custom_command(OUTPUT ${parallel_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${parallel_cpp} -DFILES=${parallel_yaml_arg} -DSYMBOL=embedded_parallel
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_catalogue.cmake
+  DEPENDS ${parallel_yaml_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_catalogue.cmake
+  COMMENT "Embedding the built-in parallel mechanisms (manipulators/catalogue/parallel/*.yaml)"
+  VERBATIM)
+
 add_library(singscope_manipulators
   errors.cpp
   symbols.cpp
@@ -34,6 +49,8 @@ add_library(singscope_manipulators
   dh_file.cpp
   catalogue.cpp
   ${catalogue_cpp}
+  parallel.cpp
+  ${parallel_cpp}
 )
 add_library(singscope::manipulators ALIAS singscope_manipulators)
 target_link_libraries(singscope_manipulators

@@ -136,6 +136,35 @@ struct TimingReport {
   double genericity_seconds = 0, numeric_seconds = 0, total_seconds = 0;
 };
 
+/// det Jq or det Jx of a parallel mechanism, factored (CONTRACT 7); factor classes are
+/// inverse | direct | combined.
+struct ConstraintDeterminantReport {
+  ExprText expression, constant;
+  std::vector<FactorReport> factors;
+};
+
+/// Numeric verification of a parallel mechanism: actuator configurations sampled, the platform
+/// found by Newton on f(x, q) = 0, the conditioning of Jq and Jx compared with the factors.
+struct ParallelNumericReport {
+  long long samples = 0, assembled = 0;   ///< samples drawn; those where the loop closed
+  unsigned long long seed = 1;
+  double threshold = 0;                    ///< normalised sigma_min below this is near-singular
+  long long near_singular_inverse = 0, near_singular_direct = 0;
+  long long unexplained_near_singular = 0;
+  long long spurious_factors = 0;
+  double min_sigma_inverse = 0, min_sigma_direct = 0;  ///< normalised, over assembled samples
+};
+
+struct ParallelReport {
+  std::string platform;                  ///< translation | planar
+  std::vector<std::string> q_variables, x_variables;
+  std::vector<ExprText> constraints;     ///< f_i(x, q)
+  std::vector<std::vector<ExprText>> jx, jq;
+  ConstraintDeterminantReport inverse;   ///< det Jq
+  ConstraintDeterminantReport direct;    ///< det Jx
+  std::optional<ParallelNumericReport> numeric;
+};
+
 struct Analysis {
   std::string schema = "singscope.report/1";
   std::string version;  ///< singscope version
@@ -146,6 +175,7 @@ struct Analysis {
   std::vector<GenericityReport> genericity;
   std::optional<NumericReport> numeric;
   std::vector<SlicePicture> pictures;
+  std::optional<ParallelReport> parallel;  ///< kind: parallel mechanisms (CONTRACT 7)
   TimingReport timings;
   bool complete = true;            ///< false when a limit stopped part of the analysis
   std::vector<std::string> notes;  ///< what could not be done, and why

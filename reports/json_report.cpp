@@ -121,6 +121,52 @@ Json determinant_json(const DeterminantReport& d, const std::vector<std::string>
   return out;
 }
 
+/// CONTRACT 7: "parallel": {"inverse": {expression, constant, factors}, "direct": {...}}.
+Json parallel_json(const ParallelReport& p) {
+  auto det = [](const ConstraintDeterminantReport& d) {
+    DeterminantReport as_det;
+    as_det.expression = d.expression;
+    as_det.constant = d.constant;
+    as_det.factors = d.factors;
+    Json out = determinant_json(as_det, {});
+    out.erase("square");
+    out.erase("degenerate");
+    out.erase("degenerate_if");
+    out.erase("loose_components");
+    return out;
+  };
+  Json out = Json::object();
+  out["platform"] = p.platform;
+  out["actuated"] = strings(p.q_variables);
+  out["platform_variables"] = strings(p.x_variables);
+  Json constraints = Json::array();
+  for (const auto& c : p.constraints) constraints.push_back(c.text);
+  out["constraints"] = constraints;
+  auto matrix = [](const std::vector<std::vector<ExprText>>& m) {
+    Json rows = Json::array();
+    for (const auto& row : m) {
+      Json r = Json::array();
+      for (const auto& e : row) r.push_back(e.text);
+      rows.push_back(r);
+    }
+    return rows;
+  };
+  out["jx"] = matrix(p.jx);
+  out["jq"] = matrix(p.jq);
+  out["inverse"] = det(p.inverse);
+  out["direct"] = det(p.direct);
+  if (p.numeric) {
+    const ParallelNumericReport& n = *p.numeric;
+    out["numeric"] = Json{{"samples", n.samples}, {"assembled", n.assembled}, {"seed", n.seed},
+                          {"threshold", number(n.threshold)}, {"near_singular_inverse", n.near_singular_inverse},
+                          {"near_singular_direct", n.near_singular_direct},
+                          {"unexplained_near_singular", n.unexplained_near_singular},
+                          {"spurious_factors", n.spurious_factors}, {"min_sigma_inverse", number(n.min_sigma_inverse)},
+                          {"min_sigma_direct", number(n.min_sigma_direct)}};
+  }
+  return out;
+}
+
 Json genericity_json(const GenericityReport& g, const std::vector<std::string>& variables) {
   Json out = Json::object();
   out["joints"] = strings(g.joints);
@@ -443,6 +489,7 @@ std::string render_json(const Analysis& analysis, const RenderOptions& options) 
   for (const auto& g : analysis.genericity) genericity.push_back(genericity_json(g, variables));
   out["genericity"] = genericity;
   if (analysis.numeric) out["numeric"] = numeric_json(*analysis.numeric, options.timings);
+  if (analysis.parallel) out["parallel"] = parallel_json(*analysis.parallel);
   if (options.timings) out["timings"] = timings_json(analysis.timings);
   // Invalid UTF-8 (say, from a mis-encoded DH file) is replaced rather than thrown on.
   return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";

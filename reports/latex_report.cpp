@@ -325,6 +325,29 @@ void determinant_section(std::string& out, const Analysis& a) {
   }
 }
 
+void parallel_section(std::string& out, const Analysis& a) {
+  if (!a.parallel) return;
+  const ParallelReport& p = *a.parallel;
+  out += "\\section{Parallel mechanism}\nPlatform " + escape(p.platform) + "; loop constraints $f(x, q) = 0$ give "
+         "$J_x \\dot x = J_q \\dot q$ with $J_x = \\partial f/\\partial x$, $J_q = -\\partial f/\\partial q$.\n";
+  out += "\\begin{itemize}\n";
+  for (std::size_t i = 0; i < p.constraints.size(); ++i) out += "\\item $f_{" + std::to_string(i + 1) + "} = " + p.constraints[i].tex + "$\n";
+  out += "\\end{itemize}\n";
+  auto det = [&](const char* what, const ConstraintDeterminantReport& d) {
+    out += std::string("\\paragraph{") + what + "} constant " + math(d.constant) + ".\n\\begin{itemize}\n";
+    for (const auto& f : d.factors) out += "\\item " + math(f.expression) + " (" + escape(f.klass) + "): " + escape(f.meaning) + "\n";
+    out += "\\end{itemize}\n";
+  };
+  det("det Jq (inverse-kinematics singularities)", p.inverse);
+  det("det Jx (direct-kinematics singularities)", p.direct);
+  if (p.numeric) {
+    const ParallelNumericReport& n = *p.numeric;
+    out += "Numeric check: " + std::to_string(n.samples) + " actuator samples, " + std::to_string(n.assembled) +
+           " closed the loop; unexplained near-singular samples " + std::to_string(n.unexplained_near_singular) +
+           ", spurious factors " + std::to_string(n.spurious_factors) + ".\n\n";
+  }
+}
+
 void genericity_section(std::string& out, const Analysis& a) {
   if (a.genericity.empty()) return;
   out += "\\section{Genericity}\n";
@@ -458,6 +481,7 @@ std::string render_latex(const Analysis& a, const RenderOptions& options) {
   }
   arm_section(out, a);
   determinant_section(out, a);
+  parallel_section(out, a);
   genericity_section(out, a);
   numeric_section(out, a, options);
   method_section(out, a, options);

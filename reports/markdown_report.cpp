@@ -150,6 +150,30 @@ void determinant_section(std::string& out, const Analysis& a, const RenderOption
   }
 }
 
+void parallel_section(std::string& out, const Analysis& a) {
+  if (!a.parallel) return;
+  const ParallelReport& p = *a.parallel;
+  out += "## Parallel mechanism\n\nPlatform " + prose(p.platform) + " (" + code(join(p.x_variables, " ")) + "), actuated " +
+         code(join(p.q_variables, " ")) + ". Loop constraints $f(x, q) = 0$ give $J_x \\dot x = J_q \\dot q$ with "
+         "$J_x = \\partial f/\\partial x$, $J_q = -\\partial f/\\partial q$.\n\n";
+  for (std::size_t i = 0; i < p.constraints.size(); ++i) out += "- $f_" + std::to_string(i + 1) + " = " + p.constraints[i].tex + "$\n";
+  auto det = [&](const char* what, const ConstraintDeterminantReport& d) {
+    out += std::string("\n**") + what + "** (constant " + math(d.constant) + ")\n\n";
+    out += row({"factor", "class", "meaning"}) + rule(3);
+    for (const auto& f : d.factors) out += row({math(f.expression) + (f.multiplicity > 1 ? "^" + std::to_string(f.multiplicity) : ""), cell(f.klass), cell(f.meaning)});
+  };
+  det("det Jq: inverse-kinematics singularities", p.inverse);
+  det("det Jx: direct-kinematics singularities", p.direct);
+  if (p.numeric) {
+    const ParallelNumericReport& n = *p.numeric;
+    out += "\nNumeric check: " + std::to_string(n.samples) + " actuator samples (seed " + std::to_string(n.seed) + "), " +
+           std::to_string(n.assembled) + " closed the loop; near-singular Jq " + std::to_string(n.near_singular_inverse) +
+           ", Jx " + std::to_string(n.near_singular_direct) + "; unexplained " + std::to_string(n.unexplained_near_singular) +
+           ", spurious factors " + std::to_string(n.spurious_factors) + ".\n";
+  }
+  out += "\n";
+}
+
 void genericity_section(std::string& out, const Analysis& a) {
   if (a.genericity.empty()) return;
   out += "## Genericity\n\n";
@@ -266,6 +290,7 @@ std::string render_markdown(const Analysis& a, const RenderOptions& options) {
   }
   arm_section(out, a);
   determinant_section(out, a, options);
+  parallel_section(out, a);
   genericity_section(out, a);
   numeric_section(out, a, options);
   method_section(out, a, options);

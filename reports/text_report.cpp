@@ -74,6 +74,35 @@ void determinant_section(std::string& out, const Analysis& a) {
   if (!d.loose_components.empty()) out += "  further components: " + join(d.loose_components, "; ") + "\n";
 }
 
+void parallel_section(std::string& out, const Analysis& a) {
+  if (!a.parallel) return;
+  const ParallelReport& p = *a.parallel;
+  out += "Parallel mechanism (platform " + p.platform + ": " + join(p.x_variables, " ") + "; actuated " +
+         join(p.q_variables, " ") + ")\n  loop constraints f = 0, Jx xdot = Jq qdot with Jx = df/dx, Jq = -df/dq:\n";
+  for (std::size_t i = 0; i < p.constraints.size(); ++i) out += "    f" + std::to_string(i + 1) + " = " + p.constraints[i].text + "\n";
+  auto det = [&](const char* what, const ConstraintDeterminantReport& d) {
+    out += std::string("  ") + what + ": constant " + d.constant.text + "\n";
+    for (const auto& f : d.factors) {
+      out += "    " + f.expression.text + (f.multiplicity > 1 ? "  ^" + std::to_string(f.multiplicity) : "") + "  [" + f.klass + "]\n";
+      out += "      " + f.meaning + "\n";
+    }
+  };
+  det("det Jq (inverse-kinematics singularities)", p.inverse);
+  det("det Jx (direct-kinematics singularities)", p.direct);
+  if (p.numeric) {
+    const ParallelNumericReport& n = *p.numeric;
+    out += "  numeric: " + std::to_string(n.samples) + " actuator samples (seed " + std::to_string(n.seed) + "), " +
+           std::to_string(n.assembled) + " closed the loop; near-singular (sigma_min/sigma_max < " + format_number(n.threshold) +
+           "): Jq " + std::to_string(n.near_singular_inverse) + ", Jx " + std::to_string(n.near_singular_direct) + "\n";
+    if (n.unexplained_near_singular || n.spurious_factors)
+      out += "  !! DISAGREEMENT: " + std::to_string(n.unexplained_near_singular) + " unexplained near-singular samples, " +
+             std::to_string(n.spurious_factors) + " spurious factors\n";
+    else
+      out += "  agreement: every near-singular sample lies on a factor of its kind, every factor is a rank drop\n";
+  }
+  out += "\n";
+}
+
 void genericity_section(std::string& out, const Analysis& a) {
   if (a.genericity.empty()) return;
   out += "\nGenericity (Pai & Leu)\n";
@@ -163,6 +192,7 @@ std::string render_text(const Analysis& a, const RenderOptions& options) {
   out += "\n";
   arm_section(out, a);
   determinant_section(out, a);
+  parallel_section(out, a);
   genericity_section(out, a);
   numeric_section(out, a, options);
   if (!options.picture_stem.empty()) {

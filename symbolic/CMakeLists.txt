@@ -13,6 +13,7 @@ add_library(singscope_symbolic
   singularity_functions.cpp
   numeric_form.cpp
   expression_text.cpp
+  parallel_jacobians.cpp
 )
 add_library(singscope::symbolic ALIAS singscope_symbolic)
 target_link_libraries(singscope_symbolic

@@ -1,0 +1,240 @@
+// The analysis of a parallel mechanism (CONTRACT 7): constraint Jacobians and their factored
+// determinants from symbolic/parallel_jacobians, and a numeric verification in which actuator
+// configurations are sampled, the loop is closed by Newton's method, and the conditioning of Jq
+// and Jx is compared with the factors both ways.
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "cli/pipeline_detail.hpp"
+#include "manipulators/to_numeric.hpp"
+#include "numeric/singular_values.hpp"
+#include "numeric/thresholds.hpp"
+#include "numeric/trig_polynomial_eval.hpp"
+#include "symbolic/expression_text.hpp"
+#include "symbolic/numeric_form.hpp"
+#include "symbolic/parallel_jacobians.hpp"
+
+namespace singscope::pipeline {
+
+using GiNaC::ex;
+
+namespace {
+
+using Poly = NumericTrigPolynomial;
+
+struct NumericParallel {
+  std::vector<Poly> f;                      ///< constraints
+  std::vector<std::vector<Poly>> jx, jq;    ///< entries
+  std::vector<Poly> inverse, direct;        ///< factors of det Jq, det Jx (combined ones in both)
+  std::size_t n = 0;                        ///< limbs (= platform coordinates)
+};
+
+Eigen::MatrixXd evaluate(const std::vector<std::vector<Poly>>& m, const std::vector<double>& v) {
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(m.size()), static_cast<Eigen::Index>(m.size()));
+  for (std::size_t i = 0; i < m.size(); ++i)
+    for (std::size_t j = 0; j < m.size(); ++j) out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = numeric::evaluate(m[i][j], v);
+  return out;
+}
+
+/// Levenberg-Marquardt-damped Gauss-Newton on `equations` = 0 over the variables in `free`
+/// (indices into v), minimum-norm steps; true when the residual falls below `tolerance`.
+bool solve(const std::vector<const Poly*>& equations, const std::vector<std::size_t>& free, std::vector<double>& v,
+           double tolerance, int iterations = 60) {
+  std::vector<double> grad(v.size());
+  Eigen::MatrixXd J(static_cast<Eigen::Index>(equations.size()), static_cast<Eigen::Index>(free.size()));
+  Eigen::VectorXd F(static_cast<Eigen::Index>(equations.size()));
+  for (int it = 0; it < iterations; ++it) {
+    for (std::size_t i = 0; i < equations.size(); ++i) {
+      F[static_cast<Eigen::Index>(i)] = numeric::evaluate(*equations[i], v, grad);
+      for (std::size_t k = 0; k < free.size(); ++k) J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = grad[free[k]];
+    }
+    if (F.norm() <= tolerance) return true;
+    const Eigen::MatrixXd normal = J * J.transpose();
+    const double damping = 1e-12 * std::max(1e-300, normal.diagonal().maxCoeff());
+    const Eigen::VectorXd y = (normal + damping * Eigen::MatrixXd::Identity(normal.rows(), normal.cols())).ldlt().solve(F);
+    const Eigen::VectorXd step = J.transpose() * y;
+    for (std::size_t k = 0; k < free.size(); ++k) v[free[k]] -= step[static_cast<Eigen::Index>(k)];
+    if (!std::isfinite(step.norm())) return false;
+  }
+  return false;
+}
+
+double first_order_distance(const std::vector<Poly>& factors, const std::vector<double>& v) {
+  std::vector<double> grad(v.size());
+  double best = INFINITY;
+  for (const Poly& p : factors) {
+    const double value = numeric::evaluate(p, v, grad);
+    double g = 0;
+    for (double x : grad) g += x * x;
+    if (g > 0) best = std::min(best, std::abs(value) / std::sqrt(g));
+  }
+  return best;
+}
+
+ConstraintDeterminantReport determinant_report(const ex& det, const symbolic::TrigFactorization& f,
+                                               const std::vector<symbolic::ParallelFactor>& factors) {
+  ConstraintDeterminantReport r;
+  r.expression = text_of(det);
+  r.constant = text_of(f.zero ? ex(0) : f.constant);
+  for (const auto& p : factors) {
+    FactorReport fr;
+    fr.expression = text_of(p.display);
+    fr.multiplicity = p.factor.multiplicity;
+    fr.variables = p.variables;
+    fr.klass = std::string(symbolic::to_string(p.klass));
+    fr.meaning = p.meaning;
+    if (p.factor.components.size() > 1) fr.components = p.factor.components;
+    r.factors.push_back(std::move(fr));
+  }
+  return r;
+}
+
+ParallelNumericReport verify(const symbolic::ParallelAnalysis& s, const ParallelMechanism& m, const Chain& vars,
+                             const AnalyzeOptions& options) {
+  NumericParallel np;
+  np.n = m.limbs.size();
+  for (const ex& f : s.constraints) np.f.push_back(symbolic::to_numeric_polynomial(f, *s.ring, vars));
+  for (std::size_t i = 0; i < np.n; ++i) {
+    np.jx.emplace_back();
+    np.jq.emplace_back();
+    for (std::size_t j = 0; j < np.n; ++j) {
+      np.jx.back().push_back(symbolic::to_numeric_polynomial(s.Jx[i][j], *s.ring, vars));
+      np.jq.back().push_back(symbolic::to_numeric_polynomial(s.Jq[i][j], *s.ring, vars));
+    }
+  }
+  for (const auto& f : s.inverse_factors) np.inverse.push_back(symbolic::to_numeric_polynomial(f.factor.expression, *s.ring, vars));
+  for (const auto& f : s.direct_factors) np.direct.push_back(symbolic::to_numeric_polynomial(f.factor.expression, *s.ring, vars));
+
+  // Start of the loop closure: the platform centred under the base, at the mean link length.
+  std::vector<double> start(2 * np.n, 0.0);
+  double mean_length = 0;
+  for (std::size_t i = 0; i < np.n; ++i) {
+    const Limb& l = m.limbs[i];
+    for (int k = 0; k < 2; ++k)
+      start[np.n + static_cast<std::size_t>(k)] += (to_double(l.base[static_cast<std::size_t>(k)] - l.platform[static_cast<std::size_t>(k)], vars)) / static_cast<double>(np.n);
+    mean_length += (l.actuator == JointType::revolute ? to_double(l.length, vars)
+                                                      : 0.5 * (to_double(l.limits.lo, vars) + to_double(l.limits.hi, vars))) /
+                   static_cast<double>(np.n);
+  }
+  if (m.motion == PlatformMotion::translation) start[np.n + 2] = -mean_length;
+
+  ParallelNumericReport r;
+  r.seed = options.seed;
+  r.threshold = numeric::thresholds::near_singular;
+  r.min_sigma_inverse = r.min_sigma_direct = 1;
+  std::mt19937_64 rng(options.seed);
+  std::vector<std::size_t> x_index, all_index;
+  for (std::size_t k = 0; k < np.n; ++k) x_index.push_back(np.n + k);
+  for (std::size_t k = 0; k < 2 * np.n; ++k) all_index.push_back(k);
+  std::vector<const Poly*> f_eqs;
+  for (const Poly& p : np.f) f_eqs.push_back(&p);
+  std::vector<double> scale_f;
+  double f_scale = 0;
+  for (const Poly& p : np.f) f_scale = std::max(f_scale, numeric::coefficient_scale(p));
+  const std::uint64_t samples = std::min<std::uint64_t>(options.samples, 20000);
+  std::vector<std::vector<double>> assembled;
+  std::vector<Poly> inverse_or_combined = np.inverse, direct_or_combined = np.direct;
+  for (std::uint64_t k = 0; k < samples; ++k) {
+    std::vector<double> v = start;
+    for (std::size_t i = 0; i < np.n; ++i) {
+      const double lo = to_double(m.limbs[i].limits.lo, vars), hi = to_double(m.limbs[i].limits.hi, vars);
+      v[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    }
+    ++r.samples;
+    if (!solve(f_eqs, x_index, v, 1e-13 * f_scale)) continue;
+    ++r.assembled;
+    if (assembled.size() < 32) assembled.push_back(v);
+    const double sq = numeric::normalised_sigma_min(evaluate(np.jq, v)), sx = numeric::normalised_sigma_min(evaluate(np.jx, v));
+    r.min_sigma_inverse = std::min(r.min_sigma_inverse, sq);
+    r.min_sigma_direct = std::min(r.min_sigma_direct, sx);
+    const double tol = numeric::thresholds::explained_distance;
+    if (sq < r.threshold) {
+      ++r.near_singular_inverse;
+      if (first_order_distance(inverse_or_combined, v) > tol) ++r.unexplained_near_singular;
+    }
+    if (sx < r.threshold) {
+      ++r.near_singular_direct;
+      if (first_order_distance(direct_or_combined, v) > tol) ++r.unexplained_near_singular;
+    }
+  }
+  // Each factor, projected onto {factor = 0, f = 0} from assembled configurations, must be a rank
+  // drop of its matrix there.
+  auto spurious = [&](const std::vector<Poly>& factors, const std::vector<std::vector<Poly>>& matrix) {
+    long long count = 0;
+    for (const Poly& p : factors) {
+      bool any = false, bad = false;
+      std::vector<const Poly*> eqs = f_eqs;
+      eqs.push_back(&p);
+      for (const auto& v0 : assembled) {
+        std::vector<double> v = v0;
+        if (!solve(eqs, all_index, v, numeric::thresholds::projection_residual * std::max(f_scale, numeric::coefficient_scale(p)), 80)) continue;
+        any = true;
+        if (numeric::normalised_sigma_min(evaluate(matrix, v)) >= numeric::thresholds::rank_drop) bad = true;
+      }
+      if (any && bad) ++count;
+    }
+    return count;
+  };
+  r.spurious_factors = spurious(np.inverse, np.jq) + spurious(np.direct, np.jx);
+  return r;
+}
+
+}  // namespace
+
+namespace detail {
+
+Analysis analyze_parallel(const ParallelMechanism& m, const AnalyzeOptions& options) {
+  const symbolic::ParallelAnalysis s = symbolic::analyze_parallel(m);
+  Analysis a;
+  a.manipulator.name = m.name;
+  a.manipulator.description = m.description;
+  a.manipulator.source = m.source;
+  a.manipulator.convention = "parallel";
+  a.manipulator.variables = s.q_variables;
+  for (const Parameter& p : m.parameters)
+    a.manipulator.parameters.push_back({p.name, p.value ? std::optional<std::string>(symbolic::to_text(*p.value)) : std::nullopt});
+  a.task_rows = m.motion == PlatformMotion::translation ? std::vector<std::string>{"vx", "vy", "vz"}
+                                                        : std::vector<std::string>{"vx", "vy", "wz"};
+  a.task_name = m.motion == PlatformMotion::translation ? "position" : "planar";
+
+  ParallelReport p;
+  p.platform = m.motion == PlatformMotion::translation ? "translation" : "planar";
+  p.q_variables = s.q_variables;
+  p.x_variables = s.x_variables;
+  for (const ex& f : s.constraints) p.constraints.push_back(text_of(f));
+  for (std::size_t i = 0; i < s.Jx.size(); ++i) {
+    p.jx.emplace_back();
+    p.jq.emplace_back();
+    for (std::size_t j = 0; j < s.Jx.size(); ++j) {
+      p.jx.back().push_back(text_of(s.Jx[i][j]));
+      p.jq.back().push_back(text_of(s.Jq[i][j]));
+    }
+  }
+  p.inverse = determinant_report(s.det_q, s.inverse, s.inverse_factors);
+  p.direct = determinant_report(s.det_x, s.direct, s.direct_factors);
+
+  // The report's determinant section: det Jq * det Jx, whose zero set holds every singularity.
+  a.determinant.square = true;
+  a.determinant.degenerate = s.inverse.zero || s.direct.zero;
+  a.determinant.expression = ExprText{"(" + p.inverse.expression.text + ")*(" + p.direct.expression.text + ")",
+                                      "\\left(" + p.inverse.expression.tex + "\\right)\\left(" + p.direct.expression.tex + "\\right)"};
+  a.determinant.constant = text_of(s.inverse.constant * s.direct.constant);
+  for (const auto& f : p.inverse.factors) a.determinant.factors.push_back(f);
+  for (const auto& f : p.direct.factors)
+    if (f.klass != "combined") a.determinant.factors.push_back(f);
+  a.determinant.method = "loop constraints f_i = |C_i - B_i|^2 - L_i^2 differentiated: Jx = df/dx, Jq = -df/dq; det Jq and "
+                         "det Jx by Laplace expansion, factored in the half-angle ring; the expression is det Jq * det Jx";
+  a.notes.push_back("Pai & Leu's genericity test is for serial arms; a parallel mechanism gets none");
+
+  const bool valued = std::all_of(m.parameters.begin(), m.parameters.end(), [](const Parameter& q) { return q.value.has_value(); });
+  if (options.numeric && valued && !a.determinant.degenerate) p.numeric = verify(s, m, *s.variables_chain, options);
+  else if (options.numeric && !valued) a.notes.push_back("numeric verification skipped: some parameters have no value");
+  a.parallel = std::move(p);
+  return a;
+}
+
+}  // namespace detail
+}  // namespace singscope::pipeline
