@@ -12,3 +12,6 @@ if(TARGET singscope::pipeline)
   singscope_add_test(genericity_catalogue SOURCES test_genericity_catalogue.cpp
                      LIBS singscope::pipeline singscope::manipulators)
 endif()
+if(TARGET singscope::symbolic)
+  singscope_add_test(parallel SOURCES test_parallel.cpp LIBS singscope::symbolic)
+endif()
