@@ -7,6 +7,7 @@
 
 #include "cli/verbs.hpp"
 #include "manipulators/catalogue.hpp"
+#include "manipulators/parallel.hpp"
 
 namespace singscope::cli {
 
@@ -17,6 +18,11 @@ Verb add_list_verb(CLI::App& app) {
             for (const CatalogueEntry& e : catalogue()) width = std::max(width, e.name.size());
             for (const CatalogueEntry& e : catalogue())
               std::cout << fmt::format("{:<{}}  {:>2}  {}\n", e.name, width, e.joints, e.description);
+            // Parallel mechanisms: the joints column counts the actuated joints.
+            for (const ParallelEntry& e : parallel_catalogue()) {
+              const ParallelMechanism m = parse_parallel(e.yaml, e.name);
+              std::cout << fmt::format("{:<{}}  {:>2}  {} (parallel)\n", e.name, width, m.limbs.size(), m.description);
+            }
             return 0;
           }};
 }

@@ -47,6 +47,29 @@ BOOST_AUTO_TEST_CASE(every_catalogue_arm_reports_valid_json_with_numeric_agreeme
   BOOST_TEST(v.status == 0, v.output);
 }
 
+BOOST_AUTO_TEST_CASE(parallel_mechanisms_report_the_parallel_key) {
+  ScratchDir dir("singscope-e2e");
+  for (const char* name : {"delta", "rpr3"}) {
+    const SplitResult r = run_singscope(std::string("analyze ") + name + " --format json --samples 2000", dir);
+    BOOST_TEST_CONTEXT(name << ": " << r.err) {
+      BOOST_TEST_REQUIRE(r.status == 0);
+      const auto j = nlohmann::json::parse(r.out);
+      BOOST_TEST(j.contains("parallel"));
+      BOOST_TEST(j["parallel"]["inverse"]["factors"].size() == 3u);
+      BOOST_TEST(!j["parallel"]["direct"]["factors"].empty());
+      BOOST_TEST(j["parallel"]["numeric"]["unexplained_near_singular"].get<long>() == 0);
+      BOOST_TEST(j["parallel"]["numeric"]["spurious_factors"].get<long>() == 0);
+      const auto path = dir.path() / (std::string(name) + ".json");
+      write_file(path, r.out);
+      const CommandResult v = run("/usr/bin/python3 " + quoted(source_dir() / "tests/reports/validate_report.py") + " " +
+                                  quoted(source_dir() / "reports/schema/singscope.report.schema.json") + " " + quoted(path));
+      BOOST_TEST(v.status == 0, v.output);
+    }
+  }
+  const SplitResult list = run_singscope("list", dir);
+  BOOST_TEST(list.out.find("delta") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(same_seed_gives_byte_identical_reports_for_any_thread_count) {
   ScratchDir dir("singscope-e2e");
   for (const char* format : {"json", "md", "text", "tex"}) {
