@@ -18,3 +18,9 @@ endif()
 add_executable(bench_genericity genericity_bench.cpp)
 target_link_libraries(bench_genericity PRIVATE singscope::symbolic benchmark::benchmark singscope::warnings)
 target_include_directories(bench_genericity PRIVATE ${PROJECT_SOURCE_DIR})
+
+# bench_symbolic: Jacobian + det J + factors + classification (PUMA 560 symbolic <= 5 ms, UR5
+# numeric <= 20 ms, a seeded random rational 6R <= 10 s).
+add_executable(bench_symbolic symbolic_bench.cpp)
+target_link_libraries(bench_symbolic PRIVATE singscope::symbolic benchmark::benchmark singscope::warnings)
+target_include_directories(bench_symbolic PRIVATE ${PROJECT_SOURCE_DIR})
