@@ -37,14 +37,17 @@ std::vector<TaskRow> parse_task(const std::string& text) {
 }  // namespace
 
 void add_robot_options(CLI::App& command, RobotOptions& options) {
-  command.add_option("ROBOT", options.robot, "DH file, '-' for standard input, or a built-in name (singscope list)")
+  command.add_option("ROBOT", options.robot,
+                     "DH file, .urdf file, '-' for standard input, or a built-in name (singscope list)")
       ->required();
+  command.add_option("--base", options.base, "URDF: the chain's first link (default: the root link)");
+  command.add_option("--tip", options.tip, "URDF: the chain's last link (default: the single leaf below --base)");
   command.add_option("--task", options.task,
                      "task space: spatial, position, orientation, planar, planar-position, or rows like vx,vy,wz");
 }
 
 Chain load_robot(const RobotOptions& options) {
-  Chain chain = singscope::load_robot(options.robot);
+  Chain chain = singscope::load_robot(options.robot, UrdfChainOptions{options.base, options.tip});
   if (!options.task.empty()) chain.task = parse_task(options.task);
   return chain;
 }

@@ -13,12 +13,15 @@ namespace singscope::cli {
 struct RobotOptions {
   std::string robot;  ///< path, '-' or built-in name
   std::string task;   ///< empty: the file's task, else CONTRACT 4.3 default rule
+  std::string base;   ///< URDF: first link of the chain (empty: the root)
+  std::string tip;    ///< URDF: last link of the chain (empty: the single leaf)
 };
 
-/// Adds the positional ROBOT argument and `--task NAME` to `command`.
+/// Adds the positional ROBOT argument, `--task NAME` and `--base LINK` / `--tip LINK` to `command`.
 void add_robot_options(CLI::App& command, RobotOptions& options);
 
-/// The arm named by options.robot (singscope::load_robot), with `--task` applied if given: a task
+/// The arm named by options.robot (singscope::load_robot; --base/--tip pick a URDF file's chain),
+/// with `--task` applied if given: a task
 /// name of CONTRACT 4.3 or rows separated by commas or spaces ("vx,vy,wz"). InputError otherwise.
 Chain load_robot(const RobotOptions& options);
 

@@ -21,6 +21,10 @@ endfunction()
 singscope_pkg_config(GINAC ginac libginac-dev)
 singscope_pkg_config(CLN cln libcln-dev)
 singscope_pkg_config(SINGULAR Singular libsingular4-dev)
+# URDF input: urdfdom parses and checks the robot tree; its TinyXML (a dependency of
+# liburdfdom-dev) gives the attribute texts, so decimals stay exact.
+singscope_pkg_config(URDFDOM urdfdom liburdfdom-dev)
+singscope_pkg_config(TINYXML tinyxml liburdfdom-dev)
 
 find_path(FLINT_INCLUDE_DIR flint/fmpz_mpoly_factor.h)
 find_library(FLINT_LIBRARY flint)

@@ -47,6 +47,7 @@ add_library(singscope_manipulators
   suggest.cpp
   expression.cpp
   dh_file.cpp
+  urdf_file.cpp
   catalogue.cpp
   ${catalogue_cpp}
   parallel.cpp
@@ -55,4 +56,4 @@ add_library(singscope_manipulators
 add_library(singscope::manipulators ALIAS singscope_manipulators)
 target_link_libraries(singscope_manipulators
   PUBLIC singscope::vocabulary PkgConfig::GINAC PkgConfig::CLN
-  PRIVATE singscope::warnings yaml-cpp)
+  PRIVATE singscope::warnings yaml-cpp PkgConfig::URDFDOM PkgConfig::TINYXML)

@@ -9,6 +9,7 @@
 #include "manipulators/dh_file.hpp"
 #include "manipulators/errors.hpp"
 #include "manipulators/suggest.hpp"
+#include "manipulators/urdf_file.hpp"
 
 namespace singscope {
 
@@ -71,20 +72,23 @@ Chain builtin(std::string_view name) {
   return parse_dh(e->yaml, builtin_file_name(e->name));
 }
 
-Chain load_robot(const std::string& spec) {
+Chain load_robot(const std::string& spec, const UrdfChainOptions& urdf) {
   if (spec == "-") return parse_dh(read_stdin(), "<stdin>");
   std::error_code ec;
   const std::filesystem::path path(spec);
   if (std::filesystem::is_directory(path, ec))
     throw InputError("'" + spec + "' is a directory; expected a DH file or a built-in name");
   if (std::filesystem::exists(path, ec)) {
-    if (path.extension() == ".urdf")
-      throw InputError("'" + spec + "': URDF input is not supported by this version; expected a DH file (CONTRACT 4)");
+    if (path.extension() == ".urdf") return load_urdf_file(spec, urdf);
+    if (!urdf.base.empty() || !urdf.tip.empty())
+      throw InputError("--base and --tip pick the chain of a .urdf file; '" + spec + "' is a DH file");
     return load_dh_file(spec);
   }
+  if (!urdf.base.empty() || !urdf.tip.empty())
+    throw InputError("--base and --tip pick the chain of a .urdf file; '" + spec + "' is not one");
   if (find_builtin(spec)) return builtin(spec);
   const bool looks_like_path = spec.find('/') != std::string::npos || path.has_extension();
-  if (looks_like_path) throw InputError("no such file '" + spec + "'; expected a DH file or a built-in name");
+  if (looks_like_path) throw InputError("no such file '" + spec + "'; expected a DH file, a .urdf file or a built-in name");
   throw InputError(unknown_robot_message(spec));
 }
 

@@ -466,6 +466,8 @@ Chain load_dh_file(const std::string& path) {
 }
 
 std::string to_dh_file(const Chain& chain) {
+  if (chain.has_origin_axis())
+    throw InputError("'" + chain.name + "' is given by URDF origins and axes, which a DH file (format 1) cannot hold");
   std::ostringstream os;
   os << "name: " << yaml_scalar(chain.name) << '\n';
   if (!chain.description.empty()) os << "description: " << yaml_scalar(chain.description) << '\n';

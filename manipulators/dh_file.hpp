@@ -24,7 +24,8 @@ Chain parse_dh(std::string_view text, const std::string& file = "<input>");
 Chain load_dh_file(const std::string& path);
 
 /// A DH file (block-style YAML) describing `chain`; parse_dh() of it gives a Chain for which
-/// same_model() holds (locations aside).
+/// same_model() holds (locations aside). A chain with URDF geometry (Chain::has_origin_axis) is
+/// an InputError.
 std::string to_dh_file(const Chain& chain);
 
 }  // namespace singscope

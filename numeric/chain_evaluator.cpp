@@ -24,6 +24,33 @@ CompiledJoint compile_row(JointType type, const NumericDhRow& row) {
   return j;
 }
 
+/// rot, pos <- [rot | pos] * [Rz(yaw) Ry(pitch) Rx(roll) | xyz] (rot row-major).
+void append_xyz_rpy(double* rot, double* pos, const double* xyz, const double* rpy) {
+  const double cr = std::cos(rpy[0]), sr = std::sin(rpy[0]), cp = std::cos(rpy[1]),
+               sp = std::sin(rpy[1]), cy = std::cos(rpy[2]), sy = std::sin(rpy[2]);
+  const double r[9] = {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+                       sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+                       -sp,     cp * sr,                cp * cr};
+  double out_rot[9], out_pos[3];
+  for (int i = 0; i < 3; ++i) {
+    out_pos[i] = pos[i] + rot[3 * i] * xyz[0] + rot[3 * i + 1] * xyz[1] + rot[3 * i + 2] * xyz[2];
+    for (int j = 0; j < 3; ++j)
+      out_rot[3 * i + j] = rot[3 * i] * r[j] + rot[3 * i + 1] * r[3 + j] + rot[3 * i + 2] * r[6 + j];
+  }
+  for (int k = 0; k < 9; ++k) rot[k] = out_rot[k];
+  for (int k = 0; k < 3; ++k) pos[k] = out_pos[k];
+}
+
+CompiledJoint compile_origin(JointType type, const NumericOriginAxis& g) {
+  CompiledJoint j;
+  j.type = type;
+  j.origin_axis = true;
+  for (const auto& f : g.fixed_before) append_xyz_rpy(j.origin_rotation, j.origin_position, f.data(), f.data() + 3);
+  append_xyz_rpy(j.origin_rotation, j.origin_position, g.xyz.data(), g.rpy.data());
+  for (int k = 0; k < 3; ++k) j.axis[k] = g.axis[static_cast<std::size_t>(k)];
+  return j;
+}
+
 void check_size(const CompiledChain& chain, std::span<const double> q) {
   if (static_cast<int>(q.size()) != chain.joint_count())
     throw std::invalid_argument("numeric: expected " + std::to_string(chain.joint_count()) +
@@ -49,14 +76,22 @@ void joint_trig(const CompiledChain& chain, std::span<const double> q, double* c
 CompiledChain compile(const NumericChain& chain) {
   CompiledChain c;
   c.convention = chain.convention;
-  for (const NumericJoint& j : chain.joints) {
-    c.joints.push_back(compile_row(j.type, j.dh));
+  if (!chain.origin_axes.empty() && chain.origin_axes.size() != chain.joints.size())
+    throw std::invalid_argument("numeric: origin_axes must be empty or have one entry per joint");
+  for (std::size_t i = 0; i < chain.joints.size(); ++i) {
+    const NumericJoint& j = chain.joints[i];
+    const bool urdf = !chain.origin_axes.empty() && chain.origin_axes[i].has_value();
+    c.joints.push_back(urdf ? compile_origin(j.type, *chain.origin_axes[i]) : compile_row(j.type, j.dh));
     c.lower.push_back(j.lo);
     c.upper.push_back(j.hi);
   }
   if (chain.tool) {
     c.has_tool = true;
     c.tool = compile_row(JointType::revolute, *chain.tool);
+  }
+  if (chain.tool_origin) {
+    c.has_tool_origin = true;
+    c.tool_origin = compile_origin(JointType::revolute, *chain.tool_origin);
   }
   if (chain.rows.empty()) {
     for (TaskRow r : all_task_rows) c.rows.push_back(row_index(r));

@@ -56,6 +56,54 @@ SINGSCOPE_INLINE void apply_modified(Frame<V>& f, const V& ct, const V& st, cons
   }
 }
 
+/// f <- f * [R | p] for a constant transform (R row-major).
+template <class V>
+SINGSCOPE_INLINE void apply_fixed(Frame<V>& f, const double* R, const double* p) {
+  for (int k = 0; k < 3; ++k) {
+    const V x = f.x[k], y = f.y[k], z = f.z[k];
+    f.p[k] = f.p[k] + p[0] * x + p[1] * y + p[2] * z;
+    f.x[k] = R[0] * x + R[3] * y + R[6] * z;
+    f.y[k] = R[1] * x + R[4] * y + R[7] * z;
+    f.z[k] = R[2] * x + R[5] * y + R[8] * z;
+  }
+}
+
+/// f <- f * Rot(axis, q) with c, s = cos q, sin q (Rodrigues: c I + s [k]x + (1 - c) k k^T).
+template <class V>
+SINGSCOPE_INLINE void apply_axis_rotation(Frame<V>& f, const double* k, const V& c, const V& s) {
+  const V one = broadcast_as(c, 1.0);
+  const V omc = one - c;
+  V m[3][3];
+  const double K[3][3] = {{0, -k[2], k[1]}, {k[2], 0, -k[0]}, {-k[1], k[0], 0}};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      m[i][j] = K[i][j] * s + (k[i] * k[j]) * omc;
+      if (i == j) m[i][j] = m[i][j] + c;
+    }
+  for (int r = 0; r < 3; ++r) {
+    const V x = f.x[r], y = f.y[r], z = f.z[r];
+    f.x[r] = x * m[0][0] + y * m[1][0] + z * m[2][0];
+    f.y[r] = x * m[0][1] + y * m[1][1] + z * m[2][1];
+    f.z[r] = x * m[0][2] + y * m[1][2] + z * m[2][2];
+  }
+}
+
+/// A URDF joint: origin, then the motion; records the axis (after the origin) and its point.
+template <class V>
+SINGSCOPE_INLINE void apply_origin_axis(Frame<V>& f, const CompiledJoint& j, const V& ct, const V& st,
+                                        const V& q, V* axis) {
+  apply_fixed(f, j.origin_rotation, j.origin_position);
+  const double* k = j.axis;
+  V w[3];
+  for (int r = 0; r < 3; ++r) w[r] = k[0] * f.x[r] + k[1] * f.y[r] + k[2] * f.z[r];
+  if (axis != nullptr)
+    for (int r = 0; r < 3; ++r) axis[r] = w[r], axis[3 + r] = f.p[r];
+  if (j.type == JointType::revolute)
+    apply_axis_rotation(f, k, ct, st);
+  else
+    for (int r = 0; r < 3; ++r) f.p[r] = f.p[r] + q * w[r];
+}
+
 /// Forward recursion. ct[i], st[i]: cos, sin of the joint's full theta; q[i]: the joint variable
 /// (used for prismatic joints). Writes each joint's axis and axis point into axes[6 i .. 6 i + 5]
 /// when axes is not null, and the end frame (after the tool) into `end`.
@@ -67,6 +115,10 @@ SINGSCOPE_INLINE void forward_kernel(const CompiledChain& c, const V* ct, const 
   const bool modified = c.convention == Convention::modified;
   for (int i = 0; i < n; ++i) {
     const CompiledJoint& j = c.joints[i];
+    if (j.origin_axis) {
+      apply_origin_axis(end, j, ct[i], st[i], q[i], axes != nullptr ? axes + 6 * i : nullptr);
+      continue;
+    }
     const V d = j.type == JointType::prismatic ? q[i] + j.d : broadcast_as(q[0], j.d);
     if (!modified && axes != nullptr)
       for (int k = 0; k < 3; ++k) axes[6 * i + k] = end.z[k], axes[6 * i + 3 + k] = end.p[k];
@@ -82,6 +134,7 @@ SINGSCOPE_INLINE void forward_kernel(const CompiledChain& c, const V* ct, const 
     apply_standard(end, broadcast_as(q[0], t.cos_theta), broadcast_as(q[0], t.sin_theta),
                    broadcast_as(q[0], t.d), t.a, t.cos_alpha, t.sin_alpha);
   }
+  if (c.has_tool_origin) apply_fixed(end, c.tool_origin.origin_rotation, c.tool_origin.origin_position);
 }
 
 /// Selected, scaled Jacobian rows into jac (column-major, row_count() x joint_count()); n and m

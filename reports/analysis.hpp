@@ -30,13 +30,25 @@ struct JointReport {
   std::string lo, hi;    ///< limits, expression syntax
 };
 
+/// One joint of a chain given by origins and axes (URDF): A = Trans(xyz) Rot_rpy Motion(q).
+struct OriginAxisReport {
+  std::string name;      ///< the URDF joint's name; "tool" for the fixed transform at the tip
+  std::string type;      ///< "R" | "P"; empty for the tool
+  std::string variable;  ///< q1 ...; empty for the tool
+  std::vector<std::string> xyz, rpy, axis;  ///< three entries each, expression syntax; axis empty for the tool
+  std::size_t folded = 0;  ///< fixed transforms (folded fixed joints) applied before xyz/rpy
+  std::string lo, hi;      ///< limits, expression syntax; empty for the tool
+};
+
 struct ManipulatorReport {
   std::string name, description, source;
   std::string convention;  ///< "standard" | "modified"
   std::vector<std::string> variables;
   std::vector<ParameterReport> parameters;
-  std::vector<JointReport> joints;
+  std::vector<JointReport> joints;  ///< DH rows; empty for a chain given by origins and axes
   std::optional<JointReport> tool;  ///< type/variable/limits empty
+  std::vector<OriginAxisReport> origins;  ///< URDF chains: the joints (then the tool), else empty
+  std::vector<std::string> assumptions;   ///< what was assumed reading the input, one sentence each
 };
 
 /// Numeric evidence at a representative point of one singularity function.

@@ -76,6 +76,21 @@ Json manipulator_json(const ManipulatorReport& m) {
   for (const auto& joint : m.joints) table.push_back(joint_json(joint, true));
   out["dh_table"] = table;
   if (m.tool) out["tool"] = joint_json(*m.tool, false);
+  if (!m.origins.empty()) {
+    Json origins = Json::array();
+    for (const auto& o : m.origins) {
+      Json j = Json{{"name", o.name}, {"xyz", strings(o.xyz)}, {"rpy", strings(o.rpy)}, {"folded_fixed", o.folded}};
+      if (!o.variable.empty()) {
+        j["type"] = o.type;
+        j["variable"] = o.variable;
+        j["axis"] = strings(o.axis);
+        j["limits"] = Json::array({o.lo, o.hi});
+      }
+      origins.push_back(j);
+    }
+    out["origin_axis_table"] = origins;
+  }
+  if (!m.assumptions.empty()) out["assumptions"] = strings(m.assumptions);
   return out;
 }
 
@@ -378,6 +393,22 @@ ManipulatorReport read_manipulator(const Node& node) {
       node.at("dh_table").fail("expected one row per joint variable");
   }
   if (node.has("tool")) m.tool = read_joint(node.at("tool"), false);
+  if (node.has("origin_axis_table")) {
+    for (const auto& item : node.at("origin_axis_table").items()) {
+      OriginAxisReport o;
+      o.name = item.string_or("name");
+      o.xyz = item.strings_or("xyz");
+      o.rpy = item.strings_or("rpy");
+      o.axis = item.strings_or("axis");
+      o.type = item.string_or("type");
+      o.variable = item.string_or("variable");
+      o.folded = static_cast<std::size_t>(item.integer_or("folded_fixed", 0));
+      const auto limits = item.strings_or("limits");
+      if (limits.size() == 2) o.lo = limits[0], o.hi = limits[1];
+      m.origins.push_back(o);
+    }
+  }
+  m.assumptions = node.strings_or("assumptions");
   return m;
 }
 

@@ -142,8 +142,8 @@ void arm_section(std::string& out, const Analysis& a) {
   const auto& m = a.manipulator;
   out += "\\section{The arm}\n";
   if (!m.description.empty()) out += escape(m.description) + "\n\n";
-  out += fmt::format("{} joints, {} Denavit--Hartenberg convention; task {} (rows {}).", m.variables.size(),
-                     escape(m.convention), tt(a.task_name.empty() ? join(a.task_rows, " ") : a.task_name),
+  out += fmt::format("{} joints, {}; task {} (rows {}).", m.variables.size(),
+                     m.origins.empty() ? escape(m.convention) + " Denavit--Hartenberg convention" : std::string("URDF origins and axes"), tt(a.task_name.empty() ? join(a.task_rows, " ") : a.task_name),
                      tt(join(a.task_rows, ", ")));
   if (!m.source.empty()) out += " Source: " + escape(m.source) + ".";
   out += "\n\n";
@@ -158,6 +158,23 @@ void arm_section(std::string& out, const Analysis& a) {
     out += "\\bottomrule\n\\end{tabular}\n";
     out += "\\caption{Denavit--Hartenberg table as given (" + escape(m.convention) +
            " convention); the joint variable is added to $\\theta_i$ (revolute) or $d_i$ (prismatic).}\n\\end{table}\n\n";
+  }
+  if (!m.origins.empty()) {
+    out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{lllllll}\n\\toprule\n";
+    out += tex_row({"joint", "URDF name", "type", "xyz", "rpy", "axis", "limits"}) + "\\midrule\n";
+    for (const auto& o : m.origins)
+      out += tex_row({o.variable.empty() ? "tool" : "$" + variable_tex(o.variable) + "$",
+                      tt(o.name) + (o.folded ? " (+" + std::to_string(o.folded) + " fixed)" : ""), escape(o.type),
+                      tt(join(o.xyz, " ")), tt(join(o.rpy, " ")), o.axis.empty() ? "" : tt(join(o.axis, " ")),
+                      o.lo.empty() ? "" : "[" + tt(o.lo) + ", " + tt(o.hi) + "]"});
+    out += "\\bottomrule\n\\end{tabular}\n";
+    out += "\\caption{Joints as URDF origins and axes: $A_i = \\mathrm{Trans}(xyz)\\,R_z(\\mathrm{yaw})R_y(\\mathrm{pitch})"
+           "R_x(\\mathrm{roll})\\,\\mathrm{Motion}(q_i)$. Equivalent DH table: not computed.}\n\\end{table}\n\n";
+  }
+  if (!m.assumptions.empty()) {
+    out += "Assumed while reading the input:\n\\begin{itemize}\n";
+    for (const auto& s : m.assumptions) out += "\\item " + escape(s) + "\n";
+    out += "\\end{itemize}\n\n";
   }
   if (!m.parameters.empty()) {
     out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{ll}\n\\toprule\nparameter & value \\\\\n\\midrule\n";

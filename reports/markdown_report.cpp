@@ -68,7 +68,8 @@ void arm_section(std::string& out, const Analysis& a) {
   const auto& m = a.manipulator;
   out += "## The arm\n\n";
   if (!m.description.empty()) out += prose(m.description) + "\n\n";
-  out += fmt::format("{} joints, {} Denavit–Hartenberg convention; task `{}` (rows {}).", m.variables.size(), m.convention,
+  out += fmt::format("{} joints, {}; task `{}` (rows {}).", m.variables.size(),
+                     m.origins.empty() ? m.convention + " Denavit–Hartenberg convention" : std::string("URDF origins and axes"),
                      a.task_name.empty() ? join(a.task_rows, " ") : a.task_name, join(a.task_rows, ", "));
   if (!m.source.empty()) out += " Source: " + prose(m.source) + ".";
   out += "\n\n";
@@ -78,6 +79,22 @@ void arm_section(std::string& out, const Analysis& a) {
       out += row({code(j.variable), j.type, math(j.a), math(j.alpha), math(j.d), math(j.theta), code("[" + j.lo + ", " + j.hi + "]")});
     }
     if (m.tool) out += row({"tool", "", math(m.tool->a), math(m.tool->alpha), math(m.tool->d), math(m.tool->theta), ""});
+    out += "\n";
+  }
+  if (!m.origins.empty()) {
+    out += "Joints as URDF origins and axes: $A_i = \\mathrm{Trans}(xyz)\\,R_z(\\mathrm{yaw})R_y(\\mathrm{pitch})R_x(\\mathrm{roll})\\,"
+           "\\mathrm{Motion}(q_i)$ (rotation about, or translation along, the axis).\n\n";
+    out += row({"joint", "URDF name", "type", "xyz", "rpy", "axis", "limits"}) + rule(7);
+    for (const auto& o : m.origins)
+      out += row({o.variable.empty() ? "tool" : code(o.variable),
+                  code(o.name) + (o.folded ? " (+" + std::to_string(o.folded) + " fixed)" : ""), o.type,
+                  code(join(o.xyz, " ")), code(join(o.rpy, " ")), o.axis.empty() ? "" : code(join(o.axis, " ")),
+                  o.lo.empty() ? "" : code("[" + o.lo + ", " + o.hi + "]")});
+    out += "\nEquivalent DH table: not computed.\n\n";
+  }
+  if (!m.assumptions.empty()) {
+    out += "Assumed while reading the input:\n\n";
+    for (const auto& s : m.assumptions) out += "- " + prose(s) + "\n";
     out += "\n";
   }
   if (!m.parameters.empty()) {

@@ -19,7 +19,8 @@ void arm_section(std::string& out, const Analysis& a) {
   out += "Arm\n";
   if (!m.description.empty()) out += "  " + m.description + "\n";
   if (!m.source.empty()) out += "  source: " + m.source + "\n";
-  out += fmt::format("  {} joints, {} DH convention, task {} ({})\n", m.variables.size(), m.convention,
+  out += fmt::format("  {} joints, {}, task {} ({})\n", m.variables.size(),
+                     m.origins.empty() ? m.convention + " DH convention" : std::string("URDF origins and axes"),
                      a.task_name.empty() ? join(a.task_rows, " ") : a.task_name, join(a.task_rows, " "));
   if (!m.joints.empty()) {
     std::vector<std::vector<std::string>> rows{{"joint", "type", "a", "alpha", "d", "theta", "limits"}};
@@ -27,6 +28,17 @@ void arm_section(std::string& out, const Analysis& a) {
     if (m.tool) rows.push_back({"tool", "", m.tool->a.text, m.tool->alpha.text, m.tool->d.text, m.tool->theta.text, ""});
     out += detail::aligned_table(rows, "  ");
   }
+  if (!m.origins.empty()) {
+    out += "  joints as URDF origins and axes: A = Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll) Motion(q about / along axis)\n";
+    std::vector<std::vector<std::string>> rows{{"joint", "URDF name", "type", "xyz", "rpy", "axis", "limits"}};
+    for (const auto& o : m.origins)
+      rows.push_back({o.variable.empty() ? "tool" : o.variable, o.name + (o.folded ? " (+" + std::to_string(o.folded) + " fixed)" : ""),
+                      o.type, join(o.xyz, " "), join(o.rpy, " "), join(o.axis, " "),
+                      o.lo.empty() ? "" : "[" + o.lo + ", " + o.hi + "]"});
+    out += detail::aligned_table(rows, "  ");
+    out += "  equivalent DH table: not computed\n";
+  }
+  for (const auto& s : m.assumptions) out += "  assumed: " + s + "\n";
   if (!m.parameters.empty()) {
     std::vector<std::string> given, symbolic;
     for (const auto& p : m.parameters) {

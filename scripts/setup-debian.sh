@@ -8,7 +8,7 @@ packages=(
   g++ cmake make pkg-config
   libginac-dev libcln-dev libflint-dev libgmp-dev libsingular4-dev singular
   libeigen3-dev libboost-test-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
-  libbenchmark-dev liborocos-kdl-dev
+  libbenchmark-dev liborocos-kdl-dev liburdfdom-dev
   python3-jsonschema
   clang-14 libclang-rt-14-dev
   texlive-latex-base texlive-latex-recommended texlive-pictures librsvg2-bin

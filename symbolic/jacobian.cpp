@@ -26,8 +26,6 @@ std::vector<Transform> poses_in(const Kinematics& kin, int K) {
   return pose;
 }
 
-Vec3 z_axis(const Transform& t) { return {t.R[0][2], t.R[1][2], t.R[2][2]}; }
-
 bool is_zero(const Vec3& v) {
   return v[0].is_zero() && v[1].is_zero() && v[2].is_zero();
 }
@@ -47,7 +45,7 @@ SymbolicJacobian geometric_jacobian(const Kinematics& kin, int frame, std::optio
   J.m.assign(6, std::vector<ex>(static_cast<std::size_t>(n), ex(0)));
   for (int j = 0; j < n; ++j) {
     const Transform& axis = pose[static_cast<std::size_t>(kin.axis_frame(j))];
-    const Vec3 z = z_axis(axis);
+    const Vec3 z = kin.axis_direction(axis, j);
     Vec3 v = z, w{0, 0, 0};
     if (kin.chain().joints[static_cast<std::size_t>(j)].type == JointType::revolute) {
       v = cross(z, subtract(P, axis.p, ring), ring);
@@ -72,7 +70,7 @@ std::optional<int> wrist_centre_frame(const Kinematics& kin) {
     bool on_all = true;
     for (int j = n - 3; j < n && on_all; ++j) {
       const Transform axis = kin.relative(w, kin.axis_frame(j));  // in frame w, whose origin is 0
-      on_all = is_zero(cross(z_axis(axis), axis.p, ring));
+      on_all = is_zero(cross(kin.axis_direction(axis, j), axis.p, ring));
     }
     if (on_all) return w;
   }

@@ -24,15 +24,27 @@ struct Transform {
 /// in the base is A_1 ... A_k, with
 ///   standard: A_i = Rot_z(theta_i) Trans_z(d_i) Trans_x(a_i) Rot_x(alpha_i)
 ///   modified: A_i = Rot_x(alpha_{i-1}) Trans_x(a_{i-1}) Rot_z(theta_i) Trans_z(d_i)
-/// (CONTRACT 4.1; theta_i = offset + q_i for R, d_i = offset + q_i for P).
+/// (CONTRACT 4.1; theta_i = offset + q_i for R, d_i = offset + q_i for P), and for a joint given
+/// by an origin and an axis k (URDF)
+///   A_i = Trans(xyz_i) Rot_z(yaw_i) Rot_y(pitch_i) Rot_x(roll_i) Motion_i,
+/// Motion_i the rotation by q_i about k (Rodrigues) or the translation q_i k. Such a joint's axis
+/// passes through the origin of frame i and is k in frame i's coordinates (the motion leaves
+/// its own axis fixed). The tool is a DH row (standard form), a URDF origin, or both in turn.
 class Kinematics {
  public:
   Kinematics(const Chain& chain, TrigRing& ring);
 
   /// Number of the last frame: n, or n + 1 with a tool.
   int end_frame() const { return static_cast<int>(links_.size()); }
-  /// Frame whose z axis is joint j's axis (0-based j): j for standard DH, j + 1 for modified.
+  /// Frame whose origin lies on joint j's axis and in which the axis is joint_axis(j) (0-based j):
+  /// j for standard DH, j + 1 for modified DH and for origin-axis (URDF) joints.
   int axis_frame(int joint) const;
+  /// Direction of joint j's axis in axis_frame(j) coordinates: (0, 0, 1) for DH joints, the
+  /// URDF axis otherwise.
+  Vec3 joint_axis(int joint) const;
+  /// Joint j's axis direction given the pose of axis_frame(j) in some frame K (result in K):
+  /// the z column for DH joints, R k otherwise.
+  Vec3 axis_direction(const Transform& axis_pose, int joint) const;
   /// Pose of frame `to` expressed in frame `from` (either may be 0 ... end_frame()).
   Transform relative(int from, int to) const;
   /// Pose of the last frame (or tool) in the base frame.

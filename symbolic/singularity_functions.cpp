@@ -85,8 +85,9 @@ JointRoles joint_roles(const Kinematics& kin, const std::vector<TaskRow>& rows) 
     while (prev >= 0 && chain.joints[static_cast<std::size_t>(prev)].type != JointType::revolute) --prev;
     if (prev < 0) break;
     const Transform rel = kin.relative(kin.axis_frame(prev), kin.axis_frame(j));
-    const Vec3 z{rel.R[0][2], rel.R[1][2], rel.R[2][2]};
-    if (z[0].is_zero() && z[1].is_zero()) roles.elbow = j;
+    // Joint j's axis in prev's axis frame, parallel to prev's own axis there.
+    const Vec3 w = cross(kin.joint_axis(prev), kin.axis_direction(rel, j), kin.ring());
+    if (w[0].is_zero() && w[1].is_zero() && w[2].is_zero()) roles.elbow = j;
   }
   return roles;
 }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "manipulators/catalogue.hpp"
+#include "manipulators/parallel.hpp"
 
 namespace {
 
@@ -58,7 +59,14 @@ BOOST_AUTO_TEST_CASE(list_shows_every_built_in_arm_in_aligned_columns) {
   BOOST_TEST(r.err.empty());
   std::istringstream lines(r.out);
   std::size_t count = 0, description_column = 0;
+  const std::size_t serial = singscope::catalogue().size();
   for (std::string line; std::getline(lines, line); ++count) {
+    if (count >= serial) {  // then the parallel mechanisms, in the same columns
+      const auto& p = singscope::parallel_catalogue().at(count - serial);
+      BOOST_TEST(line.starts_with(p.name + " "), line);
+      BOOST_TEST(line.ends_with("(parallel)"), line);
+      continue;
+    }
     const auto& e = singscope::catalogue().at(count);
     BOOST_TEST(line.starts_with(e.name + " "), line);
     BOOST_TEST(line.ends_with(e.description), line);
@@ -69,7 +77,7 @@ BOOST_AUTO_TEST_CASE(list_shows_every_built_in_arm_in_aligned_columns) {
     joints << ' ' << e.joints << "  ";
     BOOST_TEST(line.find(joints.str()) != std::string::npos, line);
   }
-  BOOST_TEST(count == singscope::catalogue().size());
+  BOOST_TEST(count == serial + singscope::parallel_catalogue().size());
 }
 
 BOOST_AUTO_TEST_CASE(help_and_version) {

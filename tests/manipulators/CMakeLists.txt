@@ -2,3 +2,6 @@
 singscope_add_test(expression SOURCES test_expression.cpp LIBS singscope::manipulators)
 singscope_add_test(dh_file SOURCES test_dh_file.cpp LIBS singscope::manipulators)
 singscope_add_test(catalogue SOURCES test_catalogue.cpp LIBS singscope::manipulators)
+singscope_add_test(urdf SOURCES test_urdf.cpp LIBS singscope::manipulators)
+target_compile_definitions(test_urdf PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+add_dependencies(test_urdf singscope)

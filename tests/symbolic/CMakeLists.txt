@@ -12,6 +12,10 @@ if(TARGET singscope::pipeline)
   singscope_add_test(genericity_catalogue SOURCES test_genericity_catalogue.cpp
                      LIBS singscope::pipeline singscope::manipulators)
 endif()
+if(TARGET singscope::pipeline)
+  singscope_add_test(urdf_kinematics SOURCES test_urdf_kinematics.cpp
+                     LIBS singscope::pipeline singscope::manipulators singscope::numeric Eigen3::Eigen)
+endif()
 if(TARGET singscope::symbolic)
   singscope_add_test(parallel SOURCES test_parallel.cpp LIBS singscope::symbolic)
 endif()
