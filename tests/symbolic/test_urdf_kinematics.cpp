@@ -1,7 +1,8 @@
 // Kinematics of URDF arms (origin + axis joints): symbolic frames, symbolic and compiled Jacobians
 // against an independent numeric 4x4 product written here with Eigen; URDF UR5 and PUMA 560 against
-// their DH versions (same det J, same singularity functions up to the joint-offset map); the whole
-// analysis of a URDF arm with its numeric verification.
+// their DH versions (same det J, same singularity functions up to the joint-offset map); every
+// catalogue arm written as URDF (same Jacobian); the whole analysis of a URDF arm with its
+// numeric verification.
 #define BOOST_TEST_MODULE urdf_kinematics
 #include <boost/test/unit_test.hpp>
 
@@ -234,6 +235,52 @@ void check_same_singularities(const Chain& urdf_chain, const Chain& dh_chain, co
   }
 }
 
+/// A URDF text for a DH chain, written independently of singscope's reader: per joint a fixed joint
+/// with the previous link's constant part, then the joint with its theta offset (and d for a
+/// prismatic joint) as origin about z; standard rows leave Tz(d) Tx(a) Rx(alpha) to the next
+/// origin, modified rows put Tx(a) Rx(alpha) before theta. Joint variables equal the DH ones.
+std::string urdf_of(const Chain& c) {
+  auto num = [&](const GiNaC::ex& e) {
+    std::ostringstream os;
+    os.precision(17);
+    os << to_double(e, c);
+    return os.str();
+  };
+  std::ostringstream out;
+  int link = 0, fixed = 0;
+  out << "<robot name=\"" << "dh" << "\">\n  <link name=\"l0\"/>\n";
+  auto add = [&](const std::string& type, const std::string& xyz, const std::string& rpy, const std::string& extra) {
+    out << "  <link name=\"l" << link + 1 << "\"/>\n  <joint name=\"" << (type == "fixed" ? "f" + std::to_string(fixed++) : "j" + std::to_string(link))
+        << "\" type=\"" << type << "\"><parent link=\"l" << link << "\"/><child link=\"l" << link + 1
+        << "\"/><origin xyz=\"" << xyz << "\" rpy=\"" << rpy << "\"/>" << extra << "</joint>\n";
+    ++link;
+  };
+  const bool modified = c.convention == Convention::modified;
+  std::string rest_d = "0";  // Tz(d) of the previous revolute standard / modified row
+  for (const Joint& j : c.joints) {
+    const bool prismatic = j.type == JointType::prismatic;
+    const std::string limit = "<axis xyz=\"0 0 1\"/><limit lower=\"" + num(j.limits.lo) + "\" upper=\"" + num(j.limits.hi) +
+                              "\" effort=\"1\" velocity=\"1\"/>";
+    if (modified) {
+      add("fixed", "0 0 " + rest_d, "0 0 0", "");
+      add("fixed", num(j.dh.a) + " 0 0", num(j.dh.alpha) + " 0 0", "");
+    }
+    add(prismatic ? "prismatic" : "revolute", "0 0 " + (prismatic ? num(j.dh.d) : std::string("0")), "0 0 " + num(j.dh.theta), limit);
+    if (modified) {
+      rest_d = prismatic ? "0" : num(j.dh.d);
+    } else {
+      add("fixed", num(j.dh.a) + " 0 " + (prismatic ? std::string("0") : num(j.dh.d)), num(j.dh.alpha) + " 0 0", "");
+    }
+  }
+  if (modified) add("fixed", "0 0 " + rest_d, "0 0 0", "");
+  if (c.tool) {
+    add("fixed", "0 0 " + num(c.tool->d), "0 0 " + num(c.tool->theta), "");
+    add("fixed", num(c.tool->a) + " 0 0", num(c.tool->alpha) + " 0 0", "");
+  }
+  out << "</robot>\n";
+  return out.str();
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(forward_kinematics_and_jacobians_match_an_independent_product) {
@@ -286,4 +333,41 @@ BOOST_AUTO_TEST_CASE(the_whole_analysis_of_a_urdf_arm_agrees_numerically) {
   BOOST_TEST(a.determinant.factors.size() == 3u);
   BOOST_TEST(a.manipulator.origins.size() == 7u);  // six joints and the tool
   BOOST_TEST(a.manipulator.assumptions.size() == 3u);
+}
+
+BOOST_AUTO_TEST_CASE(every_catalogue_arm_written_as_urdf_has_the_same_jacobian) {
+  // DH -> URDF for the whole catalogue: the same base frame, axes and end point, so the geometric
+  // Jacobian in the base frame is the same matrix, symbolically (evaluated) and compiled.
+  int arms = 0;
+  for (const CatalogueEntry& e : catalogue()) {
+    const Chain dh = builtin(e.name);
+    if (dh.size() == 0) continue;
+    bool numeric_values = true;
+    for (const Parameter& p : dh.parameters) numeric_values = numeric_values && p.value.has_value();
+    if (!numeric_values) continue;
+    const Chain urdf_chain = parse_urdf(urdf_of(dh), e.name + ".urdf");
+    BOOST_REQUIRE(urdf_chain.size() == dh.size());
+    symbolic::TrigRing ring_d(dh), ring_u(urdf_chain);
+    symbolic::Kinematics kin_d(dh, ring_d), kin_u(urdf_chain, ring_u);
+    const symbolic::SymbolicJacobian jd = symbolic::geometric_jacobian(kin_d, 0), ju = symbolic::geometric_jacobian(kin_u, 0);
+    const std::vector<TaskRow> rows(all_task_rows.begin(), all_task_rows.end());
+    const numeric::CompiledChain cu = numeric::compile(to_numeric(urdf_chain, rows)),
+                                 cd = numeric::compile(to_numeric(dh, rows));
+    std::mt19937_64 rng(17);
+    for (int n = 0; n < 10; ++n) {
+      const std::vector<double> q = random_configuration(dh, rng);
+      const GiNaC::exmap pd = point_of(dh, ring_d, q), pu = point_of(urdf_chain, ring_u, q);
+      const Eigen::MatrixXd nu = numeric::jacobian(cu, q), nd = numeric::jacobian(cd, q);
+      for (std::size_t r = 0; r < 6; ++r)
+        for (std::size_t col = 0; col < dh.size(); ++col) {
+          const double expected = evaluate(jd.m[r][col], pd);
+          BOOST_TEST(std::abs(evaluate(ju.m[r][col], pu) - expected) <= 1e-12, e.name << " J" << r << col);
+          const auto R = static_cast<Eigen::Index>(r), C = static_cast<Eigen::Index>(col);
+          BOOST_TEST(std::abs(nu(R, C) * (r < 3 ? cu.reach : 1.0) - nd(R, C) * (r < 3 ? cd.reach : 1.0)) <= 1e-12,
+                     e.name << " compiled J" << r << col);
+        }
+    }
+    ++arms;
+  }
+  BOOST_TEST(arms >= 15);
 }
