@@ -176,6 +176,16 @@ Vec3 snap_rpy(const Vec3& rpy, const char* text, const std::string& what, std::v
     const double k = std::round(v / (M_PI / 2));
     const ex exact = GiNaC::numeric(static_cast<long>(k)) * GiNaC::Pi / 2;
     const double error = std::abs(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(rpy[i] - exact)).to_double());
+    if (error > urdf_right_angle_tolerance && error <= urdf_near_right_angle) {
+      std::ostringstream os;
+      os.precision(2);
+      os << what << ": rpy " << names[i] << " " << (i < words.size() ? words[i] : to_expression_string(rpy[i]))
+         << " is " << error << " rad from " << right_angles(static_cast<long>(k))
+         << ", more than the tolerance " << urdf_right_angle_tolerance
+         << ", so it stays the exact constant angle " << to_expression_string(rpy[i])
+         << " (give more digits of " << right_angles(static_cast<long>(k)) << " for the exact right angle)";
+      assumptions.push_back(os.str());
+    }
     if (error > urdf_right_angle_tolerance || (rpy[i] - exact).is_zero()) continue;
     out[i] = exact;
     std::ostringstream os;

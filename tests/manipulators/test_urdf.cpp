@@ -123,6 +123,16 @@ BOOST_AUTO_TEST_CASE(axis_defaults_and_tiny_angles) {
   BOOST_TEST(contains(c.assumptions[2], "<limit"));
 }
 
+BOOST_AUTO_TEST_CASE(right_angles_with_too_few_digits_stay_exact_and_are_reported) {
+  // ur_description's older xacro computed pi/2 as 1.570796325 (1.8e-9 from pi/2).
+  const std::string text = robot("a b", joint("j", "continuous", "a", "b", "    <origin rpy=\"0 1.570796325 0\"/>\n"));
+  const Chain c = parse_urdf(text, "t.urdf");
+  BOOST_TEST(same(c.joints[0].origin_axis->rpy, Vec3{0, numeric(62831853, 40000000), 0}));
+  BOOST_REQUIRE(c.assumptions.size() == 1u);
+  BOOST_TEST(contains(c.assumptions[0], "pitch 1.570796325 is 1.8e-09 rad from pi/2"), c.assumptions[0]);
+  BOOST_TEST(contains(c.assumptions[0], "stays the exact constant angle 62831853/40000000"), c.assumptions[0]);
+}
+
 BOOST_AUTO_TEST_CASE(chain_selection) {
   const std::string tree = robot("base arm1 arm2 hand finger_l finger_r",
       joint("j1", "revolute", "base", "arm1", "    <axis xyz=\"0 0 1\"/>\n    <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>\n") +
