@@ -7,6 +7,7 @@
 #include "cli/parallel_input.hpp"
 #include "cli/robot_input.hpp"
 #include "cli/verbs.hpp"
+#include "cli/watchdog.hpp"
 #include "reports/render.hpp"
 
 namespace singscope::cli {
@@ -20,13 +21,16 @@ Verb add_analyze_verb(CLI::App& app) {
   add_robot_options(*command, *robot);
   add_analysis_options(*command, *opts);
   return {command, [robot, opts] {
+            Watchdog watchdog(opts->timeout);
             const Format format = parse_format(opts->format, {Format::text, Format::md, Format::tex, Format::json});
             pipeline::AnalyzeOptions options = to_pipeline_options(*opts);
             options.pictures = !opts->output.empty() && (format == Format::md || format == Format::tex);
             const auto mechanism = load_parallel(robot->robot);
             const Analysis analysis =
                 mechanism ? pipeline::analyze(*mechanism, options) : pipeline::analyze(load_robot(*robot), options);
+            watchdog.disarm();
             emit_report(analysis, format, *opts);
+            if (!analysis.complete) std::cerr << partial_analysis_message(opts->timeout) << '\n';
             return analysis.complete ? 0 : 3;
           }};
 }

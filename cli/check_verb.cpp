@@ -9,6 +9,7 @@
 #include "cli/requirements.hpp"
 #include "cli/robot_input.hpp"
 #include "cli/verbs.hpp"
+#include "cli/watchdog.hpp"
 #include "manipulators/errors.hpp"
 #include "reports/json_report.hpp"
 
@@ -48,6 +49,7 @@ Verb add_check_verb(CLI::App& app) {
             if (require->empty() && baseline->empty())
               throw InputError("check needs at least one --require or --baseline; requirements: generic, "
                                "not-degenerate, agreement, generic-within-limits");
+            Watchdog watchdog(opts->timeout);
             const Chain chain = load_robot(*robot);
             std::optional<Analysis> stored;
             if (!baseline->empty()) stored = read_baseline(*baseline);
@@ -55,6 +57,7 @@ Verb add_check_verb(CLI::App& app) {
             const bool wants_agreement = std::find(require->begin(), require->end(), "agreement") != require->end();
             options.numeric = !opts->no_numeric || wants_agreement;
             const Analysis analysis = pipeline::analyze(chain, options);
+            watchdog.disarm();
             if (!opts->output.empty()) emit_report(analysis, parse_format(opts->format, {Format::text, Format::md, Format::tex, Format::json}), *opts);
             std::vector<RequirementResult> results;
             for (const std::string& r : *require) results.push_back(judge(r, analysis));
@@ -70,6 +73,7 @@ Verb add_check_verb(CLI::App& app) {
             }
             if (!analysis.complete) {
               std::cout << "FAIL complete: the analysis hit a limit (--timeout); some verdicts are undecided\n";
+              std::cerr << partial_analysis_message(opts->timeout) << '\n';
               return 3;
             }
             return all ? 0 : 1;

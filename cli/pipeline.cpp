@@ -6,6 +6,7 @@
 #include "manipulators/errors.hpp"
 #include "manipulators/to_numeric.hpp"
 #include "symbolic/expression_text.hpp"
+#include "symbolic/limits.hpp"
 
 namespace singscope::pipeline {
 
@@ -99,6 +100,7 @@ Analysis analyze(const Chain& input, const AnalyzeOptions& options) {
   options.validate();
   const auto t0 = std::chrono::steady_clock::now();
   const Chain chain = with_task(input, options.task);
+  symbolic::set_stage("the Jacobian and det J (expansion, factoring)");
   symbolic::TrigRing ring(chain);
   symbolic::Kinematics kin(chain, ring);
   const std::vector<TaskRow> rows = symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0));
@@ -117,6 +119,7 @@ Analysis analyze(const Chain& input, const AnalyzeOptions& options) {
                       a.task_name + " anywhere; choose another task (--task) or fix the design");
 
   const auto tg = std::chrono::steady_clock::now();
+  symbolic::set_stage("genericity");
   symbolic::Deadline deadline;
   if (options.timeout_seconds > 0)
     deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -124,7 +127,11 @@ Analysis analyze(const Chain& input, const AnalyzeOptions& options) {
   detail::add_genericity(a, chain, ring, kin, det, deadline);
   a.timings.genericity_seconds = seconds_since(tg);
 
-  if (options.numeric && !det.degenerate) {
+  if (options.numeric && !det.degenerate && deadline && std::chrono::steady_clock::now() >= *deadline) {
+    a.notes.push_back("numeric verification skipped: the time limit (--timeout) was reached before it");
+    a.complete = false;
+  } else if (options.numeric && !det.degenerate) {
+    symbolic::set_stage("numeric sampling");
     const auto tn = std::chrono::steady_clock::now();
     std::vector<std::string> missing;
     for (const Parameter& p : chain.parameters)
@@ -139,6 +146,7 @@ Analysis analyze(const Chain& input, const AnalyzeOptions& options) {
     }
     a.timings.numeric_seconds = seconds_since(tn);
   }
+  symbolic::set_stage("the report");
   a.timings.total_seconds = seconds_since(t0);
   return a;
 }

@@ -189,7 +189,7 @@ void add_genericity(Analysis& a, const Chain& chain, symbolic::TrigRing& ring, c
       g.task = p.task;
       for (int j : p.joints) g.joints.push_back(chain.joints[static_cast<std::size_t>(j)].variable);
       g.verdict = "undecided";
-      g.method = std::string("time limit reached: ") + e.what();
+      g.method = std::string("limit reached: ") + e.what();
       g.explanation = explain(g);
       a.genericity.push_back(g);
       a.complete = false;

@@ -14,6 +14,7 @@ add_library(singscope_symbolic
   numeric_form.cpp
   expression_text.cpp
   parallel_jacobians.cpp
+  limits.cpp
 )
 add_library(singscope::symbolic ALIAS singscope_symbolic)
 target_link_libraries(singscope_symbolic

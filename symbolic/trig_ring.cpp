@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "manipulators/symbols.hpp"
+#include "symbolic/limits.hpp"
 
 namespace singscope::symbolic {
 
@@ -129,6 +130,7 @@ std::pair<ex, ex> TrigRing::cos_sin(const ex& angle_in) {
 
 ex TrigRing::normal_form(const ex& e) const {
   ex out = e.expand();
+  check_terms(out, "a normal form");
   for (const TrigVariable& t : trig_) {
     const int deg = out.degree(t.sin);
     if (deg < 2) continue;
@@ -140,6 +142,7 @@ ex TrigRing::normal_form(const ex& e) const {
       reduced += coeff * GiNaC::pow(t.sin, k % 2) * GiNaC::pow(one_minus_c2, k / 2);
     }
     out = reduced.expand();
+    check_terms(out, "a normal form");
   }
   return out;
 }

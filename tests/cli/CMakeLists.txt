@@ -7,3 +7,8 @@ singscope_add_test(end_to_end SOURCES test_end_to_end.cpp LIBS singscope::manipu
 target_compile_definitions(test_end_to_end PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
 add_dependencies(test_end_to_end singscope)
 set_tests_properties(end_to_end PROPERTIES TIMEOUT 900)
+
+singscope_add_test(robustness SOURCES test_robustness.cpp LIBS singscope::manipulators nlohmann_json::nlohmann_json)
+target_compile_definitions(test_robustness PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+add_dependencies(test_robustness singscope)
+set_tests_properties(robustness PROPERTIES TIMEOUT 900)

@@ -276,17 +276,18 @@ BOOST_AUTO_TEST_CASE(paul_and_craig_puma_give_the_same_factors) {
 namespace {
 
 /// A random DH table as a DH file: both conventions, R and P joints, twists 0, +-pi/2, pi and
-/// atan(3/4)-type angles, zero lengths drawn on purpose, some lengths as named parameters.
+/// atan(3/4)-type angles, zero lengths drawn on purpose, some lengths as named parameters: L with a
+/// value, M without one (purely symbolic: the exact checks only).
 std::string random_arm(std::mt19937_64& rng, int joints) {
   auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
   static const char* twists[] = {"0", "pi/2", "-pi/2", "pi", "atan(3/4)", "-atan(5/12)"};
-  static const char* lengths[] = {"0", "0", "1/2", "3/10", "-2/5", "L"};
+  static const char* lengths[] = {"0", "0", "1/2", "3/10", "-2/5", "L", "M"};
   std::string yaml = "name: random\nconvention: " + std::string(pick(2) ? "standard" : "modified") +
-                     "\nparameters: {L: 0.35}\njoints:\n";
+                     "\nparameters: {L: 0.35, M: ~}\njoints:\n";
   for (int j = 0; j < joints; ++j) {
     const bool prismatic = pick(5) == 0;
-    yaml += "  - {type: " + std::string(prismatic ? "P" : "R") + ", a: " + lengths[pick(6)] +
-            ", alpha: " + twists[pick(6)] + (prismatic ? ", theta: " + std::string(twists[pick(4)]) : ", d: " + std::string(lengths[pick(6)])) +
+    yaml += "  - {type: " + std::string(prismatic ? "P" : "R") + ", a: " + lengths[pick(7)] +
+            ", alpha: " + twists[pick(6)] + (prismatic ? ", theta: " + std::string(twists[pick(4)]) : ", d: " + std::string(lengths[pick(7)])) +
             (prismatic ? ", limits: [0.2, 1.2]" : "") + "}\n";
   }
   return yaml;
@@ -295,7 +296,7 @@ std::string random_arm(std::mt19937_64& rng, int joints) {
 /// Seed and count from the command line: test_singularity_functions -- --seed S --count N.
 std::pair<unsigned, int> seed_and_count() {
   unsigned seed = 1;
-  int count = 120;
+  int count = 200;
   const auto& suite = boost::unit_test::framework::master_test_suite();
   for (int i = 1; i + 1 < suite.argc; ++i) {
     if (std::string(suite.argv[i]) == "--seed") seed = static_cast<unsigned>(std::stoul(suite.argv[i + 1]));
@@ -322,7 +323,7 @@ BOOST_AUTO_TEST_CASE(random_dh_tables_factor_exactly_and_match_the_numeric_jacob
       if (joints != 3) chain.task = joints == 2 ? named_task("planar-position") : named_task("position");
       AnalysedArm a = analyse(std::move(chain));
       check_product(a);
-      check_numeric(a, 6, seed + static_cast<unsigned>(k));
+      if (yaml.find(": M") == std::string::npos) check_numeric(a, 6, seed + static_cast<unsigned>(k));
     }
   }
 }

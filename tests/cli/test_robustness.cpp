@@ -1,0 +1,134 @@
+// Limits that hold and reports that validate (issue 8): every JSON report of seeded random arms
+// validates against the schema, --timeout ends even a non-interruptible stage with exit 3 and the
+// contract's message, and the expression-size limit is exit 3 naming what was reached.
+//
+// Command line (after `--`): `--seed S` and `--count N` for the random arms (defaults 1 and 40),
+// e.g. `test_robustness -- --seed 9 --count 200`.
+#define BOOST_TEST_MODULE robustness
+#include <boost/test/unit_test.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+#include <random>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/support/test_support.hpp"
+
+using namespace singscope::test;
+
+namespace {
+
+const std::string exe = quoted(SINGSCOPE_EXE);
+
+long command_line_value(const std::string& name, long fallback) {
+  const auto& suite = boost::unit_test::framework::master_test_suite();
+  for (int i = 1; i + 1 < suite.argc; ++i)
+    if (suite.argv[i] == name) return std::stol(suite.argv[i + 1]);
+  return fallback;
+}
+
+/// A random DH file: both conventions, R and P joints, twists 0, +-pi/2, pi and atan(3/4)-type
+/// angles, zero lengths, a parameter with a value (L) and one without (M).
+std::string random_arm(std::mt19937_64& rng, int joints) {
+  auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
+  static const char* twists[] = {"0", "pi/2", "-pi/2", "pi", "atan(3/4)", "-atan(5/12)"};
+  static const char* lengths[] = {"0", "0", "1/2", "3/10", "-2/5", "L", "M"};
+  const bool symbolic = pick(4) == 0;
+  std::string yaml = "name: random\nconvention: " + std::string(pick(2) ? "standard" : "modified") +
+                     "\nparameters: {L: 0.35" + (symbolic ? ", M: ~" : "") + "}\njoints:\n";
+  const int last_length = symbolic ? 7 : 6;
+  for (int j = 0; j < joints; ++j) {
+    const bool prismatic = pick(5) == 0;
+    yaml += "  - {type: " + std::string(prismatic ? "P" : "R") + ", a: " + lengths[pick(last_length)] +
+            ", alpha: " + twists[pick(6)] +
+            (prismatic ? ", theta: " + std::string(twists[pick(4)]) : ", d: " + std::string(lengths[pick(last_length)])) +
+            (prismatic ? ", limits: [0.2, 1.2]" : "") + "}\n";
+  }
+  yaml += std::string("task: ") + (joints == 2 ? "planar-position" : "position") + "\n";
+  return yaml;
+}
+
+/// A 16-joint arm whose maximal minors take far longer than any test may wait.
+std::string sixteen_joint_arm() {
+  std::mt19937_64 rng(16);
+  std::string yaml = "name: long\nconvention: standard\njoints:\n";
+  static const char* twists[] = {"pi/2", "-pi/2", "atan(3/4)"};
+  for (int j = 0; j < 16; ++j)
+    yaml += "  - {type: R, a: " + std::to_string(1 + rng() % 9) + "/10, d: " + std::to_string(rng() % 5) +
+            "/10, alpha: " + twists[rng() % 3] + "}\n";
+  return yaml + "task: spatial\n";
+}
+
+double seconds_of(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(every_report_of_random_arms_validates_against_the_schema) {
+  const long seed = command_line_value("--seed", 1), count = command_line_value("--count", 40);
+  std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+  ScratchDir dir("singscope-robust");
+  std::string reports;
+  for (long k = 0; k < count; ++k) {
+    const int joints = 2 + static_cast<int>(rng() % 2);  // 2 or 3 joints, tasks of matching size
+    const std::string yaml = random_arm(rng, joints);
+    const auto arm = dir.path() / ("arm" + std::to_string(k) + ".yaml");
+    write_file(arm, yaml);
+    const auto report = dir.path() / ("arm" + std::to_string(k) + ".json");
+    const SplitResult r = run_split(exe + " analyze " + quoted(arm) + " --format json --samples 2000 --timeout 20 -o " +
+                                        quoted(report), dir.path());
+    BOOST_TEST_CONTEXT("seed " << seed << ", arm " << k << " (exit " << r.status << "):\n" << yaml << r.err) {
+      BOOST_TEST_REQUIRE((r.status == 0 || r.status == 3));
+      if (r.status == 3) {  // the limit was reached: said on stderr, and no report or a partial one
+        BOOST_TEST(r.err.find("time limit of 20 s reached") != std::string::npos);
+        if (!std::filesystem::exists(report)) continue;
+      }
+      const auto j = nlohmann::json::parse(read_file(report));
+      BOOST_TEST(j["complete"].get<bool>() == (r.status == 0));
+      reports += " " + quoted(report);
+    }
+  }
+  const CommandResult v = run("/usr/bin/python3 " + quoted(source_dir() / "tests/reports/validate_report.py") + " " +
+                              quoted(source_dir() / "reports/schema/singscope.report.schema.json") + reports);
+  BOOST_TEST(v.status == 0, "seed " << seed << ": " << v.output);
+}
+
+BOOST_AUTO_TEST_CASE(timeout_ends_a_determinant_that_cannot_be_interrupted) {
+  ScratchDir dir("singscope-robust");
+  const auto arm = dir.path() / "long.yaml", out = dir.path() / "report.json";
+  write_file(arm, sixteen_joint_arm());
+  for (const auto& [verb, requirement] : std::vector<std::pair<std::string, std::string>>{{"analyze", ""}, {"check", " --require generic"}}) {
+    SplitResult r;
+    const double seconds = seconds_of([&, v = verb, req = requirement] {
+      r = run_split(exe + " " + v + " " + quoted(arm) + req + " --timeout 0.001 -o " + quoted(out), dir.path());
+    });
+    BOOST_TEST_CONTEXT(verb << ": " << r.err) {
+      BOOST_TEST(r.status == 3);
+      BOOST_TEST(r.err.find("time limit of 0.001 s reached during the Jacobian and det J") != std::string::npos);
+      BOOST_TEST(r.err.find("try --no-numeric, fewer --samples, or a larger --timeout") != std::string::npos);
+      BOOST_TEST(r.out.empty());
+      BOOST_TEST(!std::filesystem::exists(out));  // nothing partial written
+      BOOST_TEST(seconds < 2.5);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(expression_size_limit_is_exit_3_with_what_was_reached) {
+  // SINGSCOPE_MAX_TERMS lowers symbolic::max_terms() (symbolic/limits.hpp) so that the limit is
+  // reached on an arm of test size; the default is 200000.
+  ScratchDir dir("singscope-robust");
+  const auto arm = dir.path() / "long.yaml";
+  write_file(arm, sixteen_joint_arm());
+  const SplitResult r = run_split("SINGSCOPE_MAX_TERMS=2000 " + exe + " analyze " + quoted(arm) + " --timeout 60", dir.path());
+  BOOST_TEST(r.status == 3, r.err);
+  BOOST_TEST(r.err.find("expression-size limit reached during the Jacobian and det J") != std::string::npos, r.err);
+  BOOST_TEST(r.err.find("more than the limit of 2000") != std::string::npos, r.err);
+  BOOST_TEST(r.out.empty());
+}
