@@ -22,10 +22,13 @@ namespace singscope::pipeline::detail {
 namespace {
 
 std::string describe_direction(const Eigen::VectorXd& u, const std::vector<std::string>& rows) {
-  // The dominant components of the degenerate task direction, in words.
+  // The dominant components of a unit direction, in words: "q3 - q4 + q6".
   std::string out;
-  for (Eigen::Index i = 0; i < u.size(); ++i)
-    if (std::abs(u[i]) >= 0.3) out += (out.empty() ? "" : " + ") + std::string(u[i] < 0 ? "-" : "") + rows[static_cast<std::size_t>(i)];
+  for (Eigen::Index i = 0; i < u.size(); ++i) {
+    if (std::abs(u[i]) < 0.3) continue;
+    const std::string& name = rows[static_cast<std::size_t>(i)];
+    out += out.empty() ? (u[i] < 0 ? "-" + name : name) : (u[i] < 0 ? " - " : " + ") + name;
+  }
   return out.empty() ? "a mixed direction" : out;
 }
 
