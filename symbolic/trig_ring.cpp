@@ -119,9 +119,19 @@ std::pair<ex, ex> TrigRing::cos_sin(const ex& angle_in) {
   if (!linear) return add_angles(result, pair_of(angle));
   for (const auto& [s, k] : parts) result = add_angles(result, multiple(pair_of(s), k));
   if (!rest.is_zero()) {
-    const ex c = GiNaC::cos(rest), s = GiNaC::sin(rest);
-    if (c.info(GiNaC::info_flags::rational) && s.info(GiNaC::info_flags::rational))
-      result = add_angles(result, {c, s});
+    // Split off rational multiples of pi (GiNaC leaves cos(pi + atan(3/4)) unevaluated), so that
+    // each part's cos and sin can be exact numbers.
+    ex pi_part = 0, other = 0;
+    for (const ex& term : GiNaC::is_a<GiNaC::add>(rest) ? GiNaC::exvector(rest.begin(), rest.end()) : GiNaC::exvector{rest})
+      (GiNaC::is_a<GiNaC::numeric>(term / GiNaC::Pi) ? pi_part : other) += term;
+    auto exact = [](const ex& a, std::pair<ex, ex>& out) {
+      const ex c = GiNaC::cos(a), s = GiNaC::sin(a);
+      out = {c, s};
+      return c.info(GiNaC::info_flags::rational) && s.info(GiNaC::info_flags::rational);
+    };
+    std::pair<ex, ex> p1, p2;
+    if (exact(pi_part, p1) && exact(other, p2))
+      result = add_angles(result, add_angles(p1, p2));
     else
       result = add_angles(result, pair_of(rest));
   }

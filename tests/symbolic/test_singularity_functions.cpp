@@ -327,3 +327,10 @@ BOOST_AUTO_TEST_CASE(random_dh_tables_factor_exactly_and_match_the_numeric_jacob
     }
   }
 }
+
+BOOST_AUTO_TEST_CASE(rational_angles_plus_multiples_of_pi_are_exact_numbers) {
+  // Regression: cos(pi + atan(3/4)) is left unevaluated by GiNaC and used to become a pair.
+  auto a = arm("name: t\nconvention: standard\njoints:\n  - {type: R, a: 1, alpha: pi+atan(3/4)}\n"
+               "  - {type: R, a: 1, alpha: pi/2-atan(5/12)}\n  - {type: R, a: 1}\ntask: position\n");
+  for (const auto& t : a.ring->trig_variables()) BOOST_TEST(t.joint >= 0, "constant pair for " << t.angle);
+}
