@@ -13,4 +13,6 @@ cmake --build build-asan -j"$jobs"
 # use-after-free, double free) stay fatal. abort_on_error makes a report a failing test.
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1500
+# packaging_consumer is left out: it links a consumer against the installed (here: instrumented)
+# static libraries without the sanitizer runtime, which is not how the package is meant to be used.
+ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1500 -E '^packaging_consumer$'

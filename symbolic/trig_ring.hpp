@@ -11,6 +11,7 @@
 
 #include <ginac/ginac.h>
 
+#include <deque>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -44,7 +45,9 @@ class TrigRing {
   /// prismatic); the result is in normal form.
   GiNaC::ex d_dq(const GiNaC::ex& e, int joint) const;
 
-  const std::vector<TrigVariable>& trig_variables() const { return trig_; }
+  /// A deque: registering a constant angle (cos_sin) never moves the existing pairs, so pointers
+  /// from joint_pair() stay valid.
+  const std::deque<TrigVariable>& trig_variables() const { return trig_; }
   /// The pair of joint `joint` (revolute joints only), else nullptr.
   const TrigVariable* joint_pair(int joint) const;
   /// Plain variable of joint `joint` (prismatic joints only).
@@ -64,7 +67,7 @@ class TrigRing {
   GiNaC::ex from_functions(const GiNaC::ex& e);
 
  private:
-  std::vector<TrigVariable> trig_;
+  std::deque<TrigVariable> trig_;
   std::vector<JointType> joint_kind_;
   std::vector<int> joint_pair_index_;  ///< per joint: index into trig_, or -1
   std::vector<GiNaC::symbol> plain_;   ///< per joint: prismatic variable (unused for revolute)

@@ -109,12 +109,8 @@ bool witness_is_singular_and_critical(const Chain& chain, const GenericityReport
           return false;
         }
       }
-      at[pair->cos] = exact ? c : GiNaC::cos(value).evalf();
-      at[pair->sin] = exact ? s : GiNaC::sin(value).evalf();
-      if (!exact) {
-        at[pair->cos] = GiNaC::cos(value).evalf();
-        at[pair->sin] = GiNaC::sin(value).evalf();
-      }
+      at[pair->cos] = exact ? c : GiNaC::evalf(ex(GiNaC::cos(value)));
+      at[pair->sin] = exact ? s : GiNaC::evalf(ex(GiNaC::sin(value)));
     } else {
       at[*d.ring->joint_plain(j)] = value;
     }
