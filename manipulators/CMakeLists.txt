@@ -47,6 +47,7 @@ add_library(singscope_manipulators
   suggest.cpp
   expression.cpp
   dh_file.cpp
+  input_file.cpp
   urdf_file.cpp
   catalogue.cpp
   ${catalogue_cpp}

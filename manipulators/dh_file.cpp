@@ -12,6 +12,7 @@
 
 #include "manipulators/errors.hpp"
 #include "manipulators/expression.hpp"
+#include "manipulators/input_file.hpp"
 #include "manipulators/suggest.hpp"
 
 namespace singscope {
@@ -451,18 +452,7 @@ Chain parse_dh(std::string_view text, const std::string& file) {
 }
 
 Chain load_dh_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot open DH file '" + path + "'; expected a readable file");
-  std::string text;
-  char buffer[65536];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > max_dh_file_bytes)
-      throw LimitError(path + ": the file is larger than " + std::to_string(max_dh_file_bytes) +
-                       " bytes, the limit for a DH file; a DH table is a few hundred bytes, check the path");
-  }
-  if (in.bad()) throw InputError("cannot read DH file '" + path + "'");
-  return parse_dh(text, path);
+  return parse_dh(read_input_file(path, "DH"), path);
 }
 
 std::string to_dh_file(const Chain& chain) {

@@ -17,6 +17,7 @@
 
 #include "manipulators/dh_file.hpp"
 #include "manipulators/errors.hpp"
+#include "manipulators/input_file.hpp"
 #include "manipulators/expression.hpp"
 #include "manipulators/suggest.hpp"
 
@@ -408,18 +409,7 @@ Chain parse_urdf(std::string_view text, const std::string& file, const UrdfChain
 }
 
 Chain load_urdf_file(const std::string& path, const UrdfChainOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot open URDF file '" + path + "'; expected a readable file");
-  std::string text;
-  char buffer[65536];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > max_dh_file_bytes)
-      throw LimitError(path + ": the file is larger than " + std::to_string(max_dh_file_bytes) +
-                       " bytes, the limit for a robot description");
-  }
-  if (in.bad()) throw InputError("cannot read URDF file '" + path + "'");
-  return parse_urdf(text, path, options);
+  return parse_urdf(read_input_file(path, "URDF"), path, options);
 }
 
 }  // namespace singscope

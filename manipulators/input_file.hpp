@@ -1,0 +1,12 @@
+// Reading an input file (DH, URDF, parallel mechanism) with the size limit every reader shares.
+#pragma once
+
+#include <string>
+
+namespace singscope {
+
+/// The whole file at `path`. A missing or unreadable file is an InputError naming `kind` ("DH",
+/// "URDF"); one larger than max_dh_file_bytes (dh_file.hpp) a LimitError.
+std::string read_input_file(const std::string& path, const std::string& kind);
+
+}  // namespace singscope
