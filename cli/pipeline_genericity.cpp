@@ -195,8 +195,9 @@ void add_genericity(Analysis& a, const Chain& chain, symbolic::TrigRing& ring, c
       a.complete = false;
     }
   }
-  if (parts.size() == 2 && !symbolic::factor_trig(parts[0].D, ring).factors.empty() &&
-      !symbolic::factor_trig(parts[1].D, ring).factors.empty())
+  // Both halves have singularities when both determinants involve joint variables (a non-zero
+  // joint-free determinant has no zero set); no second factorisation needed.
+  if (parts.size() == 2 && !ring.is_joint_free(parts[0].D) && !ring.is_joint_free(parts[1].D))
     a.notes.push_back("the 6-joint map itself is non-generic: where a positioning and an orienting singularity "
                       "occur together, det J = det(positioning) det(orienting) has zero gradient (Pai & Leu, App. B)");
   if (corank1)
