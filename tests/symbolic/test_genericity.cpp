@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "manipulators/symbols.hpp"
+#include "tests/support/singular_oracle.hpp"
 #include "symbolic/genericity.hpp"
 #include "symbolic/real_roots.hpp"
 
@@ -73,24 +74,7 @@ std::vector<ex> pai_system(const ex& d, const std::vector<GenericityJoint>& join
   return system;
 }
 
-std::string run_singular(const std::string& script) {
-  char name[] = "/tmp/singscope_oracle_XXXXXX";
-  const int fd = mkstemp(name);
-  BOOST_REQUIRE(fd >= 0);
-  close(fd);
-  {
-    std::ofstream out(name);
-    out << script;
-  }
-  FILE* pipe = popen((std::string("Singular -q --no-rc --no-warn ") + name).c_str(), "r");
-  BOOST_REQUIRE(pipe != nullptr);
-  std::string output;
-  char buffer[4096];
-  while (const std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  pclose(pipe);
-  std::remove(name);
-  return output;
-}
+using singscope::testing::run_singular;
 
 /// The Singular program's reduced degrevlex basis of the system, and (if `eliminant_of` >= 0)
 /// the generators of its elimination ideal in that one variable.

@@ -14,6 +14,7 @@
 
 #include "manipulators/errors.hpp"
 #include "manipulators/symbols.hpp"
+#include "tests/support/singular_oracle.hpp"
 #include "symbolic/ideal.hpp"
 
 namespace {
@@ -29,26 +30,7 @@ std::string numbered(char prefix, std::size_t i) {
   return name;
 }
 
-/// Runs `Singular -q` on a script and returns its standard output.
-std::string run_singular(const std::string& script) {
-  char name[] = "/tmp/singscope_oracle_XXXXXX";
-  const int fd = mkstemp(name);
-  BOOST_REQUIRE(fd >= 0);
-  close(fd);
-  {
-    std::ofstream out(name);
-    out << script;
-  }
-  const std::string command = std::string("Singular -q --no-rc --no-warn ") + name;
-  FILE* pipe = popen(command.c_str(), "r");
-  BOOST_REQUIRE(pipe != nullptr);
-  std::string output;
-  char buffer[4096];
-  while (const std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  pclose(pipe);
-  std::remove(name);
-  return output;
-}
+using singscope::testing::run_singular;
 
 /// The reduced basis the Singular program computes; `order` is Singular's ordering text.
 std::vector<ex> oracle_basis(const std::vector<ex>& generators, const std::vector<symbol>& variables,
