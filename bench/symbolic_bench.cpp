@@ -16,8 +16,6 @@
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
-#include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,6 +25,7 @@
 #include "symbolic/kinematics.hpp"
 #include "symbolic/singularity_functions.hpp"
 #include "symbolic/trig_ring.hpp"
+#include "tests/support/random_arms.hpp"
 
 namespace {
 
@@ -46,45 +45,9 @@ joints:
 task: spatial
 )";
 
-/// A seeded 6R: a, d uniform in {-0.50, ..., 0.50} \ {0} (hundredths), twists and offsets
-/// +-atan(p/q) or +-(pi/2 + atan(p/q)) for a Pythagorean ratio p/q (exact rational cos and sin; the
-/// ring gives pi + atan(p/q) a symbolic pair of its own, so that form is avoided), drawn from the
-/// engine's raw output so the table is the same on every platform.
-std::string random_6r_yaml(std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  const auto draw = [&](std::uint64_t n) { return rng() % n; };
-  const auto length = [&] {
-    std::int64_t v = 0;
-    while (v == 0) v = static_cast<std::int64_t>(draw(101)) - 50;
-    std::ostringstream os;
-    os << (v < 0 ? "-" : "") << "0." << (std::abs(v) < 10 ? "0" : "") << std::abs(v);
-    return os.str();
-  };
-  static constexpr const char* ratios[] = {"3/4", "4/3", "5/12", "12/5", "8/15", "15/8", "7/24", "24/7", "20/21", "21/20"};
-  const auto angle = [&] {
-    static constexpr const char* forms[] = {"atan(", "-atan(", "pi/2 + atan(", "-pi/2 - atan("};
-    const char* r = ratios[draw(std::size(ratios))];
-    std::ostringstream os;
-    os << forms[draw(4)] << r << ')';
-    return os.str();
-  };
-  std::ostringstream y;
-  y << "name: random 6R (seed " << seed << ")\nconvention: standard\njoints:\n";
-  for (int i = 0; i < 6; ++i) {
-    const std::string a = length(), d = length(), alpha = angle(), theta = angle();
-    y << "  - {type: R, a: " << a << ", d: " << d << ", alpha: " << alpha << ", theta: " << theta << "}\n";
-  }
-  y << "task: spatial\n";
-  return y.str();
-}
-
 void run(benchmark::State& state, const Chain& chain) {
-  // An explicit task needs no Jacobian (resolve_task's J0 argument is only read by the default
-  // rule, and J0 in the base frame alone takes minutes on the random 6R).
   std::vector<TaskRow> rows;
-  if (chain.task) {
-    rows = *chain.task;
-  } else {
+  {
     TrigRing ring(chain);
     Kinematics kin(chain, ring);
     rows = resolve_task(chain, geometric_jacobian(kin, 0));
@@ -115,11 +78,11 @@ void ur5_numeric(benchmark::State& state) { run(state, parse_dh(ur5_numeric_yaml
 BENCHMARK(ur5_numeric)->Unit(benchmark::kMillisecond);
 
 void random6r_rational(benchmark::State& state) {
-  const std::string yaml = random_6r_yaml(20240601);
+  const std::string yaml = testing::random_6r_yaml(20240601);
   if (std::getenv("SINGSCOPE_BENCH_PRINT_RANDOM")) std::cerr << yaml;
   run(state, parse_dh(yaml, "random6r"));
 }
-BENCHMARK(random6r_rational)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(random6r_rational)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -5,6 +5,7 @@ add_library(singscope_symbolic
   real_roots.cpp
   genericity.cpp
   trig_ring.cpp
+  ring_arithmetic.cpp
   kinematics.cpp
   jacobian.cpp
   determinant.cpp

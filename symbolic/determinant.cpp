@@ -3,58 +3,129 @@
 #include <bit>
 #include <stdexcept>
 
+#include "symbolic/ring_arithmetic.hpp"
+
 namespace singscope::symbolic {
 
 using GiNaC::ex;
 
-GiNaC::ex determinant(const ExMatrix& m, const TrigRing& ring) {
+namespace {
+
+/// Laplace expansion along columns with every minor cached: minor[S] = det of the rows in
+/// bitmask S and the first |S| columns. `Algebra` supplies the element type and
+/// zero/one/is_zero/add_product(out, entry, minor, sign)/finish(out).
+template <class Algebra>
+typename Algebra::Element laplace(const std::vector<std::vector<typename Algebra::Element>>& m, const Algebra& alg) {
   const std::size_t n = m.size();
-  if (n == 0) return 1;
-  if (n > 16) throw std::invalid_argument("determinant: more than 16 rows");
-  for (const auto& row : m)
-    if (row.size() != n) throw std::invalid_argument("determinant: matrix is not square");
-  // minor[S] = det of the rows in bitmask S and the first |S| columns.
-  std::vector<ex> minor(std::size_t{1} << n, ex(0));
-  minor[0] = 1;
+  std::vector<typename Algebra::Element> minor(std::size_t{1} << n, alg.zero());
+  minor[0] = alg.one();
   for (unsigned S = 1; S < (1u << n); ++S) {
     const std::size_t col = static_cast<std::size_t>(std::popcount(S)) - 1;
-    ex sum = 0;
+    auto sum = alg.zero();
     int position = 0;  // rank of row r within S: sign (-1)^(position + col)
-    bool any = false;
     for (std::size_t r = 0; r < n; ++r) {
       if (!(S & (1u << r))) continue;
-      const ex& entry = m[r][col];
-      const ex& sub = minor[S & ~(1u << r)];
-      if (!entry.is_zero() && !sub.is_zero()) {
-        sum += ((position + static_cast<int>(col)) % 2 == 0 ? entry : -entry) * sub;
-        any = true;
-      }
+      const auto& entry = m[r][col];
+      const auto& sub = minor[S & ~(1u << r)];
+      if (!alg.is_zero(entry) && !alg.is_zero(sub))
+        alg.add_product(sum, entry, sub, (position + static_cast<int>(col)) % 2 == 0 ? 1 : -1);
       ++position;
     }
-    if (any) minor[S] = ring.normal_form(sum);
+    minor[S] = alg.finish(std::move(sum));
   }
-  return minor[(1u << n) - 1];
+  return std::move(minor[(1u << n) - 1]);
 }
 
-std::vector<ex> maximal_minors(const ExMatrix& m, const TrigRing& ring) {
+/// Ring elements as FLINT polynomials (RingPolynomials): every product reduced on the spot.
+struct FlintAlgebra {
+  using Element = RingPolynomials::Element;
+  const RingPolynomials& space;
+  Element zero() const { return Element(space); }
+  Element one() const { return space.from_ex(1); }
+  bool is_zero(const Element& e) const { return e.is_zero(); }
+  void add_product(Element& out, const Element& a, const Element& b, int sign) const { space.add_product(out, a, b, sign); }
+  Element finish(Element e) const { return e; }
+};
+
+/// Ring elements as GiNaC expressions, for entries that are not polynomials over Q (sqrt(3)):
+/// sums collected unexpanded, then one normal form per minor.
+struct GinacAlgebra {
+  using Element = ex;
+  const TrigRing& ring;
+  ex zero() const { return 0; }
+  ex one() const { return 1; }
+  bool is_zero(const ex& e) const { return e.is_zero(); }
+  void add_product(ex& out, const ex& a, const ex& b, int sign) const { out += sign > 0 ? a * b : -a * b; }
+  ex finish(const ex& e) const { return e.is_zero() ? e : ring.normal_form(e); }
+};
+
+void check_square(const ExMatrix& m) {
+  if (m.size() > 16) throw std::invalid_argument("determinant: more than 16 rows");
+  for (const auto& row : m)
+    if (row.size() != m.size()) throw std::invalid_argument("determinant: matrix is not square");
+}
+
+std::vector<ex> entries_of(const ExMatrix& m) {
+  std::vector<ex> out;
+  for (const auto& row : m) out.insert(out.end(), row.begin(), row.end());
+  return out;
+}
+
+/// Calls minor_of(sub-matrix selector) for every k-subset of the longer side of m, in
+/// lexicographic order: maximal minors.
+template <class F>
+void for_each_maximal(const ExMatrix& m, F&& visit) {
   const std::size_t rows = m.size(), cols = rows ? m[0].size() : 0;
   const bool wide = cols > rows;
   const std::size_t k = wide ? rows : cols, total = wide ? cols : rows;
-  std::vector<ex> out;
-  // Enumerate k-subsets of the longer side in lexicographic order.
   std::vector<std::size_t> pick(k);
   for (std::size_t i = 0; i < k; ++i) pick[i] = i;
   while (true) {
-    ExMatrix sub(k, std::vector<ex>(k));
-    for (std::size_t i = 0; i < k; ++i)
-      for (std::size_t j = 0; j < k; ++j) sub[i][j] = wide ? m[i][pick[j]] : m[pick[i]][j];
-    out.push_back(determinant(sub, ring));
+    visit(k, [&](std::size_t i, std::size_t j) { return wide ? std::pair{i, pick[j]} : std::pair{pick[i], j}; });
     std::size_t i = k;
     while (i > 0 && pick[i - 1] == total - k + (i - 1)) --i;
     if (i == 0) break;
     ++pick[i - 1];
     for (std::size_t j = i; j < k; ++j) pick[j] = pick[j - 1] + 1;
   }
+}
+
+}  // namespace
+
+GiNaC::ex determinant(const ExMatrix& m, const TrigRing& ring) {
+  if (m.empty()) return 1;
+  check_square(m);
+  if (const auto space = RingPolynomials::over(ring, entries_of(m))) {
+    std::vector<std::vector<RingPolynomials::Element>> p(m.size());
+    for (std::size_t r = 0; r < m.size(); ++r)
+      for (const ex& e : m[r]) p[r].push_back(space->from_ex(e));
+    return space->to_ex(laplace(p, FlintAlgebra{*space}));
+  }
+  return laplace(m, GinacAlgebra{ring});
+}
+
+std::vector<ex> maximal_minors(const ExMatrix& m, const TrigRing& ring) {
+  std::vector<ex> out;
+  const auto space = RingPolynomials::over(ring, entries_of(m));
+  std::vector<std::vector<RingPolynomials::Element>> p;
+  if (space) {
+    p.resize(m.size());
+    for (std::size_t r = 0; r < m.size(); ++r)
+      for (const ex& e : m[r]) p[r].push_back(space->from_ex(e));
+  }
+  for_each_maximal(m, [&](std::size_t k, auto at) {
+    if (space) {
+      std::vector<std::vector<RingPolynomials::Element>> sub(k);
+      for (std::size_t i = 0; i < k; ++i)
+        for (std::size_t j = 0; j < k; ++j) sub[i].push_back(p[at(i, j).first][at(i, j).second]);
+      out.push_back(space->to_ex(laplace(sub, FlintAlgebra{*space})));
+    } else {
+      ExMatrix sub(k, std::vector<ex>(k));
+      for (std::size_t i = 0; i < k; ++i)
+        for (std::size_t j = 0; j < k; ++j) sub[i][j] = m[at(i, j).first][at(i, j).second];
+      out.push_back(laplace(sub, GinacAlgebra{ring}));
+    }
+  });
   return out;
 }
 

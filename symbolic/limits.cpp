@@ -33,8 +33,10 @@ std::size_t max_terms() {
   return limit;
 }
 
-void check_terms(const GiNaC::ex& e, std::string_view what) {
-  const std::size_t n = terms_of(e), limit = max_terms();
+void check_terms(const GiNaC::ex& e, std::string_view what) { check_term_count(terms_of(e), what); }
+
+void check_term_count(std::size_t n, std::string_view what) {
+  const std::size_t limit = max_terms();
   if (n <= limit) return;
   throw LimitError("expression-size limit reached during " + std::string(current_stage()) + ": " +
                    std::string(what) + " has " + std::to_string(n) +

@@ -20,6 +20,8 @@ std::size_t max_terms();
 
 /// Throws LimitError when `e` has more than max_terms() terms; `what` names it in the message.
 void check_terms(const GiNaC::ex& e, std::string_view what);
+/// The same for a polynomial of `terms` terms held elsewhere (FLINT).
+void check_term_count(std::size_t terms, std::string_view what);
 
 /// The stage of the analysis running now ("the determinant", "genericity", ...), for messages of
 /// the --timeout watchdog; a static string, set by the pipeline (any thread may read it).

@@ -4,6 +4,7 @@
 
 #include "manipulators/symbols.hpp"
 #include "symbolic/limits.hpp"
+#include "symbolic/ring_arithmetic.hpp"
 
 namespace singscope::symbolic {
 
@@ -139,6 +140,8 @@ std::pair<ex, ex> TrigRing::cos_sin(const ex& angle_in) {
 }
 
 ex TrigRing::normal_form(const ex& e) const {
+  if (std::optional<ex> fast = flint_normal_form(*this, e)) return *fast;
+  // Not a polynomial over Q (sqrt(3), 1/L): GiNaC's expand and the reduction term by term.
   ex out = e.expand();
   check_terms(out, "a normal form");
   for (const TrigVariable& t : trig_) {

@@ -19,3 +19,7 @@ endif()
 if(TARGET singscope::symbolic)
   singscope_add_test(parallel SOURCES test_parallel.cpp LIBS singscope::symbolic)
 endif()
+if(TARGET singscope::symbolic)
+  singscope_add_test(ring_arithmetic SOURCES test_ring_arithmetic.cpp
+                     LIBS singscope::symbolic singscope::flint Eigen3::Eigen)
+endif()

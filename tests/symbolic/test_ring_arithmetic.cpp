@@ -1,0 +1,152 @@
+// The FLINT arithmetic of the trig ring (symbolic/ring_arithmetic) against independent checks:
+// GiNaC's expand-and-reduce path on the same input, exact evaluation at rational points of the
+// circle, and GiNaC's own Laplace determinant; plus the random rational 6R of issue 3 end to end.
+#define BOOST_TEST_MODULE ring_arithmetic
+#include <boost/test/unit_test.hpp>
+
+#include <random>
+
+#include "manipulators/dh_file.hpp"
+#include "symbolic/determinant.hpp"
+#include "symbolic/ring_arithmetic.hpp"
+#include "tests/support/random_arms.hpp"
+#include "tests/symbolic/analysed_arm.hpp"
+
+using namespace singscope;
+using namespace singscope::symbolic;
+using GiNaC::ex;
+
+namespace {
+
+/// Three revolute joints and a symbolic constant angle (pairs), a prismatic joint and a length
+/// (plain symbols).
+const Chain& test_chain() {
+  static const Chain chain = parse_dh(
+      "name: ring test\nconvention: standard\nparameters: {L: ~, beta: ~}\njoints:\n"
+      "  - {type: R, a: L}\n  - {type: R, alpha: beta}\n  - {type: R}\n  - {type: P}\n",
+      "ring.yaml");
+  return chain;
+}
+
+struct Fixture {
+  TrigRing ring{test_chain()};
+  std::vector<ex> atoms;
+  Fixture() {
+    for (int j = 0; j < 3; ++j) {
+      atoms.push_back(ring.joint_pair(j)->cos);
+      atoms.push_back(ring.joint_pair(j)->sin);
+    }
+    const auto [cb, sb] = ring.cos_sin(symbol_named("beta"));
+    atoms.push_back(cb);
+    atoms.push_back(sb);
+    atoms.push_back(*ring.joint_plain(3));
+    atoms.push_back(symbol_named("L"));
+  }
+  /// A random unexpanded expression: products and powers of small sums of atoms.
+  ex random_expression(std::mt19937_64& rng, int depth) const {
+    const auto pick = [&](std::size_t n) { return static_cast<std::size_t>(rng() % n); };
+    if (depth == 0) {
+      ex sum = GiNaC::numeric(static_cast<long>(pick(7)) - 3, static_cast<long>(1 + pick(5)));
+      for (std::size_t k = 0, n = 1 + pick(3); k < n; ++k)
+        sum += GiNaC::numeric(static_cast<long>(pick(9)) - 4, static_cast<long>(1 + pick(3))) * atoms[pick(atoms.size())];
+      return sum;
+    }
+    switch (pick(3)) {
+      case 0: return random_expression(rng, depth - 1) * random_expression(rng, depth - 1);
+      case 1: return GiNaC::pow(random_expression(rng, depth - 1), static_cast<long>(2 + pick(2)));
+      default: return random_expression(rng, depth - 1) + random_expression(rng, depth - 1);
+    }
+  }
+};
+
+/// Degree <= 1 in every sine of the ring.
+bool reduced(const ex& e, const TrigRing& ring) {
+  for (const TrigVariable& t : ring.trig_variables())
+    if (e.degree(t.sin) > 1) return false;
+  return true;
+}
+
+/// An exact rational point: every pair on the unit circle ((1 - t^2)/(1 + t^2), 2t/(1 + t^2)).
+GiNaC::exmap rational_point(const Fixture& f, std::mt19937_64& rng) {
+  GiNaC::exmap m;
+  for (const TrigVariable& t : f.ring.trig_variables()) {
+    const GiNaC::numeric u(static_cast<long>(rng() % 19) - 9, static_cast<long>(1 + rng() % 7));
+    m[t.cos] = (1 - u * u) / (1 + u * u);
+    m[t.sin] = 2 * u / (1 + u * u);
+  }
+  m[*f.ring.joint_plain(3)] = GiNaC::numeric(static_cast<long>(rng() % 11) - 5, 3);
+  m[symbol_named("L")] = GiNaC::numeric(static_cast<long>(rng() % 13) - 6, 7);
+  return m;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(normal_form_is_reduced_and_agrees_with_the_ginac_path_and_exact_points) {
+  Fixture f;
+  std::mt19937_64 rng(11);
+  const ex irrational = GiNaC::sqrt(ex(2));  // forces TrigRing::normal_form onto its GiNaC path
+  for (int k = 0; k < 60; ++k) {
+    const ex e = f.random_expression(rng, 1 + k % 3);
+    BOOST_TEST_CONTEXT("expression " << k << ": " << e) {
+      const std::optional<ex> fast = flint_normal_form(f.ring, e);
+      BOOST_TEST_REQUIRE(fast.has_value());
+      BOOST_TEST(reduced(*fast, f.ring));
+      const ex slow = f.ring.normal_form(irrational * e);
+      BOOST_TEST(!flint_normal_form(f.ring, irrational * e).has_value());
+      BOOST_TEST((slow - irrational * *fast).expand().is_zero());
+      for (int p = 0; p < 3; ++p) {
+        const GiNaC::exmap point = rational_point(f, rng);
+        BOOST_TEST((e.subs(point) - fast->subs(point)).is_zero());
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(normal_form_is_canonical) {
+  Fixture f;
+  const ex c = f.atoms[0], s = f.atoms[1];
+  // (c + s)^2 and 1 + 2cs are the same ring element; so are s^3 and s - c^2 s.
+  BOOST_TEST(f.ring.normal_form(GiNaC::pow(c + s, 2)).is_equal(f.ring.normal_form(1 + 2 * c * s)));
+  BOOST_TEST(f.ring.normal_form(GiNaC::pow(s, 3)).is_equal(f.ring.normal_form(s - c * c * s)));
+  BOOST_TEST(f.ring.normal_form(c * c + s * s - 1).is_zero());
+}
+
+BOOST_AUTO_TEST_CASE(determinant_matches_ginac_laplace) {
+  Fixture f;
+  std::mt19937_64 rng(5);
+  for (int n = 1; n <= 5; ++n) {
+    ExMatrix m(static_cast<std::size_t>(n), std::vector<ex>(static_cast<std::size_t>(n)));
+    GiNaC::matrix g(static_cast<unsigned>(n), static_cast<unsigned>(n));
+    for (int r = 0; r < n; ++r)
+      for (int c = 0; c < n; ++c) {
+        // Sparse like a Jacobian: a third of the entries are zero.
+        const ex e = rng() % 3 == 0 ? ex(0) : f.ring.normal_form(f.random_expression(rng, 0));
+        m[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = e;
+        g(static_cast<unsigned>(r), static_cast<unsigned>(c)) = e;
+      }
+    const ex expected = f.ring.normal_form(g.determinant(GiNaC::determinant_algo::laplace));
+    BOOST_TEST((determinant(m, f.ring) - expected).is_zero(), n << "x" << n);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(random_rational_6r_factors_exactly_and_matches_the_numeric_jacobian) {
+  // Issue 3's random 6R (GiNaC alone did not finish in 275 s): the exact product check and the
+  // numeric Jacobian at 20 configurations.
+  for (std::uint64_t seed : {20240601u, 7u}) {
+    testing::AnalysedArm a = testing::analyse(parse_dh(testing::random_6r_yaml(seed), "random6r.yaml"));
+    BOOST_TEST_CONTEXT("seed " << seed) {
+      BOOST_TEST_REQUIRE(a.det.square);
+      BOOST_TEST_REQUIRE(!a.det.degenerate);
+      ex product = a.det.constant;
+      for (const auto& fct : a.det.factors) product *= GiNaC::pow(fct.expression, fct.multiplicity);
+      BOOST_TEST((a.ring->normal_form(product) - a.det.determinant).is_zero());
+      std::mt19937_64 rng(seed);
+      for (int k = 0; k < 20; ++k) {
+        const std::vector<double> q = testing::random_configuration(*a.chain, rng);
+        const Eigen::MatrixXd J = testing::numeric_task_jacobian(a, q);
+        const double num = J.determinant(), sym = testing::evaluate(a.det.determinant, testing::numeric_point(a, q));
+        BOOST_TEST(std::abs(num - sym) <= 1e-10 * std::max(std::abs(num), testing::hadamard(J)));
+      }
+    }
+  }
+}
