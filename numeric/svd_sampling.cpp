@@ -253,14 +253,21 @@ SamplingResult sample_singular_values(const CompiledChain& chain, const Sampling
   std::atomic<std::uint64_t> next_chunk{0}, done{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
-  auto work = [&](bool report) {
+  // Progress from whichever thread finishes a chunk (the main thread may get none on a loaded
+  // machine), serialised and never going backwards.
+  std::mutex progress_mutex;
+  std::uint64_t reported = 0;
+  auto work = [&] {
     try {
       for (std::uint64_t c; (c = next_chunk.fetch_add(1)) < chunks;) {
         const std::uint64_t begin = c * sampling_chunk;
         const std::uint64_t end = std::min(options.samples, begin + sampling_chunk);
         run_chunk(chain, halton, begin, end, options, table, stats[c]);
         const std::uint64_t now = done.fetch_add(end - begin) + (end - begin);
-        if (report && options.progress) options.progress(now, options.samples);
+        if (options.progress) {
+          std::lock_guard lock(progress_mutex);
+          if (now > reported) options.progress(reported = now, options.samples);
+        }
       }
     } catch (...) {
       std::lock_guard lock(failure_mutex);
@@ -271,12 +278,12 @@ SamplingResult sample_singular_values(const CompiledChain& chain, const Sampling
   const auto start = std::chrono::steady_clock::now();
   {
     std::vector<std::jthread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work, false);
-    work(true);
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
   }
   const auto stop = std::chrono::steady_clock::now();
   if (failure) std::rethrow_exception(failure);
-  if (options.progress) options.progress(options.samples, options.samples);
+  if (options.progress && reported < options.samples) options.progress(options.samples, options.samples);
 
   SamplingResult r;
   r.samples = options.samples;

@@ -64,7 +64,8 @@ struct SamplingOptions {
   /// How many near-singular configurations to keep (the first ones in sample order) for the
   /// agreement check; the count near_singular is over all samples regardless.
   std::size_t keep_near_singular = 100000;
-  /// Called with (samples done, samples total) from the calling thread, at least once at the end.
+  /// Called with (samples done, samples total) as chunks finish, from any of the sampling threads
+  /// but never two at a time; "done" only grows and the last call has done == total.
   std::function<void(std::uint64_t, std::uint64_t)> progress;
   void validate() const;
 };
