@@ -108,8 +108,11 @@ GenericityReport decide(const Part& p, const Chain& chain, const symbolic::TrigR
   const auto with_values = genericity_parameters(p.D, chain, ring, true);
   const bool any_value = std::any_of(with_values.begin(), with_values.end(), [](const auto& q) { return q.value.has_value(); });
   const symbolic::Verdict design = symbolic::decide_genericity(p.D, joints, with_values, factors, opts);
+  // The family verdict (parameters left symbolic) gives the conditions only; its witnesses go unused.
+  symbolic::GenericityOptions family_opts = opts;
+  family_opts.settle_limits = false;
   const symbolic::Verdict family =
-      any_value ? symbolic::decide_genericity(p.D, joints, genericity_parameters(p.D, chain, ring, false), factors, opts)
+      any_value ? symbolic::decide_genericity(p.D, joints, genericity_parameters(p.D, chain, ring, false), factors, family_opts)
                 : design;
 
   GenericityReport g;

@@ -66,10 +66,22 @@ const CatalogueEntry* find_builtin(std::string_view name) {
   return nullptr;
 }
 
+namespace {
+
+/// The embedded file of a built-in arm, without parsing the whole catalogue (one arm is parsed
+/// per run: a few milliseconds of start-up saved).
+const detail::EmbeddedFile* embedded_file(std::string_view name) {
+  for (std::size_t i = 0; i < detail::embedded_catalogue_size; ++i)
+    if (detail::embedded_catalogue[i].name == name) return &detail::embedded_catalogue[i];
+  return nullptr;
+}
+
+}  // namespace
+
 Chain builtin(std::string_view name) {
-  const CatalogueEntry* e = find_builtin(name);
-  if (!e) throw InputError(unknown_robot_message(std::string(name)));
-  return parse_dh(e->yaml, builtin_file_name(e->name));
+  const detail::EmbeddedFile* f = embedded_file(name);
+  if (!f) throw InputError(unknown_robot_message(std::string(name)));
+  return parse_dh(f->text, builtin_file_name(f->name));
 }
 
 Chain load_robot(const std::string& spec, const UrdfChainOptions& urdf) {
@@ -86,7 +98,7 @@ Chain load_robot(const std::string& spec, const UrdfChainOptions& urdf) {
   }
   if (!urdf.base.empty() || !urdf.tip.empty())
     throw InputError("--base and --tip pick the chain of a .urdf file; '" + spec + "' is not one");
-  if (find_builtin(spec)) return builtin(spec);
+  if (embedded_file(spec)) return builtin(spec);
   const bool looks_like_path = spec.find('/') != std::string::npos || path.has_extension();
   if (looks_like_path) throw InputError("no such file '" + spec + "'; expected a DH file, a .urdf file or a built-in name");
   throw InputError(unknown_robot_message(spec));

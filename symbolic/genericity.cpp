@@ -999,7 +999,7 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
         verdict.kind = VerdictKind::non_generic;
         verdict.method = why + "; there D = 0 and grad D = 0 (checked by substitution)";
         set_witness(verdict, point, joints);
-        settle_limits(verdict, system, equations, joint_symbols, present, joints, true, options.deadline);
+        if (options.settle_limits) settle_limits(verdict, system, equations, joint_symbols, present, joints, true, options.deadline);
         return true;
       };
       for (std::size_t i = 0; i < joint_factors.size(); ++i) {
@@ -1052,7 +1052,7 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
                              (point.exact ? "exact" : "approximated within 1e-40") + ", checked by substitution)";
             verdict.certificate = "reduced Groebner basis " + list_text(summary.basis);
             set_witness(verdict, point, joints);
-            settle_limits(verdict, system, equations, joint_symbols, present, joints, true, options.deadline);
+            if (options.settle_limits) settle_limits(verdict, system, equations, joint_symbols, present, joints, true, options.deadline);
             return verdict;
           }
           verdict.method = "a candidate real point failed the substitution check; no verdict";
@@ -1128,7 +1128,7 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
         verdict.certificate = "elimination ideal <0>";
         const RealSearch point = found_at(at, true);
         set_witness(verdict, point, joints);
-        settle_limits(verdict, system, equations, joint_symbols, present, joints, false, options.deadline);
+        if (options.settle_limits) settle_limits(verdict, system, equations, joint_symbols, present, joints, false, options.deadline);
         return verdict;
       }
       verdict.method = "undecided: eliminating the joint variables gives the zero ideal (complex non-generic points for every parameter value), but no configuration valid for all parameter values was found";

@@ -62,6 +62,9 @@ struct DeterminantFactor {
 struct GenericityOptions {
   Deadline deadline;         ///< past it, the verdict is `undecided` ("time limit")
   int slice_budget = 64;     ///< Groebner computations allowed for the slicing witness search
+  /// Whether to decide if a witness lies within the joint limits (and move it inside); a caller
+  /// that reads only the parameter conditions of a verdict can skip that search.
+  bool settle_limits = true;
 };
 
 enum class VerdictKind { generic, non_generic, conditional, undecided };
