@@ -3,9 +3,11 @@
 // and signal flag stay inside ideal_singular.cpp). Parameters of a design family are ordinary
 // ring variables here: to eliminate the joint variables, keep the parameters.
 //
-// Every call is serialised by one process-wide mutex (libSingular is not thread-safe) and may be
-// given a deadline: Singular's Buchberger loop polls the flag `siCntrlc`, which a watchdog thread
-// raises when the deadline passes; the interrupted result is discarded and the call throws
+// Calls come from one thread: GiNaC expressions have non-atomic reference counts, so the whole
+// symbolic stage is single-threaded (a test calling this from four threads crashed in GiNaC about
+// one run in eight). The process-wide mutex around libSingular's global state stays as a guard.
+// A call may be given a deadline: Singular's Buchberger loop polls the flag `siCntrlc`, which a
+// watchdog thread raises when the deadline passes; the interrupted result is discarded and the call throws
 // LimitError. A single reduction step is not interruptible, so the deadline holds up to the cost
 // of one S-polynomial reduction (microseconds to milliseconds for the systems of 3-joint arms).
 #pragma once

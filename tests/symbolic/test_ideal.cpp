@@ -9,7 +9,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "manipulators/errors.hpp"
@@ -214,18 +213,3 @@ BOOST_AUTO_TEST_CASE(deadline_interrupts_a_long_computation) {
   BOOST_TEST(is_unit_ideal({a, a + 1}, {a}));
 }
 
-BOOST_AUTO_TEST_CASE(concurrent_calls_are_serialised) {
-  const symbol x("x"), y("y");
-  std::vector<std::thread> threads;
-  std::vector<int> ok(4, 0);
-  for (int t = 0; t < 4; ++t) {
-    threads.emplace_back([&, t] {
-      for (int k = 0; k < 50; ++k) {
-        const auto basis = groebner_basis({x * x + y * y - 1, x - (t + 1) * y}, {x, y});
-        ok[static_cast<std::size_t>(t)] += basis.size() == 2 ? 1 : 0;
-      }
-    });
-  }
-  for (auto& th : threads) th.join();
-  for (int count : ok) BOOST_TEST(count == 50);
-}
