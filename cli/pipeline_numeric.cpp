@@ -5,6 +5,7 @@
 #include <cmath>
 #include <span>
 #include <numbers>
+#include <sstream>
 
 #include "cli/pipeline_detail.hpp"
 #include "manipulators/expression.hpp"
@@ -128,6 +129,36 @@ std::uint64_t unexplained_non_square(const numeric::SamplingResult& s, std::span
   return unexplained;
 }
 
+/// The numeric side of genericity (DESIGN.md "Numeric genericity"): a witness the Gauss-Newton
+/// search reached contradicts a `generic` verdict on a part covering every joint (a bug, said
+/// loudly) and, for an `undecided` one, is a numeric hint (said as such, never a verdict). Parts
+/// of a decoupled 6R are left alone: the whole 6-joint map is non-generic there by design.
+void add_numeric_genericity(const Analysis& a, NumericReport& r, const numeric::AgreementResult& agree, const Chain& chain) {
+  r.witness_candidates = static_cast<long long>(agree.witnesses.size());
+  if (agree.witnesses.empty()) return;
+  const numeric::Witness& w = agree.witnesses.front();
+  std::ostringstream at;
+  at.precision(6);
+  for (std::size_t j = 0; j < w.q.size() && j < chain.size(); ++j)
+    at << (j ? ", " : "") << chain.joints[j].variable << " = " << w.q[j];
+  std::ostringstream residual;
+  residual.precision(2);
+  residual << w.residual;
+  for (const GenericityReport& g : a.genericity) {
+    if (g.joints.size() != chain.size()) continue;
+    if (g.verdict == "generic") {
+      ++r.genericity_disagreements;
+      r.notes.push_back("the numeric witness search reached det J = 0 and grad det J = 0 (relative residual " +
+                        residual.str() + ") at " + at.str() + " on the " + g.part +
+                        ", which the exact test calls generic (a bug; please report it)");
+    } else if (g.verdict == "undecided") {
+      r.notes.push_back("numeric hint, not a verdict: the witness search reached det J = 0 and grad det J = 0 (relative "
+                        "residual " + residual.str() + ") at " + at.str() + "; the " + g.part +
+                        " is probably non-generic, but this was not proven");
+    }
+  }
+}
+
 }  // namespace
 
 void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
@@ -186,6 +217,7 @@ void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring
   if (r.spurious_factors > 0)
     r.notes.push_back(std::to_string(r.spurious_factors) +
                       " singularity function(s) show no rank drop on their zero set (a bug; please report it)");
+  add_numeric_genericity(a, r, agree, chain);
   for (std::size_t i = 0; i < agree.factors.size() && i < a.determinant.factors.size(); ++i) {
     const numeric::FactorCheck& fc = agree.factors[i];
     if (fc.representative.empty()) continue;

@@ -125,6 +125,11 @@ struct NumericReport {
   long long near_singular = 0;
   long long unexplained_near_singular = 0;
   long long spurious_factors = 0;
+  /// Numeric side of genericity: configurations where Gauss-Newton reached det J = 0 and
+  /// grad det J = 0 (relative residual <= 1e-9), and how many `generic` verdicts on parts that
+  /// cover every joint they contradict (a bug when above zero).
+  long long witness_candidates = 0;
+  long long genericity_disagreements = 0;
   double manipulability_mean = 0, manipulability_max = 0;
   double condition_min = 0;          ///< smallest sigma_max / sigma_min over the samples
   std::vector<HistogramBin> sigma_histogram;

@@ -212,6 +212,8 @@ Json numeric_json(const NumericReport& n, bool timings) {
   out["min_sigma"] = number(n.min_sigma);
   out["unexplained_near_singular"] = n.unexplained_near_singular;
   out["spurious_factors"] = n.spurious_factors;
+  out["witness_candidates"] = n.witness_candidates;
+  out["genericity_disagreements"] = n.genericity_disagreements;
   out["near_singular"] = n.near_singular;
   out["near_singular_threshold"] = number(n.near_singular_threshold);
   out["distance_tolerance"] = number(n.distance_tolerance);
@@ -486,6 +488,8 @@ NumericReport read_numeric(const Node& node) {
   n.min_sigma = node.at("min_sigma").real();
   n.unexplained_near_singular = node.at("unexplained_near_singular").integer();
   n.spurious_factors = node.at("spurious_factors").integer();
+  n.witness_candidates = node.integer_or("witness_candidates", 0);
+  n.genericity_disagreements = node.integer_or("genericity_disagreements", 0);
   n.near_singular = node.integer_or("near_singular", 0);
   n.near_singular_threshold = node.real_or("near_singular_threshold", 0);
   n.distance_tolerance = node.real_or("distance_tolerance", 0);

@@ -24,6 +24,7 @@ SplitResult run_singscope(const std::string& args, const ScratchDir& dir) {
 BOOST_AUTO_TEST_CASE(every_catalogue_arm_reports_valid_json_with_numeric_agreement) {
   ScratchDir dir("singscope-e2e");
   std::string reports;
+  int whole_non_generic = 0, reached = 0;  // non-generic whole arms, and how many the numeric search reached
   for (const singscope::CatalogueEntry& e : singscope::catalogue()) {
     const SplitResult r = run_singscope("analyze " + e.name + " --format json --samples 4000", dir);
     BOOST_TEST_CONTEXT(e.name << ": " << r.err) {
@@ -37,11 +38,21 @@ BOOST_AUTO_TEST_CASE(every_catalogue_arm_reports_valid_json_with_numeric_agreeme
         BOOST_TEST(j["numeric"]["unexplained_near_singular"].get<long>() == 0);
         BOOST_TEST(j["numeric"]["spurious_factors"].get<long>() == 0);
       }
+      if (j.contains("numeric")) {
+        BOOST_TEST(j["numeric"]["genericity_disagreements"].get<long>() == 0);
+        for (const auto& g : j["genericity"])
+          if (g["joints"].size() == static_cast<std::size_t>(e.joints) && g["verdict"] == "non-generic") {
+            ++whole_non_generic;
+            reached += j["numeric"]["witness_candidates"].get<long>() > 0 ? 1 : 0;
+          }
+      }
       const auto path = dir.path() / (e.name + ".json");
       write_file(path, r.out);
       reports += " " + quoted(path);
     }
   }
+  // The numeric witness search is not toothless: it reaches most exact witnesses of the catalogue.
+  BOOST_TEST(2 * reached >= whole_non_generic, reached << " of " << whole_non_generic << " non-generic whole arms");
   const CommandResult v = run("/usr/bin/python3 " + quoted(source_dir() / "tests/reports/validate_report.py") + " " +
                               quoted(source_dir() / "reports/schema/singscope.report.schema.json") + reports);
   BOOST_TEST(v.status == 0, v.output);

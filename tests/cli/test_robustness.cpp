@@ -92,6 +92,8 @@ BOOST_AUTO_TEST_CASE(every_report_of_random_arms_validates_against_the_schema) {
       }
       const auto j = nlohmann::json::parse(read_file(report));
       BOOST_TEST(j["complete"].get<bool>() == (r.status == 0));
+      // The exact genericity verdicts agree with the numeric witness search.
+      if (j.contains("numeric")) BOOST_TEST(j["numeric"]["genericity_disagreements"].get<long>() == 0);
       reports += " " + quoted(report);
     }
   }
