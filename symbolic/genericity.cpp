@@ -85,6 +85,29 @@ RealSearch found_at(exmap point, bool exact) {
   return r;
 }
 
+/// A slice of a system: `fix` substituted into `basis`, and the variables it leaves free.
+struct Slice {
+  std::vector<ex> generators;
+  std::vector<symbol> remaining;
+};
+
+Slice slice_at(const std::vector<ex>& basis, const std::vector<symbol>& variables, const exmap& fix) {
+  Slice out;
+  for (const auto& g : basis) out.generators.push_back(g.subs(fix).expand());
+  for (const auto& v : variables)
+    if (!fix.count(v)) out.remaining.push_back(v);
+  return out;
+}
+
+/// A point found on a slice, completed by the slice's own (exact) values.
+RealSearch completed(RealSearch result, const exmap& fix) {
+  for (const auto& [v, value] : fix) {
+    result.point[v] = value;
+    result.exact_coordinates.insert(v);
+  }
+  return result;
+}
+
 bool is_univariate_in(const ex& p, const symbol& x, const std::vector<symbol>& variables) {
   for (const auto& v : variables) {
     if (!v.is_equal(x) && p.has(v)) return false;
@@ -171,20 +194,9 @@ RealSearch find_real_point(const std::vector<ex>& generators, const std::vector<
     }
     for (const auto& fix : trials) {
       if (budget <= 0) break;
-      std::vector<ex> sliced;
-      for (const auto& g : summary.basis) sliced.push_back(g.subs(fix).expand());
-      std::vector<symbol> remaining;
-      for (const auto& v : variables) {
-        if (!fix.count(v)) remaining.push_back(v);
-      }
-      auto result = find_real_point(sliced, remaining, rest, budget, deadline);
-      if (result.status == RealSearch::Status::found) {
-        for (const auto& [v, value] : fix) {
-          result.point[v] = value;
-          result.exact_coordinates.insert(v);
-        }
-        return result;
-      }
+      const Slice sl = slice_at(summary.basis, variables, fix);
+      auto result = find_real_point(sl.generators, sl.remaining, rest, budget, deadline);
+      if (result.status == RealSearch::Status::found) return completed(std::move(result), fix);
     }
   }
   return unknown_because("the complex solution set has dimension " + std::to_string(summary.dimension) +
@@ -511,16 +523,11 @@ RealSearch real_point_inside(const std::vector<ex>& generators, const std::vecto
   for (const auto& j : here) {
     for (const auto& fix : values_inside(j)) {
       if (budget <= 0) break;
-      std::vector<ex> sliced;
-      for (const auto& g : summary.basis) sliced.push_back(g.subs(fix).expand());
-      std::vector<symbol> remaining;
-      for (const auto& v : variables) {
-        if (!fix.count(v)) remaining.push_back(v);
-      }
+      const Slice sl = slice_at(summary.basis, variables, fix);
       RealSearch result;
-      if (remaining.empty()) {
+      if (sl.remaining.empty()) {
         bool zero = true;
-        for (const auto& g : sliced) zero = zero && g.is_zero();
+        for (const auto& g : sl.generators) zero = zero && g.is_zero();
         if (!zero) continue;
         result = found_at({}, true);
       } else {
@@ -528,15 +535,9 @@ RealSearch real_point_inside(const std::vector<ex>& generators, const std::vecto
         for (const auto& k : here) {
           if (k.name != j.name) rest.push_back(k);
         }
-        result = real_point_inside(sliced, remaining, rest, budget, deadline);
+        result = real_point_inside(sl.generators, sl.remaining, rest, budget, deadline);
       }
-      if (result.status == RealSearch::Status::found) {
-        for (const auto& [v, value] : fix) {
-          result.point[v] = value;
-          result.exact_coordinates.insert(v);
-        }
-        return result;
-      }
+      if (result.status == RealSearch::Status::found) return completed(std::move(result), fix);
     }
   }
   return unknown_because("the non-generic set has dimension " + std::to_string(summary.dimension) +
@@ -597,20 +598,11 @@ RealSearch snap_to_special_values(const RealSearch& approximate, const std::vect
     if (!fixed) rest.push_back(sv);
   }
   if (fix.empty()) return approximate;
-  std::vector<ex> sliced;
-  for (const auto& g : basis) sliced.push_back(g.subs(fix).expand());
-  std::vector<symbol> remaining;
-  for (const auto& v : variables) {
-    if (!fix.count(v)) remaining.push_back(v);
-  }
-  auto result = inside_of ? real_point_inside(sliced, remaining, *inside_of, budget, deadline)
-                          : find_real_point(sliced, remaining, rest, budget, deadline);
+  const Slice sl = slice_at(basis, variables, fix);
+  auto result = inside_of ? real_point_inside(sl.generators, sl.remaining, *inside_of, budget, deadline)
+                          : find_real_point(sl.generators, sl.remaining, rest, budget, deadline);
   if (result.status != RealSearch::Status::found) return approximate;
-  for (const auto& [v, value] : fix) {
-    result.point[v] = value;
-    result.exact_coordinates.insert(v);
-  }
-  return result;
+  return completed(std::move(result), fix);
 }
 
 /// Fills the witness of `verdict` from a real point of the present joints; joints absent from D
