@@ -47,6 +47,7 @@ add_library(singscope_manipulators
   suggest.cpp
   expression.cpp
   dh_file.cpp
+  yaml_documents.cpp
   input_file.cpp
   urdf_file.cpp
   catalogue.cpp

@@ -14,6 +14,7 @@
 #include "manipulators/expression.hpp"
 #include "manipulators/input_file.hpp"
 #include "manipulators/suggest.hpp"
+#include "manipulators/yaml_documents.hpp"
 
 namespace singscope {
 
@@ -57,7 +58,7 @@ class DhReader {
   Chain read() {
     std::vector<YAML::Node> docs;
     try {
-      docs = YAML::LoadAll(std::string(text_));
+      docs = load_yaml_documents(text_);  // not YAML::LoadAll: it can loop for ever
     } catch (const YAML::Exception& e) {
       SourceLocation at{file_, e.mark.line >= 0 ? e.mark.line + 1 : 1,
                         e.mark.column >= 0 ? e.mark.column + 1 : 1};

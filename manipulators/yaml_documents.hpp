@@ -1,0 +1,19 @@
+// Loading the YAML documents of an input file without yaml-cpp 0.7's endless LoadAll() loop.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+namespace YAML {
+class Node;
+}
+
+namespace singscope {
+
+/// Every YAML document of `text`, as YAML::LoadAll() gives them, but ends on every input: where
+/// yaml-cpp 0.7 would loop for ever (a document starting with a token its parser cannot take
+/// there, such as ',' outside [ ] or { }), throws YAML::ParserException at that token instead.
+/// Other YAML errors are YAML::Exceptions as from LoadAll().
+std::vector<YAML::Node> load_yaml_documents(std::string_view text);
+
+}  // namespace singscope
