@@ -211,7 +211,10 @@ class Parser {
       fail("number has more than " + std::to_string(max_literal_digits) + " digits", at);
     GiNaC::numeric value = digits.empty() ? GiNaC::numeric(0) : GiNaC::numeric(digits.c_str());
     if (!value.is_zero()) {
-      if (static_cast<int>(digits.size()) + scale > 13)
+      // A literal may be as long as a numerator the printer writes (p/q with p, q of at most
+      // max_literal_digits digits, |p/q| <= 1e12); max_magnitude is checked on the numbers of the
+      // result (insane_number), so 666666666665910841/1000000 reads back and 1e13 does not.
+      if (static_cast<int>(digits.size()) + scale > max_literal_digits)
         fail("number is too large; expected a magnitude of at most 1e12", at);
       if (scale < -2 * max_literal_digits) fail("number is absurdly small", at);
       value *= GiNaC::numeric(10).power(scale);

@@ -13,7 +13,7 @@ namespace singscope {
 
 /// Limits on what the parser accepts as a sane number (anything beyond is an input error).
 inline constexpr int max_literal_digits = 60;       ///< significant digits of one literal
-inline constexpr double max_magnitude = 1e12;       ///< |number| anywhere in a parsed expression
+inline constexpr double max_magnitude = 1e12;       ///< |number| anywhere in the parsed result
 inline constexpr int max_power_exponent = 64;       ///< |n| in x^n
 inline constexpr std::size_t max_expression_length = 4096;  ///< characters
 inline constexpr int max_nesting_depth = 64;        ///< parentheses and function calls

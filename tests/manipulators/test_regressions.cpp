@@ -12,6 +12,7 @@
 #include "fuzz/checks.hpp"
 #include "manipulators/dh_file.hpp"
 #include "manipulators/errors.hpp"
+#include "manipulators/expression.hpp"
 
 using namespace singscope;
 namespace fs = std::filesystem;
@@ -63,6 +64,26 @@ BOOST_AUTO_TEST_CASE(yaml_cpp_loadall_loops_on_comma, *utf::timeout(60)) {
   BOOST_TEST(later.front().where.column == 1);
   // Commas where YAML allows them still parse.
   BOOST_TEST(parse_dh("name: x\nconvention: standard\njoints: [{type: R}, {type: P}]\n").joints.size() == 2u);
+}
+
+// Numbers were limited literal by literal to 1e12, but the printed form of an accepted value is a
+// rational p/q whose numerator can be larger: 666666666666-0.089159 parsed, and its printed form
+// 666666666665910841/1000000 did not (CONTRACT 4.2: every printed expression reads back).
+BOOST_AUTO_TEST_CASE(printed_numerator_above_1e12) {
+  const std::string found = contents(regressions / "expression/printed_numerator_above_1e12");
+  const GiNaC::ex e = parse_expression(found, fuzz::expression_names());
+  BOOST_TEST(e.is_equal(GiNaC::numeric("666666666665910841/1000000")));
+  BOOST_TEST(to_expression_string(e) == "666666666665910841/1000000");
+  BOOST_TEST(parse_expression(to_expression_string(e), {}).is_equal(e));
+  // The limit itself holds on the result, whatever the literals.
+  for (const char* big : {"1e13", "666666666665910841", "666666666665910841/100000", "1e30/1e17"}) {
+    BOOST_TEST_INFO(big);
+    BOOST_CHECK_THROW(parse_expression(big, {}), ExpressionError);
+  }
+  BOOST_TEST(parse_expression("1e30/1e18", {}).is_equal(GiNaC::numeric(1000000000000L)));
+  // And through a DH file: the written file reads back.
+  const Chain chain = parse_dh("name: x\nconvention: standard\njoints:\n  - {type: R, a: " + found + "}\n");
+  BOOST_TEST(same_model(chain, parse_dh(to_dh_file(chain))));
 }
 
 // Every reproducer file, through the same check its fuzz target applies.
