@@ -56,6 +56,25 @@ std::optional<std::string> insane_number(const GiNaC::ex& e) {
   return std::nullopt;
 }
 
+/// Bits of the largest numerator or denominator among the exact numbers in `e`.
+long largest_number_bits(const GiNaC::ex& e) {
+  long bits = 0;
+  const auto add = [&](const GiNaC::numeric& r) {
+    bits = std::max<long>({bits, GiNaC::numer(r).int_length(), GiNaC::denom(r).int_length()});
+  };
+  for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    if (!GiNaC::is_a<GiNaC::numeric>(*it)) continue;
+    const auto& n = GiNaC::ex_to<GiNaC::numeric>(*it);
+    if (n.is_rational()) {
+      add(n);
+    } else if (n.is_crational()) {
+      add(n.real());
+      add(n.imag());
+    }
+  }
+  return bits;
+}
+
 class Parser {
  public:
   Parser(std::string_view text, const std::vector<std::string>& names) : s_(text), names_(names) {}
@@ -104,11 +123,20 @@ class Parser {
     DepthGuard& operator=(const DepthGuard&) = delete;
   };
 
+  /// `e`, the result of the operation at `at`, unless one of its numbers is absurdly long.
+  GiNaC::ex bounded(GiNaC::ex e, std::size_t at) const {
+    if (largest_number_bits(e) > max_intermediate_bits)
+      fail("number is too large; expected a magnitude of at most 1e12", at);
+    return e;
+  }
+
   GiNaC::ex sum() {
     GiNaC::ex e = product();
     for (;;) {
-      if (accept('+')) e = e + product();
-      else if (accept('-')) e = e - product();
+      skip_space();
+      const std::size_t at = pos_;
+      if (accept('+')) e = bounded(e + product(), at);
+      else if (accept('-')) e = bounded(e - product(), at);
       else return e;
     }
   }
@@ -116,14 +144,16 @@ class Parser {
   GiNaC::ex product() {
     GiNaC::ex e = unary();
     for (;;) {
+      skip_space();
+      const std::size_t op_at = pos_;
       if (accept('*')) {
-        e = e * unary();
+        e = bounded(e * unary(), op_at);
       } else if (accept('/')) {
         skip_space();
         const std::size_t at = pos_;
         GiNaC::ex d = unary();
         if (d.is_zero()) fail("division by zero", at);
-        e = guarded([&] { return e / d; }, at);
+        e = bounded(guarded([&] { return e / d; }, at), op_at);
       } else {
         return e;
       }
@@ -160,7 +190,11 @@ class Parser {
       fail("exponent too large; expected at most " + std::to_string(max_power_exponent) + " in size",
            exponent_at);
     if (base.is_zero() && n.is_negative()) fail("division by zero (0 to a negative power)", at);
-    return guarded([&] { return GiNaC::pow(base, exponent); }, at);
+    // A power multiplies the length of the numbers in its base by at most |n|; refuse before
+    // computing one that would be absurdly long.
+    if (static_cast<double>(largest_number_bits(base)) * GiNaC::abs(n).to_double() > max_intermediate_bits)
+      fail("number is too large; expected a magnitude of at most 1e12", at);
+    return bounded(guarded([&] { return GiNaC::pow(base, exponent); }, at), at);
   }
 
   GiNaC::ex primary() {

@@ -17,6 +17,10 @@ inline constexpr double max_magnitude = 1e12;       ///< |number| anywhere in th
 inline constexpr int max_power_exponent = 64;       ///< |n| in x^n
 inline constexpr std::size_t max_expression_length = 4096;  ///< characters
 inline constexpr int max_nesting_depth = 64;        ///< parentheses and function calls
+/// Bits of a numerator or denominator on the way to the result (9^64^2 has 12 984): nested powers
+/// of numbers (((9^64)^64)^64 ...) would otherwise exhaust time and memory before the result's
+/// magnitude is checked.
+inline constexpr int max_intermediate_bits = 1 << 15;
 
 /// A malformed expression. column() is 1-based, counted in the text given to parse_expression.
 class ExpressionError : public std::runtime_error {

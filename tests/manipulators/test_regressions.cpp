@@ -13,6 +13,7 @@
 #include "manipulators/dh_file.hpp"
 #include "manipulators/errors.hpp"
 #include "manipulators/expression.hpp"
+#include "manipulators/symbols.hpp"
 
 using namespace singscope;
 namespace fs = std::filesystem;
@@ -84,6 +85,32 @@ BOOST_AUTO_TEST_CASE(printed_numerator_above_1e12) {
   // And through a DH file: the written file reads back.
   const Chain chain = parse_dh("name: x\nconvention: standard\njoints:\n  - {type: R, a: " + found + "}\n");
   BOOST_TEST(same_model(chain, parse_dh(to_dh_file(chain))));
+}
+
+// Each power's exponent was limited to 64, but nested powers of a number multiply: ((9^64)^64)^64
+// has 830 976 bits, one level more 53 million (31 s to check under ASan), one more exhausted
+// memory, all in 25 characters. Found by hand beside the fuzzer, which had not reached it yet.
+BOOST_AUTO_TEST_CASE(nested_powers_of_numbers_exhaust_memory, *utf::timeout(60)) {
+  const std::string found = contents(regressions / "expression/nested_powers_of_numbers_exhaust_memory");
+  for (const std::string& text : {found, std::string("((9^64)^64)^64"), std::string("(9^64)^64*(9^64)^64*(9^64)^64"),
+                                  std::string("((9^64)^64)^64 * 0"), std::string("((sqrt(3)^64)^64)^64")}) {
+    BOOST_TEST_CONTEXT(text) {
+      try {
+        parse_expression(text, {});
+        BOOST_ERROR("no error");
+      } catch (const ExpressionError& e) {
+        BOOST_TEST(std::string(e.what()).find("too large") != std::string::npos);
+      }
+    }
+  }
+  try {
+    parse_expression("((9^64)^64)^64", {});
+  } catch (const ExpressionError& e) {
+    BOOST_TEST(e.column() == 12);  // at the power that would be too large
+  }
+  // Large numbers on the way that cancel are still exact.
+  BOOST_TEST(parse_expression("(9^64)^64 / ((3^64)^64)^2", {}).is_equal(GiNaC::numeric(1)));
+  BOOST_TEST(parse_expression("((a2^64)^64)^64", {"a2"}).is_equal(GiNaC::pow(symbol_named("a2"), 262144)));
 }
 
 // Every reproducer file, through the same check its fuzz target applies.
