@@ -50,6 +50,9 @@ add_library(singscope_manipulators
   yaml_documents.cpp
   input_file.cpp
   urdf_file.cpp
+  dh_equivalent.cpp
+  decimal_text.cpp
+  urdf_writer.cpp
   catalogue.cpp
   ${catalogue_cpp}
   parallel.cpp

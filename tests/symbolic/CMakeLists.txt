@@ -23,3 +23,7 @@ if(TARGET singscope::symbolic)
   singscope_add_test(ring_arithmetic SOURCES test_ring_arithmetic.cpp
                      LIBS singscope::symbolic singscope::flint Eigen3::Eigen)
 endif()
+if(TARGET singscope::pipeline)
+  singscope_add_test(dh_equivalent SOURCES test_dh_equivalent.cpp
+                     LIBS singscope::pipeline singscope::manipulators singscope::numeric Eigen3::Eigen)
+endif()

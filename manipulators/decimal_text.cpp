@@ -1,0 +1,31 @@
+#include "manipulators/decimal_text.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "manipulators/expression.hpp"
+
+namespace singscope {
+
+std::string to_decimal_string(const GiNaC::ex& e) {
+  if (!GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::ex_to<GiNaC::numeric>(e).is_rational() ||
+      GiNaC::ex_to<GiNaC::numeric>(e).is_integer())
+    return to_expression_string(e);
+  const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(e);
+  // q = 2^a 5^b: then v * 10^k is an integer for k = max(a, b).
+  GiNaC::numeric q = v.denom();
+  int twos = 0, fives = 0;
+  while (GiNaC::irem(q, 2).is_zero()) q = q / 2, ++twos;
+  while (GiNaC::irem(q, 5).is_zero()) q = q / 5, ++fives;
+  const int k = std::max(twos, fives);
+  if (!q.is_equal(1) || k > max_decimal_digits) return to_expression_string(e);
+  const GiNaC::numeric scaled = GiNaC::abs(v) * GiNaC::numeric(10).power(k);  // an integer
+  std::ostringstream os;
+  os << scaled;
+  std::string digits = os.str();
+  if (digits.size() <= static_cast<std::size_t>(k)) digits.insert(0, static_cast<std::size_t>(k) + 1 - digits.size(), '0');
+  digits.insert(digits.size() - static_cast<std::size_t>(k), ".");
+  return (v.is_negative() ? "-" : "") + digits;
+}
+
+}  // namespace singscope

@@ -1,0 +1,19 @@
+// Exact numbers as people write them: a rational whose decimal expansion ends (every URDF number)
+// as that decimal, "6.28318530718" rather than 314159265359/50000000000; anything else in the
+// expression syntax. Both read back to the identical value (CONTRACT 4.2).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+
+namespace singscope {
+
+/// The finite decimal of `e` if it is a rational p/q with q = 2^a 5^b and at most
+/// max_decimal_digits digits after the point, else to_expression_string(e).
+std::string to_decimal_string(const GiNaC::ex& e);
+
+/// Most digits after the decimal point to_decimal_string writes.
+inline constexpr int max_decimal_digits = 30;
+
+}  // namespace singscope
