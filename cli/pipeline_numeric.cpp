@@ -3,7 +3,6 @@
 #include <Eigen/Dense>
 
 #include <cmath>
-#include <span>
 #include <numbers>
 #include <sstream>
 
@@ -14,7 +13,6 @@
 #include "numeric/chain_evaluator.hpp"
 #include "numeric/singular_values.hpp"
 #include "numeric/svd_sampling.hpp"
-#include "numeric/thresholds.hpp"
 #include "numeric/trig_polynomial_eval.hpp"
 #include "symbolic/numeric_form.hpp"
 
@@ -81,54 +79,6 @@ SlicePicture slice(const Analysis& a, int index, const symbolic::SingularityFunc
   return pic;
 }
 
-/// For a non-square J the singular set is where every maximal minor vanishes, which has
-/// codimension >= 2 where the minors have no common factor: a near-singular sample no factor
-/// explains is explained when Gauss-Newton on (m_1, ..., m_k) = 0 from it (minimum-norm steps)
-/// reaches that set within the explained distance. Returns how many stay unexplained.
-std::uint64_t unexplained_non_square(const numeric::SamplingResult& s, std::span<const NumericTrigPolynomial> factors,
-                                     std::span<const NumericTrigPolynomial> minors, int joints, double tolerance) {
-  const auto n = static_cast<std::size_t>(joints);
-  std::vector<double> grad(n);
-  double scale = 0;
-  for (const auto& m : minors) scale = std::max(scale, numeric::coefficient_scale(m));
-  std::uint64_t unexplained = 0;
-  for (std::size_t start = 0; start + n <= s.near_singular_points.size(); start += n) {
-    std::vector<double> q(s.near_singular_points.begin() + static_cast<std::ptrdiff_t>(start),
-                          s.near_singular_points.begin() + static_cast<std::ptrdiff_t>(start + n));
-    bool explained = false;
-    for (const auto& f : factors) {
-      const double v = numeric::evaluate(f, q, grad);
-      double g = 0;
-      for (double x : grad) g += x * x;
-      if (g > 0 && std::abs(v) / std::sqrt(g) <= tolerance) explained = true;
-    }
-    const std::vector<double> q0 = q;
-    Eigen::MatrixXd JF(static_cast<Eigen::Index>(minors.size()), static_cast<Eigen::Index>(n));
-    Eigen::VectorXd F(static_cast<Eigen::Index>(minors.size()));
-    for (int iteration = 0; iteration < 100 && !explained; ++iteration) {
-      for (std::size_t i = 0; i < minors.size(); ++i) {
-        F[static_cast<Eigen::Index>(i)] = numeric::evaluate(minors[i], q, grad);
-        for (std::size_t j = 0; j < n; ++j) JF(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = grad[j];
-      }
-      double distance = 0;
-      for (std::size_t j = 0; j < n; ++j) distance = std::max(distance, std::abs(q[j] - q0[j]));
-      if (distance > tolerance) break;
-      if (F.norm() <= numeric::thresholds::projection_residual * scale) {
-        explained = true;
-        break;
-      }
-      // Levenberg-Marquardt step: J_F has rank <= 2 near a codimension-2 set, so damp the rest.
-      const Eigen::MatrixXd normal = JF.transpose() * JF;
-      const double damping = 1e-10 * std::max(1e-300, normal.diagonal().maxCoeff());
-      const Eigen::VectorXd step =
-          (normal + damping * Eigen::MatrixXd::Identity(normal.rows(), normal.cols())).ldlt().solve(JF.transpose() * F);
-      for (std::size_t j = 0; j < n; ++j) q[j] -= step[static_cast<Eigen::Index>(j)];
-    }
-    if (!explained) ++unexplained;
-  }
-  return unexplained;
-}
-
 /// The numeric side of genericity (DESIGN.md "Numeric genericity"): a witness the Gauss-Newton
 /// search reached contradicts a `generic` verdict on a part covering every joint (a bug, said
 /// loudly) and, for an `undecided` one, is a numeric hint (said as such, never a verdict). Parts
@@ -184,8 +134,9 @@ void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring
     std::vector<NumericTrigPolynomial> minors;
     for (const auto& m : det.minors)
       if (!m.is_zero()) minors.push_back(symbolic::to_numeric_polynomial(m, ring, chain));
-    agree.unexplained_near_singular =
-        unexplained_non_square(s, polys, minors, static_cast<int>(chain.size()), ao.explained_distance);
+    const numeric::NonSquareExplanation ns = numeric::explain_non_square(compiled, polys, minors, s, ao);
+    agree.unexplained_near_singular = ns.unexplained;
+    agree.first_unexplained = ns.first_unexplained;
   }
 
   NumericReport r;

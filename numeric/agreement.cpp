@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
 
 #include <Eigen/Cholesky>
+#include <Eigen/SVD>
 
 #include "numeric/singular_values.hpp"
 #include "numeric/trig_polynomial_eval.hpp"
@@ -18,7 +20,8 @@ namespace singscope::numeric {
 void AgreementOptions::validate(std::size_t factor_count) const {
   if (!(explained_distance > 0)) throw std::invalid_argument("numeric: explained_distance must be > 0");
   if (!(rank_drop > 0 && rank_drop < 1)) throw std::invalid_argument("numeric: rank_drop must lie in (0, 1)");
-  if (projection_starts < 1 || newton_iterations < 1 || witness_starts < 0 || witness_iterations < 0)
+  if (projection_starts < 1 || newton_iterations < 1 || segment_points < 1 || witness_starts < 0 ||
+      witness_iterations < 0)
     throw std::invalid_argument("numeric: agreement iteration counts must be positive");
   if (!multiplicities.empty() && multiplicities.size() != factor_count)
     throw std::invalid_argument("numeric: " + std::to_string(multiplicities.size()) +
@@ -136,7 +139,166 @@ double witness_search(std::span<const NumericTrigPolynomial> factors, std::span<
   return f.norm();
 }
 
+double max_distance(std::span<const double> a, std::span<const double> b) {
+  double d = 0;
+  for (std::size_t j = 0; j < a.size(); ++j) d = std::max(d, std::fabs(a[j] - b[j]));
+  return d;
+}
+
+/// min_i |s_i(q)| / |grad s_i(q)| (infinite without factors).
+double first_order_distance(std::span<const NumericTrigPolynomial> factors, std::span<const double> q,
+                            std::vector<double>& g) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const NumericTrigPolynomial& f : factors) {
+    const double v = std::fabs(evaluate(f, q, g));
+    const double gn = norm(g);
+    best = std::min(best, gn > 0 ? v / gn : (v == 0 ? 0.0 : std::numeric_limits<double>::infinity()));
+  }
+  return best;
+}
+
+/// F = (m_i / scale_i) and its Jacobian at q.
+void scaled_minors(std::span<const NumericTrigPolynomial> minors, std::span<const double> scales,
+                   std::span<const double> q, std::vector<double>& g, Eigen::VectorXd& f, Eigen::MatrixXd& jf) {
+  for (std::size_t i = 0; i < minors.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    f(r) = evaluate(minors[i], q, g) / scales[i];
+    for (std::size_t j = 0; j < g.size(); ++j) jf(r, static_cast<Eigen::Index>(j)) = g[j] / scales[i];
+  }
+}
+
+/// Gauss-Newton from q onto F = 0 with minimum-norm steps on the `rank` largest singular values of
+/// J_F (the others are O(distance) off the set and would throw the step far), each step at most
+/// 0.5 long and halved until |F| decreases. Stops at |F|_inf <= projection_residual, when no
+/// step decreases |F|, or beyond `max_distance` from the start.
+void project_onto_minors(std::span<const NumericTrigPolynomial> minors, std::span<const double> scales,
+                         int rank, std::vector<double>& q, int iterations, double max_distance) {
+  const std::size_t n = q.size();
+  const auto k = static_cast<Eigen::Index>(minors.size());
+  const std::vector<double> start = q;
+  std::vector<double> g(n), trial(n);
+  Eigen::VectorXd f(k), ft(k);
+  Eigen::MatrixXd jf(k, static_cast<Eigen::Index>(n)), unused(k, static_cast<Eigen::Index>(n));
+  scaled_minors(minors, scales, q, g, f, jf);
+  for (int it = 0; it < iterations; ++it) {
+    if (!f.allFinite() || f.lpNorm<Eigen::Infinity>() <= thresholds::projection_residual) return;
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jf, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    Eigen::VectorXd step = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+    for (Eigen::Index c = 0; c < std::min<Eigen::Index>(rank, svd.singularValues().size()); ++c)
+      if (svd.singularValues()(c) > 0)
+        step += svd.matrixV().col(c) * (svd.matrixU().col(c).dot(f) / svd.singularValues()(c));
+    if (step.norm() > 0.5) step *= 0.5 / step.norm();
+    bool improved = false;
+    for (int halvings = 0; halvings < 30 && !improved; ++halvings, step *= 0.5) {
+      for (std::size_t j = 0; j < n; ++j) trial[j] = q[j] - step(static_cast<Eigen::Index>(j));
+      scaled_minors(minors, scales, trial, g, ft, unused);
+      improved = ft.allFinite() && ft.norm() < f.norm();
+    }
+    if (!improved) return;
+    q = trial;
+    scaled_minors(minors, scales, q, g, f, jf);
+    double distance = 0;
+    for (std::size_t j = 0; j < n; ++j) distance = std::max(distance, std::fabs(q[j] - start[j]));
+    if (distance > max_distance) return;
+  }
+}
+
+/// One steepest-descent step of f (central differences) from q with f(q) = value, halved until
+/// f decreases; false if none does.
+template <class F>
+bool descend(F& f, std::vector<double>& q, double& value, std::vector<double>& grad, std::vector<double>& trial) {
+  constexpr double h = 1e-7;
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    const double keep = q[j];
+    q[j] = keep + h;
+    const double up = f(q);
+    q[j] = keep - h;
+    grad[j] = (up - f(q)) / (2 * h);
+    q[j] = keep;
+  }
+  const double g2 = std::inner_product(grad.begin(), grad.end(), grad.begin(), 0.0);
+  if (!(g2 > 0)) return false;
+  double step = std::min(value / g2, 0.1 / std::sqrt(g2));  // to f = 0 to first order, <= 0.1 long
+  for (int halvings = 0; halvings < 30; ++halvings, step *= 0.5) {
+    for (std::size_t j = 0; j < q.size(); ++j) trial[j] = q[j] - step * grad[j];
+    const double t = f(trial);
+    if (t < value) {
+      value = t;
+      q.swap(trial);
+      return true;
+    }
+  }
+  return false;
+}
+
+constexpr int relax_steps = 20;
+
 }  // namespace
+
+NonSquareExplanation explain_non_square(const CompiledChain& chain,
+                                        std::span<const NumericTrigPolynomial> factors,
+                                        std::span<const NumericTrigPolynomial> minors,
+                                        const SamplingResult& samples, const AgreementOptions& options) {
+  options.validate(factors.size());
+  const int n = chain.joint_count();
+  if (chain.row_count() >= n) throw std::invalid_argument("numeric: explain_non_square needs fewer task rows than joints");
+  for (const auto* list : {&factors, &minors})
+    for (const NumericTrigPolynomial& f : *list)
+      if (f.joints != n)
+        throw std::invalid_argument("numeric: a polynomial over " + std::to_string(f.joints) +
+                                    " joints for a chain of " + std::to_string(n));
+  if (samples.near_singular_points.size() % static_cast<std::size_t>(n) != 0)
+    throw std::invalid_argument("numeric: the samples come from a chain of another size");
+  std::vector<double> scales;
+  for (const NumericTrigPolynomial& m : minors) scales.push_back(std::max(coefficient_scale(m), 1e-300));
+  const int rank = n - chain.row_count() + 1;
+  NonSquareExplanation r;
+  std::vector<double> g(n), q(n), point(n), trial(n), grad(n);
+  JacobianWorkspace ws(chain);
+  Eigen::MatrixXd jac(chain.row_count(), n);
+  const auto normalised_at = [&](std::span<const double> at) {
+    jacobian(chain, at, ws, jac);
+    return normalised_sigma_min(jac);
+  };
+  const std::size_t points = samples.near_singular_points.size() / static_cast<std::size_t>(n);
+  r.checked = points;
+  for (std::size_t p = 0; p < points; ++p) {
+    const std::span<const double> q0(samples.near_singular_points.data() + p * n, static_cast<std::size_t>(n));
+    if (first_order_distance(factors, q0, g) <= options.explained_distance) continue;
+    if (minors.empty()) {
+      if (r.unexplained == 0) r.first_unexplained.assign(q0.begin(), q0.end());
+      ++r.unexplained;
+      continue;
+    }
+    // (b) the projection is a rank drop within explained_distance, or (c) a path to it stays
+    // near-singular: the points of the segment q0 -> q*, each moved down the slope of
+    // sigma_min / sigma_max by at most `relax_steps` steps if needed (the ill-conditioned region
+    // can be a thin curved slab).
+    q.assign(q0.begin(), q0.end());
+    project_onto_minors(minors, scales, rank, q, options.newton_iterations, std::numbers::pi);
+    const double distance = max_distance(q0, q);
+    bool explained = normalised_at(q) < options.rank_drop;
+    if (explained && distance > options.explained_distance)
+      for (int k = 1; k < options.segment_points && explained; ++k) {
+        const double t = static_cast<double>(k) / options.segment_points;
+        for (int j = 0; j < n; ++j) point[j] = q0[j] + t * (q[j] - q0[j]);
+        double ratio = normalised_at(point);
+        for (int step = 0; step < relax_steps && ratio >= samples.threshold; ++step) {
+          if (!descend(normalised_at, point, ratio, grad, trial)) break;
+        }
+        explained = ratio < samples.threshold;
+      }
+    if (explained) {
+      ++r.by_projection;
+      r.max_distance = std::max(r.max_distance, distance);
+    }
+    if (!explained) {
+      if (r.unexplained == 0) r.first_unexplained.assign(q0.begin(), q0.end());
+      ++r.unexplained;
+    }
+  }
+  return r;
+}
 
 AgreementResult check_agreement(const CompiledChain& chain,
                                 std::span<const NumericTrigPolynomial> factors,
@@ -157,13 +319,7 @@ AgreementResult check_agreement(const CompiledChain& chain,
   r.near_singular_checked = points;
   for (std::size_t p = 0; p < points; ++p) {
     const std::span<const double> q(samples.near_singular_points.data() + p * n, static_cast<std::size_t>(n));
-    double best = std::numeric_limits<double>::infinity();
-    for (const NumericTrigPolynomial& f : factors) {
-      const double v = std::fabs(evaluate(f, q, g));
-      const double gn = norm(g);
-      const double distance = gn > 0 ? v / gn : (v == 0 ? 0.0 : std::numeric_limits<double>::infinity());
-      best = std::min(best, distance);
-    }
+    const double best = first_order_distance(factors, q, g);
     if (best <= options.explained_distance) {
       r.max_explained_distance = std::max(r.max_explained_distance, best);
     } else {

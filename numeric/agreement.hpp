@@ -26,6 +26,7 @@ struct AgreementOptions {
   std::uint64_t seed = 1;        ///< of the projections' starting points
   /// Multiplicity of each factor in det J (empty: all 1); used for grad det and the witnesses.
   std::vector<int> multiplicities;
+  int segment_points = 32;       ///< non-square: points checked on the path sample -> rank drop
   int witness_starts = 64;       ///< Gauss-Newton starts (projected points), over all factors
   int witness_iterations = 60;
   std::size_t max_witnesses = 16;
@@ -79,6 +80,29 @@ struct AgreementResult {
 AgreementResult check_agreement(const CompiledChain& chain,
                                 std::span<const NumericTrigPolynomial> factors,
                                 const SamplingResult& samples, const AgreementOptions& options);
+
+/// The near-singular samples of a non-square J (rows < joints) against its maximal minors.
+struct NonSquareExplanation {
+  std::uint64_t checked = 0, unexplained = 0;
+  std::vector<double> first_unexplained;  ///< a configuration to replay, if any
+  std::uint64_t by_projection = 0;        ///< explained by (b) below
+  double max_distance = 0;  ///< worst |q* - q|_inf among those
+};
+
+/// For rows < joints the singular set is where every maximal minor vanishes: codimension
+/// joints - rows + 1 at a corank-1 point, and its two normal gains can differ 100x (Panda: a thin
+/// slab of condition number > 1000 about the stretched elbow reaches 1.3 rad from the set). A
+/// near-singular sample q is explained when (a) some factor's first-order distance is at most
+/// explained_distance, or (b) Gauss-Newton on the minors (each divided by its coefficient scale,
+/// steps truncated to that codimension, halved until |F| decreases) reaches q* with
+/// sigma_min / sigma_max < rank_drop, and either |q* - q|_inf <= explained_distance or every one
+/// of segment_points points of the segment q -> q*, after at most 20 steepest-descent steps of
+/// sigma_min / sigma_max, is below samples.threshold (a path inside the near-singular region).
+/// `minors` are the nonzero ones; throws std::invalid_argument unless rows < joints.
+NonSquareExplanation explain_non_square(const CompiledChain& chain,
+                                        std::span<const NumericTrigPolynomial> factors,
+                                        std::span<const NumericTrigPolynomial> minors,
+                                        const SamplingResult& samples, const AgreementOptions& options);
 
 /// det(q) = prod_i s_i(q)^m_i and its gradient (chain rule over the factors) into `gradient`.
 double product_with_gradient(std::span<const NumericTrigPolynomial> factors,

@@ -32,9 +32,8 @@ BOOST_AUTO_TEST_CASE(every_catalogue_arm_reports_valid_json_with_numeric_agreeme
       const auto j = nlohmann::json::parse(r.out);
       BOOST_TEST(j["schema"] == "singscope.report/1");
       BOOST_TEST(j["manipulator"]["joints"].get<int>() == e.joints);
-      // Non-square arms (panda) have a singular set of codimension >= 2 and no singularity
-      // functions; their ill-conditioned samples are projected onto it and reported, not zero.
-      if (j.contains("numeric") && j["determinant"]["square"].get<bool>()) {
+      // Non-square arms (panda) too: their samples are explained by the maximal minors' zero set.
+      if (j.contains("numeric")) {
         BOOST_TEST(j["numeric"]["unexplained_near_singular"].get<long>() == 0);
         BOOST_TEST(j["numeric"]["spurious_factors"].get<long>() == 0);
       }

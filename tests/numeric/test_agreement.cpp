@@ -154,6 +154,60 @@ BOOST_AUTO_TEST_CASE(factor_without_real_zeros_is_reported_not_spurious) {
   BOOST_TEST(r.spurious_factors == 0);
 }
 
+// Planar 3R with a short last link and the 2-row task (vx, vy): J is 2x3, singular where all three
+// 2x2 minors vanish (s3 = 0 and s2 = 0, or folded), a set of codimension 2 about which the
+// short link leaves a thin ill-conditioned slab (s2 ~ 0, any q3), like Panda's stretched elbow.
+constexpr double l1 = 0.5, l2 = 0.5, l3 = 0.0005;
+
+NumericTrigPolynomial s23(double k) {  // k sin(q2 + q3)
+  return {3, {term(3, k, {{1, 's', 1}, {2, 'c', 1}}), term(3, k, {{1, 'c', 1}, {2, 's', 1}})}};
+}
+std::vector<NumericTrigPolynomial> planar_minors(double third) {
+  NumericTrigPolynomial m12 = s23(l1 * l3), m13 = s23(l1 * l3);
+  m12.terms.push_back(term(3, l1 * l2, {{1, 's', 1}}));
+  m13.terms.push_back(term(3, l2 * l3, {{2, 's', 1}}));
+  return {m12, m13, {3, {term(3, third, {{2, 's', 1}})}}};
+}
+sn::CompiledChain planar_arm() {
+  using singscope::test_arms::R;
+  constexpr double pi = singscope::test_arms::pi;
+  return sn::compile(singscope::test_arms::make("planar 3R", singscope::Convention::standard,
+                                                {{R, l1, 0, 0, 0, -pi, pi}, {R, l2, 0, 0, 0, -pi, pi}, {R, l3, 0, 0, 0, -pi, pi}},
+                                                {singscope::TaskRow::vx, singscope::TaskRow::vy}));
+}
+
+BOOST_AUTO_TEST_CASE(non_square_samples_are_explained_by_the_minors) {
+  const sn::CompiledChain c = planar_arm();
+  sn::SamplingOptions o;
+  o.samples = 40000;
+  o.threads = 2;
+  const sn::SamplingResult samples = sn::sample_singular_values(c, o);
+  BOOST_TEST_REQUIRE(samples.near_singular > 20u);
+  const sn::NonSquareExplanation r = sn::explain_non_square(c, {}, planar_minors(l2 * l3), samples, {});
+  BOOST_TEST(r.unexplained == 0u);
+  BOOST_TEST(r.by_projection == r.checked);
+  // Samples in the slab lie farther than explained_distance from the rank-deficient set.
+  BOOST_TEST(r.max_distance > sn::thresholds::explained_distance);
+}
+
+BOOST_AUTO_TEST_CASE(wrong_minors_leave_non_square_samples_unexplained) {
+  const sn::CompiledChain c = planar_arm();
+  sn::SamplingOptions o;
+  o.samples = 40000;
+  o.threads = 2;
+  const sn::SamplingResult samples = sn::sample_singular_values(c, o);
+  // m23 = l2 l3 sin(q3) replaced by cos(q3): the minors' common zeros are then no rank drops.
+  std::vector<NumericTrigPolynomial> wrong = planar_minors(l2 * l3);
+  wrong[2] = {3, {term(3, l2 * l3, {{2, 'c', 1}})}};
+  const sn::NonSquareExplanation r = sn::explain_non_square(c, {}, wrong, samples, {});
+  BOOST_TEST(r.unexplained > r.checked / 2);
+  BOOST_TEST(r.first_unexplained.size() == 3u);
+  // Without minors nothing explains them.
+  BOOST_TEST(sn::explain_non_square(c, {}, {}, samples, {}).unexplained == r.checked);
+  BOOST_CHECK_THROW(sn::explain_non_square(sn::compile(singscope::test_arms::puma560()), {}, {}, puma_samples(), {}),
+                    std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(wrong_inputs_are_rejected) {
   const sn::CompiledChain c = sn::compile(singscope::test_arms::puma560());
   const sn::SamplingResult samples = puma_samples();
