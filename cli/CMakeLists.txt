@@ -6,6 +6,7 @@ add_library(singscope_pipeline
   pipeline_genericity.cpp
   pipeline_numeric.cpp
   pipeline_parallel.cpp
+  pipeline_dh_equivalent.cpp
 )
 add_library(singscope::pipeline ALIAS singscope_pipeline)
 target_include_directories(singscope_pipeline PUBLIC

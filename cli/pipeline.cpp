@@ -37,8 +37,8 @@ ManipulatorReport manipulator_report(const Chain& chain) {
   m.convention = std::string(to_string(chain.convention));
   for (const Parameter& p : chain.parameters)
     m.parameters.push_back({p.name, p.value ? std::optional<std::string>(symbolic::to_text(*p.value)) : std::nullopt});
-  auto texts = [](const Vec3& v) {
-    return std::vector<std::string>{symbolic::to_text(v[0]), symbolic::to_text(v[1]), symbolic::to_text(v[2])};
+  auto texts = [](const Vec3& v) {  // URDF numbers as the decimals they were
+    return std::vector<std::string>{detail::number_text(v[0]).text, detail::number_text(v[1]).text, detail::number_text(v[2]).text};
   };
   const bool urdf = chain.has_origin_axis();
   for (const Joint& j : chain.joints) {
@@ -46,8 +46,8 @@ ManipulatorReport manipulator_report(const Chain& chain) {
     if (urdf) {
       const OriginAxis g = j.origin_axis.value_or(OriginAxis{});
       m.origins.push_back({g.name, std::string(to_string(j.type)), j.variable, texts(g.xyz), texts(g.rpy),
-                           texts(g.axis), g.fixed_before.size(), symbolic::to_text(j.limits.lo),
-                           symbolic::to_text(j.limits.hi)});
+                           texts(g.axis), g.fixed_before.size(), detail::number_text(j.limits.lo).text,
+                           detail::number_text(j.limits.hi).text});
       continue;
     }
     m.joints.push_back({std::string(to_string(j.type)), j.variable, text_of(j.dh.a), text_of(j.dh.alpha),
@@ -57,6 +57,7 @@ ManipulatorReport manipulator_report(const Chain& chain) {
   if (chain.tool_origin)
     m.origins.push_back({chain.tool_origin->name, "", "", texts(chain.tool_origin->xyz), texts(chain.tool_origin->rpy), {},
                          chain.tool_origin->fixed_before.size(), "", ""});
+  if (urdf) detail::add_equivalent_dh(m, chain);
   m.assumptions = chain.assumptions;
   if (chain.tool)
     m.tool = JointReport{"", "", text_of(chain.tool->a), text_of(chain.tool->alpha), text_of(chain.tool->d),

@@ -21,6 +21,13 @@ void add_genericity(Analysis& a, const Chain& chain, symbolic::TrigRing& ring, c
 void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
                  const symbolic::DeterminantAnalysis& det, const AnalyzeOptions& options);
 
+/// A finite decimal as itself ("0.425", in LaTeX too), anything else as text_of().
+ExprText number_text(const GiNaC::ex& e);
+
+/// The equivalent DH tables (standard, modified) of a chain given by origins and axes (URDF), each
+/// checked numerically against the chain, or why there is none.
+void add_equivalent_dh(ManipulatorReport& m, const Chain& chain);
+
 /// The analysis of a `kind: parallel` mechanism (CONTRACT 7).
 Analysis analyze_parallel(const ParallelMechanism& mechanism, const AnalyzeOptions& options);
 

@@ -40,6 +40,27 @@ struct OriginAxisReport {
   std::string lo, hi;      ///< limits, expression syntax; empty for the tool
 };
 
+/// A DH joint coordinate (theta_i of a revolute, d_i of a prismatic joint) in terms of the input's
+/// joint variable: sign * variable + offset.
+struct JointMapReport {
+  std::string variable;  ///< the input's joint variable
+  int sign = 1;
+  ExprText offset;       ///< the table's theta / d entry
+};
+
+/// The equivalent DH table of a chain given by origins and axes (URDF), in one convention.
+struct EquivalentDhReport {
+  std::string convention;                   ///< "standard" | "modified"
+  std::string why_not;                      ///< why there is no exact table; empty when there is one
+  std::vector<JointReport> joints;          ///< rows; theta (R) / d (P) hold the zero offsets
+  std::optional<JointReport> tool;          ///< type/variable/limits empty
+  std::vector<ParameterReport> parameters;  ///< lengths that are not rational, by name
+  std::vector<JointMapReport> map;          ///< one per joint
+  std::string tip_rotation;                 ///< what a DH tool cannot hold of the tip frame; empty: nothing
+  std::vector<std::string> notes;           ///< the conventions applied where the choice was free
+  std::string check;                        ///< how the table was checked against the chain
+};
+
 struct ManipulatorReport {
   std::string name, description, source;
   std::string convention;  ///< "standard" | "modified"
@@ -48,6 +69,7 @@ struct ManipulatorReport {
   std::vector<JointReport> joints;  ///< DH rows; empty for a chain given by origins and axes
   std::optional<JointReport> tool;  ///< type/variable/limits empty
   std::vector<OriginAxisReport> origins;  ///< URDF chains: the joints (then the tool), else empty
+  std::vector<EquivalentDhReport> equivalent_dh;  ///< URDF chains: standard, then modified; else empty
   std::vector<std::string> assumptions;   ///< what was assumed reading the input, one sentence each
 };
 

@@ -61,6 +61,32 @@ Json joint_json(const JointReport& joint, bool with_variable) {
   return out;
 }
 
+/// One equivalent DH table: the table, the joint-offset map and what was assumed, or why there is none.
+Json equivalent_dh_json(const EquivalentDhReport& e) {
+  Json out = Json::object();
+  out["convention"] = e.convention;
+  out["exists"] = e.why_not.empty();
+  if (!e.why_not.empty()) {
+    out["why_not"] = e.why_not;
+    return out;
+  }
+  Json table = Json::array();
+  for (const auto& joint : e.joints) table.push_back(joint_json(joint, true));
+  out["dh_table"] = table;
+  if (e.tool) out["tool"] = joint_json(*e.tool, false);
+  Json parameters = Json::object();
+  for (const auto& p : e.parameters) parameters[p.name] = p.value ? Json(*p.value) : Json(nullptr);
+  out["parameters"] = parameters;
+  Json map = Json::array();
+  for (const auto& m : e.map)
+    map.push_back(Json{{"variable", m.variable}, {"sign", m.sign}, {"offset", m.offset.text}, {"offset_tex", m.offset.tex}});
+  out["joint_map"] = map;
+  if (!e.tip_rotation.empty()) out["tip_rotation"] = e.tip_rotation;
+  out["notes"] = strings(e.notes);
+  out["check"] = e.check;
+  return out;
+}
+
 Json manipulator_json(const ManipulatorReport& m) {
   Json out = Json::object();
   out["name"] = m.name;
@@ -89,6 +115,11 @@ Json manipulator_json(const ManipulatorReport& m) {
       origins.push_back(j);
     }
     out["origin_axis_table"] = origins;
+  }
+  if (!m.equivalent_dh.empty()) {
+    Json tables = Json::array();
+    for (const auto& e : m.equivalent_dh) tables.push_back(equivalent_dh_json(e));
+    out["equivalent_dh"] = tables;
   }
   if (!m.assumptions.empty()) out["assumptions"] = strings(m.assumptions);
   return out;
@@ -408,6 +439,30 @@ ManipulatorReport read_manipulator(const Node& node) {
       const auto limits = item.strings_or("limits");
       if (limits.size() == 2) o.lo = limits[0], o.hi = limits[1];
       m.origins.push_back(o);
+    }
+  }
+  if (node.has("equivalent_dh")) {
+    for (const auto& item : node.at("equivalent_dh").items()) {
+      EquivalentDhReport e;
+      e.convention = item.at("convention").string();
+      if (!item.at("exists").boolean()) {
+        e.why_not = item.at("why_not").string();
+        if (e.why_not.empty()) item.at("why_not").fail("expected the reason there is no table");
+        m.equivalent_dh.push_back(e);
+        continue;
+      }
+      for (const auto& row : item.at("dh_table").items()) e.joints.push_back(read_joint(row, true));
+      if (item.has("tool")) e.tool = read_joint(item.at("tool"), false);
+      if (item.has("parameters"))
+        for (const auto& [name, value] : item.at("parameters").members())
+          e.parameters.push_back({name, value.is_null() ? std::nullopt : std::optional<std::string>(value.string())});
+      for (const auto& entry : item.at("joint_map").items())
+        e.map.push_back({entry.at("variable").string(), entry.at("sign").small_integer(),
+                         ExprText{entry.at("offset").string(), entry.string_or("offset_tex")}});
+      e.tip_rotation = item.string_or("tip_rotation");
+      e.notes = item.strings_or("notes");
+      e.check = item.string_or("check");
+      m.equivalent_dh.push_back(std::move(e));
     }
   }
   m.assumptions = node.strings_or("assumptions");

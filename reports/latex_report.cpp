@@ -169,7 +169,30 @@ void arm_section(std::string& out, const Analysis& a) {
                       o.lo.empty() ? "" : "[" + tt(o.lo) + ", " + tt(o.hi) + "]"});
     out += "\\bottomrule\n\\end{tabular}\n";
     out += "\\caption{Joints as URDF origins and axes: $A_i = \\mathrm{Trans}(xyz)\\,R_z(\\mathrm{yaw})R_y(\\mathrm{pitch})"
-           "R_x(\\mathrm{roll})\\,\\mathrm{Motion}(q_i)$. Equivalent DH table: not computed.}\n\\end{table}\n\n";
+           "R_x(\\mathrm{roll})\\,\\mathrm{Motion}(q_i)$.}\n\\end{table}\n\n";
+  }
+  for (const auto& e : m.equivalent_dh) {
+    if (!e.why_not.empty()) {
+      out += "Equivalent DH table, " + escape(e.convention) + " convention: none; " + escape(e.why_not) + ".\n\n";
+      continue;
+    }
+    out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{llllllc}\n\\toprule\n";
+    out += tex_row({"joint", "type", "$a_i$", "$\\alpha_i$", "$d_i$", "$\\theta_i$", "limits"}) + "\\midrule\n";
+    for (const auto& j : e.joints)
+      out += tex_row({"$" + variable_tex(j.variable) + "$", escape(j.type), math(j.a), math(j.alpha), math(j.d), math(j.theta),
+                      "[" + tt(j.lo) + ", " + tt(j.hi) + "]"});
+    if (e.tool) out += "\\midrule\n" + tex_row({"tool", "", math(e.tool->a), math(e.tool->alpha), math(e.tool->d), math(e.tool->theta), ""});
+    out += "\\bottomrule\n\\end{tabular}\n";
+    std::vector<std::string> map;
+    for (std::size_t i = 0; i < e.map.size(); ++i) map.push_back("$" + detail::joint_map_text(e, i, true) + "$");
+    out += "\\caption{Equivalent DH table, " + escape(e.convention) +
+           " convention; the $\\theta_i$ / $d_i$ entries are the joint zero offsets: " + join(map, ", ") + ".}\n\\end{table}\n\n";
+    out += "\\begin{itemize}\n";
+    for (const auto& p : e.parameters) out += "\\item " + tt(p.name) + " = " + tt(p.value.value_or("?")) + " (a length that is not rational, named)\n";
+    if (!e.tip_rotation.empty()) out += "\\item Not held: " + escape(e.tip_rotation) + "\n";
+    if (!e.notes.empty()) out += "\\item Frames: " + escape(join(e.notes, "; ")) + "\n";
+    if (!e.check.empty()) out += "\\item Checked: " + escape(e.check) + "\n";
+    out += "\\end{itemize}\n\n";
   }
   if (!m.assumptions.empty()) {
     out += "Assumed while reading the input:\n\\begin{itemize}\n";

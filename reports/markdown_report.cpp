@@ -90,7 +90,26 @@ void arm_section(std::string& out, const Analysis& a) {
                   code(o.name) + (o.folded ? " (+" + std::to_string(o.folded) + " fixed)" : ""), o.type,
                   code(join(o.xyz, " ")), code(join(o.rpy, " ")), o.axis.empty() ? "" : code(join(o.axis, " ")),
                   o.lo.empty() ? "" : code("[" + o.lo + ", " + o.hi + "]")});
-    out += "\nEquivalent DH table: not computed.\n\n";
+    out += "\n";
+  }
+  for (const auto& e : m.equivalent_dh) {
+    if (!e.why_not.empty()) {
+      out += "Equivalent DH table, " + e.convention + " convention: none; " + prose(e.why_not) + ".\n\n";
+      continue;
+    }
+    out += "Equivalent DH table, " + e.convention + " convention (the $\\theta$ / $d$ entries are the joint zero offsets):\n\n";
+    out += row({"joint", "type", "$a$", "$\\alpha$", "$d$", "$\\theta$", "limits"}) + rule(7);
+    for (const auto& j : e.joints)
+      out += row({code(j.variable), j.type, math(j.a), math(j.alpha), math(j.d), math(j.theta), code("[" + j.lo + ", " + j.hi + "]")});
+    if (e.tool) out += row({"tool", "", math(e.tool->a), math(e.tool->alpha), math(e.tool->d), math(e.tool->theta), ""});
+    std::vector<std::string> map;
+    for (std::size_t i = 0; i < e.map.size(); ++i) map.push_back("$" + detail::joint_map_text(e, i, true) + "$");
+    out += "\n- Joint-offset map: " + join(map, ", ") + "\n";
+    for (const auto& p : e.parameters) out += "- " + code(p.name) + " = " + code(p.value.value_or("?")) + " (a length that is not rational, named)\n";
+    if (!e.tip_rotation.empty()) out += "- Not held: " + prose(e.tip_rotation) + "\n";
+    if (!e.notes.empty()) out += "- Frames: " + prose(join(e.notes, "; ")) + "\n";
+    if (!e.check.empty()) out += "- Checked: " + prose(e.check) + "\n";
+    out += "\n";
   }
   if (!m.assumptions.empty()) {
     out += "Assumed while reading the input:\n\n";

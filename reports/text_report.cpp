@@ -36,7 +36,26 @@ void arm_section(std::string& out, const Analysis& a) {
                       o.type, join(o.xyz, " "), join(o.rpy, " "), join(o.axis, " "),
                       o.lo.empty() ? "" : "[" + o.lo + ", " + o.hi + "]"});
     out += detail::aligned_table(rows, "  ");
-    out += "  equivalent DH table: not computed\n";
+  }
+  for (const auto& e : m.equivalent_dh) {
+    if (!e.why_not.empty()) {
+      out += "  equivalent DH table, " + e.convention + " convention: none, " + e.why_not + "\n";
+      continue;
+    }
+    out += "  equivalent DH table, " + e.convention + " convention (the theta / d entries are the joint zero offsets):\n";
+    std::vector<std::vector<std::string>> rows{{"joint", "type", "a", "alpha", "d", "theta", "limits"}};
+    for (const auto& j : e.joints) rows.push_back({j.variable, j.type, j.a.text, j.alpha.text, j.d.text, j.theta.text, limits_text(j)});
+    if (e.tool) rows.push_back({"tool", "", e.tool->a.text, e.tool->alpha.text, e.tool->d.text, e.tool->theta.text, ""});
+    out += detail::aligned_table(rows, "    ");
+    std::vector<std::string> map;
+    for (std::size_t i = 0; i < e.map.size(); ++i) map.push_back(detail::joint_map_text(e, i));
+    out += "    joint-offset map: " + join(map, ", ") + "\n";
+    std::vector<std::string> named;
+    for (const auto& p : e.parameters) named.push_back(p.name + " = " + p.value.value_or("?"));
+    if (!named.empty()) out += "    named lengths: " + join(named, ", ") + "\n";
+    if (!e.tip_rotation.empty()) out += "    not held: " + e.tip_rotation + "\n";
+    if (!e.notes.empty()) out += "    frames: " + join(e.notes, "; ") + "\n";
+    if (!e.check.empty()) out += "    checked: " + e.check + "\n";
   }
   for (const auto& s : m.assumptions) out += "  assumed: " + s + "\n";
   if (!m.parameters.empty()) {

@@ -206,6 +206,26 @@ bool expression_is_factored_form(const DeterminantReport& determinant) {
   return squeeze(determinant.expression->text) == squeeze(factored_text(determinant));
 }
 
+std::string joint_map_text(const EquivalentDhReport& table, std::size_t i, bool tex) {
+  const JointMapReport& m = table.map[i];
+  const bool prismatic = i < table.joints.size() && table.joints[i].type == "P";
+  const std::string index = std::to_string(i + 1);
+  std::string variable = m.variable, coordinate = (prismatic ? "d" : "theta") + index;
+  if (tex) {
+    // q12 -> q_{12}; theta3 -> \theta_{3}
+    const std::size_t digits = variable.find_first_of("0123456789");
+    if (digits != std::string::npos && digits > 0 && variable.find_first_not_of("0123456789", digits) == std::string::npos)
+      variable = variable.substr(0, digits) + "_{" + variable.substr(digits) + "}";
+    else
+      variable = "\\mathit{" + variable + "}";
+    coordinate = std::string(prismatic ? "d" : "\\theta") + "_{" + index + "}";
+  }
+  std::string out = coordinate + " = " + (m.sign < 0 ? "-" : "") + variable;
+  const std::string offset = tex ? m.offset.tex : m.offset.text;
+  if (m.offset.text != "0") out += offset.front() == '-' ? " - " + offset.substr(1) : " + " + offset;
+  return out;
+}
+
 std::string factor_label(std::size_t index) { return "s" + std::to_string(index + 1); }
 
 bool numeric_disagrees(const NumericReport& numeric) {

@@ -64,6 +64,10 @@ std::string factored_tex(const DeterminantReport& determinant);
 /// so that printing it a second time as "expanded" would add nothing.
 bool expression_is_factored_form(const DeterminantReport& determinant);
 
+/// Joint i's (0-based) DH coordinate in terms of the input's variable, "theta1 = q1 + 1/2*Pi",
+/// "d3 = -q3 + 0.1"; with `tex` as LaTeX math (without $).
+std::string joint_map_text(const EquivalentDhReport& table, std::size_t i, bool tex = false);
+
 /// The numbered name of factor i (0-based) as used across the report: "s1", "s2", ...
 std::string factor_label(std::size_t index);
 

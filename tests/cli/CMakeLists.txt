@@ -12,3 +12,7 @@ singscope_add_test(robustness SOURCES test_robustness.cpp LIBS singscope::manipu
 target_compile_definitions(test_robustness PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
 add_dependencies(test_robustness singscope)
 set_tests_properties(robustness PROPERTIES TIMEOUT 900)
+
+singscope_add_test(urdf_cli SOURCES test_urdf_cli.cpp LIBS singscope::reports nlohmann_json::nlohmann_json)
+target_compile_definitions(test_urdf_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+add_dependencies(test_urdf_cli singscope)
