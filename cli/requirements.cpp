@@ -1,8 +1,11 @@
 #include "cli/requirements.hpp"
 
 #include <algorithm>
+#include <map>
+#include <set>
 
 #include "manipulators/expression.hpp"
+#include "manipulators/symbols.hpp"
 #include "symbolic/trig_ring.hpp"
 
 namespace singscope::cli {
@@ -85,22 +88,26 @@ RequirementResult judge(const std::string& requirement, const Analysis& a) {
 
 namespace {
 
-/// A report's factor expressions as ring elements of `chain`'s ring.
-std::vector<GiNaC::ex> factors_in(const Analysis& a, const Chain& chain, symbolic::TrigRing& ring,
-                                  std::vector<std::string>& problems) {
-  std::vector<std::string> names;
-  for (const Joint& j : chain.joints) names.push_back(j.variable);
-  for (const Parameter& p : chain.parameters) names.push_back(p.name);
+/// A report's factor expressions as ring elements of `chain`'s ring: `names` are the names the
+/// texts may use, `subs` renames joint variables and puts in parameter values.
+std::vector<GiNaC::ex> factors_in(const Analysis& a, const std::vector<std::string>& names, const GiNaC::exmap& subs,
+                                  symbolic::TrigRing& ring, std::vector<std::string>& problems, const std::string& whose) {
   std::vector<GiNaC::ex> out;
   for (const FactorReport& f : a.determinant.factors) {
     try {
-      out.push_back(ring.from_functions(parse_expression(f.expression.text, names)));
+      out.push_back(ring.from_functions(parse_expression(f.expression.text, names).subs(subs)));
     } catch (const std::exception& e) {
-      problems.push_back("cannot read factor '" + f.expression.text + "' of the baseline: " + e.what());
+      problems.push_back("cannot read factor '" + f.expression.text + "' of " + whose + ": " + e.what());
       out.push_back(0);
     }
   }
   return out;
+}
+
+std::string listed(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s.empty() ? "none" : s;
 }
 
 bool proportional(const GiNaC::ex& f, const GiNaC::ex& g) {
@@ -114,8 +121,56 @@ bool proportional(const GiNaC::ex& f, const GiNaC::ex& g) {
 RequirementResult compare_with_baseline(const Analysis& a, const Chain& chain, const Analysis& baseline) {
   RequirementResult r{"baseline", true, {}};
   symbolic::TrigRing ring(chain);
-  std::vector<std::string> problems;
-  const auto mine = factors_in(a, chain, ring, problems), theirs = factors_in(baseline, chain, ring, problems);
+  std::vector<std::string> problems, notes;
+  // Joint variables: the baseline's, by position, when the two arms name them differently.
+  std::vector<std::string> variables, names;
+  for (const Joint& j : chain.joints) variables.push_back(j.variable);
+  const std::vector<std::string>& theirs_vars = baseline.manipulator.variables;
+  GiNaC::exmap subs_mine, subs_theirs;
+  std::map<std::string, std::string> renamed;  // baseline variable -> ours
+  if (theirs_vars != variables && theirs_vars.size() == variables.size()) {
+    std::vector<std::string> pairs;
+    for (std::size_t i = 0; i < variables.size(); ++i) {
+      renamed[theirs_vars[i]] = variables[i];
+      if (theirs_vars[i] != variables[i]) pairs.push_back(theirs_vars[i] + " as " + variables[i]);
+      subs_theirs[symbol_named(theirs_vars[i])] = symbol_named(variables[i]);
+    }
+    notes.push_back("the baseline's joint variables were matched by position (" + listed(pairs) + ")");
+  }
+  // Parameters: the same names on both sides, or else every one replaced by its value (a URDF
+  // report has numbers where the DH report of the same arm has a2, d4, ...).
+  std::vector<std::string> ours_params, theirs_params;
+  for (const Parameter& p : chain.parameters) ours_params.push_back(p.name);
+  for (const ParameterReport& p : baseline.manipulator.parameters) theirs_params.push_back(p.name);
+  if (std::set<std::string>(ours_params.begin(), ours_params.end()) != std::set<std::string>(theirs_params.begin(), theirs_params.end())) {
+    std::vector<std::string> missing;
+    for (const Parameter& p : chain.parameters) {
+      if (p.value) subs_mine[symbol_named(p.name)] = *p.value;
+      else missing.push_back(p.name + " (this arm)");
+    }
+    for (const ParameterReport& p : baseline.manipulator.parameters) {
+      try {
+        if (!p.value) throw std::invalid_argument("no value");
+        subs_theirs[symbol_named(p.name)] = parse_expression(*p.value, {});
+      } catch (const std::exception&) {
+        missing.push_back(p.name + " (the baseline)");
+      }
+    }
+    if (!missing.empty())
+      problems.push_back("the arm and the baseline name different parameters (" + listed(ours_params) + " against " +
+                         listed(theirs_params) + "), and " + listed(missing) +
+                         " have no value to compare by; compare against a report of the same parametrisation");
+    else
+      notes.push_back("compared with every parameter replaced by its value, since the arm and the baseline name different "
+                      "parameters (" + listed(ours_params) + " against " + listed(theirs_params) + ")");
+  }
+  names = variables;
+  names.insert(names.end(), ours_params.begin(), ours_params.end());
+  std::vector<std::string> their_names = names;
+  their_names.insert(their_names.end(), theirs_vars.begin(), theirs_vars.end());
+  their_names.insert(their_names.end(), theirs_params.begin(), theirs_params.end());
+  const auto mine = factors_in(a, names, subs_mine, ring, problems, "this arm");
+  const auto theirs = factors_in(baseline, their_names, subs_theirs, ring, problems, "the baseline");
   for (const auto& p : problems) r.reasons.push_back(p);
   if (!problems.empty()) r.holds = false;
   if (a.task_rows != baseline.task_rows) {
@@ -150,8 +205,19 @@ RequirementResult compare_with_baseline(const Analysis& a, const Chain& chain, c
       r.holds = false;
       r.reasons.push_back("factor " + baseline.determinant.factors[j].expression.text + " vanished");
     }
+  auto ours = [&](std::vector<std::string> joints) {
+    for (std::string& j : joints)
+      if (auto it = renamed.find(j); it != renamed.end()) j = it->second;
+    return joints;
+  };
+  const bool factors_differ = std::any_of(r.reasons.begin(), r.reasons.end(), [](const std::string& x) {
+    return x.rfind("factor ", 0) == 0;
+  });
+  if (factors_differ && a.manipulator.origins.empty() != baseline.manipulator.origins.empty())
+    r.reasons.push_back("one of the two is a URDF chain: where its joint zeros differ from the DH table's, its factors are "
+                        "the DH ones after the joint-offset map of its equivalent DH table (in its report)");
   for (const GenericityReport& b : baseline.genericity) {
-    auto it = std::find_if(a.genericity.begin(), a.genericity.end(), [&](const GenericityReport& g) { return g.joints == b.joints; });
+    auto it = std::find_if(a.genericity.begin(), a.genericity.end(), [&](const GenericityReport& g) { return g.joints == ours(b.joints); });
     if (it == a.genericity.end()) {
       r.holds = false;
       r.reasons.push_back("genericity entry for " + joint_list(b) + " vanished");
@@ -161,11 +227,12 @@ RequirementResult compare_with_baseline(const Analysis& a, const Chain& chain, c
     }
   }
   for (const GenericityReport& g : a.genericity)
-    if (std::none_of(baseline.genericity.begin(), baseline.genericity.end(), [&](const GenericityReport& b) { return g.joints == b.joints; })) {
+    if (std::none_of(baseline.genericity.begin(), baseline.genericity.end(), [&](const GenericityReport& b) { return g.joints == ours(b.joints); })) {
       r.holds = false;
       r.reasons.push_back("genericity entry for " + joint_list(g) + " appeared");
     }
   if (r.holds) r.reasons.push_back("same factors up to constants, multiplicities and verdicts as the baseline");
+  r.reasons.insert(r.reasons.end(), notes.begin(), notes.end());
   return r;
 }
 

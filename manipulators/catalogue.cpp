@@ -85,7 +85,16 @@ Chain builtin(std::string_view name) {
 }
 
 Chain load_robot(const std::string& spec, const UrdfChainOptions& urdf) {
-  if (spec == "-") return parse_dh(read_stdin(), "<stdin>");
+  if (spec == "-") {
+    // A URDF is XML, which starts with '<' (after a byte-order mark and blanks); no DH file does.
+    const std::string text = read_stdin();
+    std::size_t first = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+    first = text.find_first_not_of(" \t\r\n", first);
+    if (first != std::string::npos && text[first] == '<') return parse_urdf(text, "<stdin>", urdf);
+    if (!urdf.base.empty() || !urdf.tip.empty())
+      throw InputError("--base and --tip pick the chain of a URDF; standard input holds a DH file");
+    return parse_dh(text, "<stdin>");
+  }
   std::error_code ec;
   const std::filesystem::path path(spec);
   if (std::filesystem::is_directory(path, ec))

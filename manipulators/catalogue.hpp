@@ -33,7 +33,8 @@ const CatalogueEntry* find_builtin(std::string_view name);
 /// The built-in arm called `name`; an unknown name is an InputError listing close names.
 Chain builtin(std::string_view name);
 
-/// ROBOT of CONTRACT 2: `-` reads a DH file from standard input; an existing path is read as a
+/// ROBOT of CONTRACT 2: `-` reads standard input (a URDF when its first character other than
+/// blanks is '<', else a DH file); an existing path is read as a
 /// URDF file (extension .urdf; `urdf` picks the chain) or a DH file (a path wins over a built-in
 /// name); otherwise a built-in name. A missing file, an unknown name, or --base/--tip given for
 /// anything but a URDF file is an InputError (exit 2), naming the close built-in names.

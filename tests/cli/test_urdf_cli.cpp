@@ -1,5 +1,6 @@
 // URDF arms through the program: the report's equivalent DH tables in every format (JSON valid
-// against the schema and read back unchanged, LaTeX through pdflatex), limits printed as decimals.
+// against the schema and read back unchanged, LaTeX through pdflatex), limits printed as decimals,
+// a URDF on standard input, and `check --baseline` between the URDF and the DH report of one arm.
 #define BOOST_TEST_MODULE urdf_cli
 #include <boost/test/unit_test.hpp>
 
@@ -94,4 +95,59 @@ BOOST_AUTO_TEST_CASE(a_urdf_without_exact_table_says_why) {
   const SplitResult r = run_in(dir, exe() + " analyze mixed.urdf --no-numeric");
   BOOST_TEST_REQUIRE(r.status == 0, r.err);
   BOOST_TEST(contains(r.out, "equivalent DH table, standard convention: none, the distance between axes 1 and 2"), r.out);
+}
+
+BOOST_AUTO_TEST_CASE(a_urdf_on_standard_input) {
+  ScratchDir dir("singscope-urdf-cli");
+  const SplitResult file = run_in(dir, exe() + " jacobian " + urdf("ur5"));
+  const SplitResult in = run_in(dir, exe() + " jacobian - < " + urdf("ur5"));
+  BOOST_TEST_REQUIRE(file.status == 0, file.err);
+  BOOST_TEST(in.status == 0, in.err);
+  BOOST_TEST(in.out == file.out);
+  const SplitResult tip = run_in(dir, exe() + " jacobian - --tip wrist_3_link < " + urdf("ur5"));
+  BOOST_TEST(tip.status == 0, tip.err);
+  // Leading blanks and a byte-order mark before '<' are still XML.
+  write_file(dir.path() / "bom.urdf", "\xEF\xBB\xBF\n  " + read_file(source_dir() / "manipulators/catalogue/urdf/puma560.urdf"));
+  const SplitResult bom = run_in(dir, exe() + " sample - --samples 100 < bom.urdf");
+  BOOST_TEST(bom.status == 0, bom.err);
+  // A DH file on standard input is still one; --tip is for URDF.
+  write_file(dir.path() / "arm.yaml", "name: a\nconvention: standard\njoints:\n  - {type: R, a: 1}\n  - {type: R, a: 1}\n");
+  const SplitResult dh = run_in(dir, exe() + " jacobian - < arm.yaml");
+  BOOST_TEST(dh.status == 0, dh.err);
+  const SplitResult wrong = run_in(dir, exe() + " jacobian - --tip x < arm.yaml");
+  BOOST_TEST(wrong.status == 2);
+  BOOST_TEST(contains(wrong.err, "standard input holds a DH file"), wrong.err);
+  // Malformed XML on standard input is named as such.
+  write_file(dir.path() / "bad.urdf", "<robot name=\"x\"><link name=\"a\"></robot>");
+  const SplitResult bad = run_in(dir, exe() + " jacobian - < bad.urdf");
+  BOOST_TEST(bad.status == 2);
+  BOOST_TEST(contains(bad.err, "<stdin>"), bad.err);
+  BOOST_TEST(contains(bad.err, "malformed XML"), bad.err);
+}
+
+BOOST_AUTO_TEST_CASE(baseline_between_the_urdf_and_the_dh_report_of_one_arm) {
+  ScratchDir dir("singscope-urdf-cli");
+  const SplitResult dh = run_in(dir, exe() + " analyze ur5 --no-numeric --format json -o ur5-dh.json");
+  const SplitResult ur = run_in(dir, exe() + " analyze " + urdf("ur5") + " --no-numeric --format json -o ur5-urdf.json");
+  BOOST_TEST_REQUIRE(dh.status == 0, dh.err);
+  BOOST_TEST_REQUIRE(ur.status == 0, ur.err);
+  // The DH report names a2, d4, ...; the URDF one has their values: compared by value, both ways.
+  const SplitResult a = run_in(dir, exe() + " check " + urdf("ur5") + " --no-numeric --baseline ur5-dh.json --verbose");
+  BOOST_TEST(a.status == 0, a.out << a.err);
+  BOOST_TEST(contains(a.out, "PASS baseline"), a.out);
+  BOOST_TEST(contains(a.out, "every parameter replaced by its value"), a.out);
+  const SplitResult b = run_in(dir, exe() + " check ur5 --no-numeric --baseline ur5-urdf.json");
+  BOOST_TEST(b.status == 0, b.out << b.err);
+  // Another arm's report still fails, with the factors named and a word on joint zeros.
+  const SplitResult c = run_in(dir, exe() + " check " + urdf("puma560") + " --no-numeric --baseline ur5-dh.json");
+  BOOST_TEST(c.status == 1, c.out << c.err);
+  BOOST_TEST(contains(c.out, "FAIL baseline: factor"), c.out);
+  BOOST_TEST(contains(c.out, "joint-offset map"), c.out);
+  // A baseline whose parameter has no value cannot be compared with numbers: said so.
+  auto json = nlohmann::json::parse(read_file(dir.path() / "ur5-dh.json"));
+  json["manipulator"]["parameters"]["a2"] = nullptr;
+  write_file(dir.path() / "symbolic.json", json.dump(2));
+  const SplitResult d = run_in(dir, exe() + " check " + urdf("ur5") + " --no-numeric --baseline symbolic.json");
+  BOOST_TEST(d.status == 1, d.out << d.err);
+  BOOST_TEST(contains(d.out, "a2 (the baseline) have no value to compare by"), d.out);
 }
