@@ -618,7 +618,8 @@ struct Lengths {
     for (int k = 2; std::any_of(parameters.begin(), parameters.end(), [&](const Parameter& p) { return p.name == n; }); ++k)
       n = base + "_" + std::to_string(k);
     parameters.push_back({n, value, {}});
-    notes.push_back(n + " = " + to_expression_string(value) + " is not rational, so the table names it");
+    notes.push_back(n + " = " + to_expression_string(value) +
+                    " is not rational, so the table names it (the genericity test takes rational values only; analyse the URDF itself)");
     return symbol_named(n);
   }
 };

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "manipulators/decimal_text.hpp"
 #include "manipulators/errors.hpp"
 #include "manipulators/expression.hpp"
 #include "manipulators/input_file.hpp"
@@ -432,7 +433,8 @@ std::string yaml_scalar(const std::string& s) {
   return out + "\"";
 }
 
-std::string expr(const GiNaC::ex& e) { return yaml_scalar(to_expression_string(e)); }
+/// A number the way DH files are written (0.4318, not 2159/5000); both read back identically.
+std::string expr(const GiNaC::ex& e) { return yaml_scalar(to_decimal_string(e)); }
 
 void write_row(std::ostringstream& os, const DhRow& row, const std::string& indent) {
   for (auto [key, value] : {std::pair{"a", &row.a}, std::pair{"alpha", &row.alpha}, std::pair{"d", &row.d},

@@ -113,15 +113,23 @@ void check_kinematics(const Chain& input, const DhEquivalent& e, const std::stri
   }
 }
 
-/// A factor of the table written in the input's ring: table variables -> sign * input variables,
-/// named lengths -> their values. Empty when the input's ring cannot read it.
+/// The table's joint variables at the input's q: sign * q (offsets in the table) or the DH joint
+/// coordinates sign * q + offset (offsets taken out of the table, the map as the brief states it).
+std::vector<double> table_point(const DhEquivalent& e, const std::vector<double>& q, bool bare) {
+  return bare ? dh_coordinates(e, q, *e.chain) : table_q(e, q);
+}
+
+/// A factor of the table written in the input's ring: table variables -> sign * input variables
+/// (+ offset for a `bare` table), named lengths -> their values. Empty when the input's ring
+/// cannot read it.
 std::optional<GiNaC::ex> in_input_ring(const GiNaC::ex& factor, const DhEquivalent& e, const AnalysedArm& table,
-                                       AnalysedArm& input) {
+                                       AnalysedArm& input, bool bare) {
   GiNaC::exmap m = table.chain->parameter_values();
   const GiNaC::ex f = table.ring->to_functions(factor).subs(m);
   GiNaC::exmap vars;
   for (std::size_t i = 0; i < table.chain->size(); ++i)
-    vars[symbol_named(table.chain->joints[i].variable)] = e.map[i].sign * symbol_named(input.chain->joints[i].variable);
+    vars[symbol_named(table.chain->joints[i].variable)] =
+        e.map[i].sign * symbol_named(input.chain->joints[i].variable) + (bare ? e.map[i].offset : GiNaC::ex(0));
   try {
     return input.ring->from_functions(f.subs(vars, GiNaC::subs_options::no_pattern));
   } catch (const std::exception&) {
@@ -130,9 +138,11 @@ std::optional<GiNaC::ex> in_input_ring(const GiNaC::ex& factor, const DhEquivale
 }
 
 /// det J and the singularity functions of the table equal the input's after the map; returns how
-/// many factors matched exactly (proportional ring elements).
-std::size_t check_singularities(const Chain& input, const DhEquivalent& e, const std::string& label, unsigned seed) {
-  AnalysedArm u = analyse(input), d = analyse(*e.chain);
+/// many factors matched exactly (proportional ring elements). `bare`: the table without its
+/// offsets, at the DH joint coordinates.
+std::size_t check_singularities(const Chain& input, const DhEquivalent& e, const std::string& label, unsigned seed,
+                                bool bare = false) {
+  AnalysedArm u = analyse(input), d = analyse(bare ? without_offsets(*e.chain) : *e.chain);
   BOOST_TEST_REQUIRE(u.rows == d.rows, label << ": same task rows");
   BOOST_TEST_REQUIRE(u.det.square == d.det.square, label);
   BOOST_TEST_REQUIRE(u.det.factors.size() == d.det.factors.size(), label << ": factor count");
@@ -144,7 +154,7 @@ std::size_t check_singularities(const Chain& input, const DhEquivalent& e, const
   if (u.det.square) {
     for (const auto& q : qs) {
       const double du = evaluate(u.det.determinant, numeric_point(u, q));
-      const double dd = sign * evaluate(d.det.determinant, numeric_point(d, table_q(e, q)));
+      const double dd = sign * evaluate(d.det.determinant, numeric_point(d, table_point(e, q, bare)));
       BOOST_TEST(std::abs(du - dd) <= 1e-10 * std::max(std::abs(du), 1e-300), label << ": det " << du << " vs " << dd << ", " << pasteable(q));
     }
   }
@@ -152,7 +162,7 @@ std::size_t check_singularities(const Chain& input, const DhEquivalent& e, const
   std::vector<bool> used(u.det.factors.size(), false);
   for (const auto& f : d.det.factors) {
     bool found = false;
-    const auto mapped = in_input_ring(f.expression, e, d, u);
+    const auto mapped = in_input_ring(f.expression, e, d, u, bare);
     for (std::size_t k = 0; k < u.det.factors.size() && !found; ++k) {
       if (used[k] || u.det.factors[k].multiplicity != f.multiplicity) continue;
       if (mapped && proportional(*mapped, u.det.factors[k].expression, *u.ring)) {
@@ -164,7 +174,7 @@ std::size_t check_singularities(const Chain& input, const DhEquivalent& e, const
       double ratio = 0;
       bool constant = true;
       for (const auto& q : qs) {
-        const double fv = evaluate(f.expression, numeric_point(d, table_q(e, q)));
+        const double fv = evaluate(f.expression, numeric_point(d, table_point(e, q, bare)));
         const double gv = evaluate(u.det.factors[k].expression, numeric_point(u, q));
         if (std::abs(fv) < 1e-6) continue;
         if (ratio == 0) ratio = gv / fv;
@@ -199,7 +209,10 @@ std::size_t check(const Chain& input, Convention conv, const std::string& label,
   const Chain back = parse_dh(equivalent_dh_file(input, conv), label);
   BOOST_TEST(same_model(back, *e.chain), label << ": the DH file reads back\n" << equivalent_dh_file(input, conv));
   check_kinematics(input, e, label, seed);
-  return symbolic ? check_singularities(input, e, label, seed) : 0;
+  if (!symbolic) return 0;
+  const std::size_t exact = check_singularities(input, e, label, seed);
+  BOOST_TEST(check_singularities(input, e, label + " (offsets in the map)", seed, true) == exact, label);
+  return exact;
 }
 
 // ---- seeded random URDF chains ---------------------------------------------------------------
