@@ -95,8 +95,10 @@ std::string to_urdf(const Chain& chain) {
     std::array<Vec3, 2> own = pending;
     Vec3 axis{0, 0, 1};
     if (j.origin_axis) {
-      for (std::size_t k = 0; k < j.origin_axis->fixed_before.size(); ++k)
-        fixed_joint(j.origin_axis->fixed_before[k], "fixed" + std::to_string(++fixed), "fixed" + std::to_string(fixed));
+      for (std::size_t k = 0; k < j.origin_axis->fixed_before.size(); ++k) {
+        const std::string name = "fixed" + std::to_string(++fixed);  // link and joint share it
+        fixed_joint(j.origin_axis->fixed_before[k], name, name);
+      }
       own = {j.origin_axis->xyz, j.origin_axis->rpy};
       axis = j.origin_axis->axis;
     }
@@ -120,7 +122,10 @@ std::string to_urdf(const Chain& chain) {
   if (dh_tail && !is_identity(pending)) fixed_joint(pending, "flange", "flange_joint");
   if (chain.tool) fixed_joint(standard_form(chain.tool->theta, chain.tool->d, chain.tool->a, chain.tool->alpha), "tool", "tool_joint");
   if (chain.tool_origin) {
-    for (const auto& f : chain.tool_origin->fixed_before) fixed_joint(f, "fixed" + std::to_string(++fixed), "fixed" + std::to_string(fixed));
+    for (const auto& f : chain.tool_origin->fixed_before) {
+      const std::string name = "fixed" + std::to_string(++fixed);  // link and joint share it
+      fixed_joint(f, name, name);
+    }
     fixed_joint({chain.tool_origin->xyz, chain.tool_origin->rpy}, "tip",
                 chain.tool_origin->name.empty() ? "tip_joint" : chain.tool_origin->name);
   }
