@@ -14,6 +14,7 @@
 #include "manipulators/errors.hpp"
 #include "symbolic/expression_text.hpp"
 #include "symbolic/real_roots.hpp"
+#include "symbolic/ring_arithmetic.hpp"
 
 namespace singscope::symbolic {
 namespace {
@@ -880,6 +881,31 @@ std::optional<int> exact_rank_at(const GiNaC::matrix& jacobian, const exmap& at)
   return static_cast<int>(m.rank());
 }
 
+namespace {
+
+/// The verdict for an input outside the exact test's reach: Groebner bases and real-root
+/// certificates here are over Q, so an irrational constant leaves the design undecided.
+Verdict over_q_only(const std::string& why) {
+  Verdict v;
+  v.method = "undecided: " + why + ", and the exact test works over the rationals; give rational values "
+             "(decimals are exact), or name the constant as a parameter without a value to get the family's conditions";
+  return v;
+}
+
+/// The first atom of e that is neither a symbol nor a rational number (for the message).
+std::string first_irrational(const ex& e) {
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    const ex& x = *it;
+    if (GiNaC::is_a<GiNaC::symbol>(x) || GiNaC::is_a<GiNaC::add>(x) || GiNaC::is_a<GiNaC::mul>(x)) continue;
+    if (GiNaC::is_a<numeric>(x) && x.info(GiNaC::info_flags::rational)) continue;
+    if (GiNaC::is_a<GiNaC::power>(x) && x.op(1).info(GiNaC::info_flags::nonnegint)) continue;
+    return text_of(x);
+  }
+  return text_of(e);
+}
+
+}  // namespace
+
 Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoint>& joints,
                           const std::vector<GenericityParameter>& parameters,
                           const std::vector<DeterminantFactor>& factors, const GenericityOptions& options) {
@@ -891,17 +917,14 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
   for (const auto& p : parameters) {
     if (p.value) {
       if (!p.angle) {
-        if (!GiNaC::is_a<numeric>(*p.value) || !GiNaC::ex_to<numeric>(*p.value).is_rational()) {
-          throw InputError("genericity: parameter " + p.name + " = " + text_of(*p.value) +
-                           " is not rational; give an exact rational value or leave it free");
-        }
+        if (!GiNaC::is_a<numeric>(*p.value) || !GiNaC::ex_to<numeric>(*p.value).is_rational())
+          return over_q_only("parameter " + p.name + " = " + text_of(*p.value) + " is not rational");
         values[p.symbol] = *p.value;
       } else {
         const auto [c, s] = exact_cos_sin(*p.value);
         if (!GiNaC::is_a<numeric>(c) || !GiNaC::is_a<numeric>(s) || !GiNaC::ex_to<numeric>(c).is_rational() ||
             !GiNaC::ex_to<numeric>(s).is_rational()) {
-          throw InputError("genericity: angle " + p.name + " = " + text_of(*p.value) +
-                           " has no rational cosine and sine; leave it free (its pair stays a variable)");
+          return over_q_only("angle " + p.name + " = " + text_of(*p.value) + " has no rational cosine and sine");
         }
         values[p.cos] = c;
         values[p.sin] = s;
@@ -921,6 +944,7 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
   }
   pairs.insert(pairs.end(), joint_pairs.begin(), joint_pairs.end());
   const ex d = reduce(determinant.subs(values), pairs);
+  if (!polynomial_over_q(d)) return over_q_only("det J has the constant " + first_irrational(d));
 
   Verdict verdict;
   if (d.is_zero()) {

@@ -264,6 +264,11 @@ void RingPolynomials::reduce(Element& p) const {
 
 void RingPolynomials::check_size(const Element& p, std::string_view what) const { check_term_count(p.terms(), what); }
 
+bool polynomial_over_q(const ex& e) {
+  GiNaC::exset symbols;
+  return collect_symbols(e, symbols);
+}
+
 std::optional<ex> flint_normal_form(const TrigRing& ring, const ex& e) {
   if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e)) return e;
   const auto space = RingPolynomials::over(ring, {e});

@@ -74,6 +74,9 @@ class RingPolynomials {
   fmpq_mpoly_ctx_t ctx_;
 };
 
+/// True if e is a polynomial over Q in symbols (what RingPolynomials and the ideal engine take).
+bool polynomial_over_q(const GiNaC::ex& e);
+
 /// The normal form of e computed with RingPolynomials, or nullopt when e does not qualify.
 std::optional<GiNaC::ex> flint_normal_form(const TrigRing& ring, const GiNaC::ex& e);
 
