@@ -33,9 +33,26 @@ std::string describe_names(const std::vector<std::string>& names) {
   return out + ")";
 }
 
-/// Checks that every number in `e` is real and of sane size; returns the offending one, if any.
+/// An exponent the parser reads: rational, |n| and its denominator at most max_power_exponent.
+bool exponent_in_range(const GiNaC::numeric& n) {
+  return n.is_rational() && GiNaC::abs(n) <= max_power_exponent && GiNaC::denom(n) <= max_power_exponent;
+}
+
+/// Checks that every number in `e` is real and of sane size, and every power's exponent one the
+/// parser reads (GiNaC combines pi^(1/32)*pi^(1/33) into pi^(65/1056), whose printed form would
+/// not read back); returns the offending one, if any.
 std::optional<std::string> insane_number(const GiNaC::ex& e) {
   for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    if (GiNaC::is_a<GiNaC::power>(*it)) {
+      const GiNaC::ex exponent = it->op(1);
+      if (GiNaC::is_a<GiNaC::numeric>(exponent) && !exponent_in_range(GiNaC::ex_to<GiNaC::numeric>(exponent))) {
+        std::ostringstream os;
+        os << *it;
+        return "exponent too large in " + os.str() + "; expected at most " + std::to_string(max_power_exponent) +
+               " in size, with a denominator of at most " + std::to_string(max_power_exponent);
+      }
+      continue;
+    }
     if (!GiNaC::is_a<GiNaC::numeric>(*it)) continue;
     const auto& n = GiNaC::ex_to<GiNaC::numeric>(*it);
     std::ostringstream os;
@@ -186,7 +203,7 @@ class Parser {
     if (!GiNaC::is_a<GiNaC::numeric>(exponent) || !exponent.info(GiNaC::info_flags::rational))
       fail("exponent must be a rational number", exponent_at);
     const auto& n = GiNaC::ex_to<GiNaC::numeric>(exponent);
-    if (GiNaC::abs(n) > max_power_exponent || GiNaC::denom(n) > max_power_exponent)
+    if (!exponent_in_range(n))
       fail("exponent too large; expected at most " + std::to_string(max_power_exponent) + " in size",
            exponent_at);
     if (base.is_zero() && n.is_negative()) fail("division by zero (0 to a negative power)", at);

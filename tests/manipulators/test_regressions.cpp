@@ -110,7 +110,33 @@ BOOST_AUTO_TEST_CASE(nested_powers_of_numbers_exhaust_memory, *utf::timeout(60))
   }
   // Large numbers on the way that cancel are still exact.
   BOOST_TEST(parse_expression("(9^64)^64 / ((3^64)^64)^2", {}).is_equal(GiNaC::numeric(1)));
-  BOOST_TEST(parse_expression("((a2^64)^64)^64", {"a2"}).is_equal(GiNaC::pow(symbol_named("a2"), 262144)));
+  BOOST_TEST(parse_expression("(a2^8)^8", {"a2"}).is_equal(GiNaC::pow(symbol_named("a2"), 64)));
+}
+
+// The exponent of each power written was limited to 64 with a denominator of at most 64, but GiNaC
+// combines powers of the same base: 1/22*Pi^32^-1 ... -1/2*Pi^33^-1 ... gave Pi^(65/1056) and
+// (a2^64)^64 gave a2^4096, whose printed forms the parser refused (found by fuzz_expression). The
+// limit now holds on the powers of the result too.
+BOOST_AUTO_TEST_CASE(combined_exponent_does_not_read_back) {
+  const std::string found = contents(regressions / "expression/combined_exponent_does_not_read_back");
+  for (const std::string& text : {found, std::string("pi^(1/32)*pi^(1/33)"), std::string("(a2^64)^64"),
+                                  std::string("a2^64*a2"), std::string("sqrt(a2)^(1/33)")}) {
+    BOOST_TEST_CONTEXT(text) {
+      try {
+        parse_expression(text, {"a2"});
+        BOOST_ERROR("no error");
+      } catch (const ExpressionError& e) {
+        BOOST_TEST(std::string(e.what()).find("exponent too large") != std::string::npos);
+      }
+    }
+  }
+  // Combined exponents within the limits still parse, and read back from their printed form.
+  for (const char* text : {"pi^(1/8)*pi^(1/8)", "a2^32*a2^32", "a2^(1/2)/a2^64", "sqrt(a2)^(1/32)"}) {
+    BOOST_TEST_CONTEXT(text) {
+      const GiNaC::ex e = parse_expression(text, {"a2"});
+      BOOST_TEST(parse_expression(to_expression_string(e), {"a2"}).is_equal(e));
+    }
+  }
 }
 
 // Every reproducer file, through the same check its fuzz target applies.
