@@ -4,6 +4,9 @@
 # non-InputError exception, trips a sanitizer or hangs; the reproducer is left in
 # build-fuzz/artifacts/ (turn it into a test in tests/manipulators/regressions/).
 # Usage: scripts/fuzz.sh [SECONDS]   (default 60 per target)
+# SINGSCOPE_FUZZ_SEED (default 0: libFuzzer picks one) and SINGSCOPE_FUZZ_RUNS (default: no limit)
+# make a run repeatable: with both set, a target replays the same input sequence up to the time
+# limit, so CI reruns exactly what was checked clean (new ground is for runs without them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -20,7 +23,8 @@ for target in dh_file expression; do
   work=build-fuzz/corpus-$target
   mkdir -p "$work"
   echo "fuzz_$target: ${seconds} s"
-  if ! build-fuzz/fuzz/fuzz_$target -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
+  if ! build-fuzz/fuzz/fuzz_$target -max_total_time="$seconds" -seed="${SINGSCOPE_FUZZ_SEED:-0}" \
+         ${SINGSCOPE_FUZZ_RUNS:+-runs="$SINGSCOPE_FUZZ_RUNS"} -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
          -artifact_prefix=build-fuzz/artifacts/$target- -print_final_stats=1 \
          "$work" fuzz/corpus/$target >build-fuzz/fuzz_$target.log 2>&1; then
     tail -n 60 build-fuzz/fuzz_$target.log >&2
