@@ -19,7 +19,8 @@ include(SingscopeDependencies)
 include(SingscopeWarnings)
 
 # One library per stage of the data flow (DESIGN.md); the link graph enforces its direction:
-# manipulators -> symbolic -> reports, manipulators(numeric view) -> numeric; cli uses them all.
+# vocabulary -> manipulators -> symbolic -> reports, vocabulary -> numeric; cli uses them all.
+add_subdirectory(vocabulary)
 add_subdirectory(manipulators)
 add_subdirectory(symbolic)
 add_subdirectory(numeric)

@@ -83,7 +83,7 @@ DeterminantReport determinant_report(const symbolic::DeterminantAnalysis& d, con
     fr.expression = text_of(f.display);
     fr.multiplicity = f.multiplicity;
     for (int j : f.joints) fr.variables.push_back(chain.joints[static_cast<std::size_t>(j)].variable);
-    fr.klass = std::string(symbolic::to_string(f.klass));
+    fr.klass = f.klass;
     fr.meaning = f.meaning;
     if (f.components.size() > 1) fr.components = f.components;  // one component says nothing new
     r.factors.push_back(std::move(fr));
@@ -125,7 +125,7 @@ Analysis analyze(const Chain& input, const AnalyzeOptions& options) {
   if (options.timeout_seconds > 0)
     deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                         std::chrono::duration<double>(options.timeout_seconds));
-  detail::add_genericity(a, chain, ring, kin, det, deadline);
+  const symbolic::GenericityAnalysis genericity = detail::add_genericity(a, chain, ring, kin, det, deadline);
   a.timings.genericity_seconds = seconds_since(tg);
 
   if (options.numeric && !det.degenerate && deadline && std::chrono::steady_clock::now() >= *deadline) {
@@ -138,7 +138,7 @@ Analysis analyze(const Chain& input, const AnalyzeOptions& options) {
     for (const Parameter& p : chain.parameters)
       if (!p.value) missing.push_back(p.name);
     if (missing.empty()) {
-      detail::add_numeric(a, chain, ring, det, options);
+      detail::add_numeric(a, chain, ring, det, genericity, options);
     } else {
       std::string names;
       for (const auto& n : missing) names += (names.empty() ? "" : ", ") + n;

@@ -3,6 +3,7 @@
 
 #include "cli/pipeline.hpp"
 #include "manipulators/parallel.hpp"
+#include "symbolic/genericity_analysis.hpp"
 #include "symbolic/ideal.hpp"
 #include "symbolic/singularity_functions.hpp"
 
@@ -12,14 +13,17 @@ ExprText text_of(const GiNaC::ex& e);
 
 namespace detail {
 
-/// Pai & Leu's test on the whole arm (3 joints, 3-D task) or on both halves of a spherical-wrist
-/// 6R arm (Appendix B), plus the structural corank-1 test for other square arms.
-void add_genericity(Analysis& a, const Chain& chain, symbolic::TrigRing& ring, const symbolic::Kinematics& kin,
-                    const symbolic::DeterminantAnalysis& det, const symbolic::Deadline& deadline);
+/// The genericity entries (symbolic::analyze_genericity) and their notes; returns the typed
+/// analysis for the numeric stage (witness values).
+symbolic::GenericityAnalysis add_genericity(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
+                                            const symbolic::Kinematics& kin,
+                                            const symbolic::DeterminantAnalysis& det,
+                                            const symbolic::Deadline& deadline);
 
 /// SVD sampling, two-way agreement, degenerate directions and (optionally) the slice pictures.
 void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
-                 const symbolic::DeterminantAnalysis& det, const AnalyzeOptions& options);
+                 const symbolic::DeterminantAnalysis& det, const symbolic::GenericityAnalysis& genericity,
+                 const AnalyzeOptions& options);
 
 /// A finite decimal as itself ("0.425", in LaTeX too), anything else as text_of().
 ExprText number_text(const GiNaC::ex& e);

@@ -2,12 +2,12 @@
 // singularity functions, degenerate directions, and the data of the slice pictures.
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
 #include "cli/pipeline_detail.hpp"
-#include "manipulators/expression.hpp"
 #include "manipulators/to_numeric.hpp"
 #include "numeric/agreement.hpp"
 #include "numeric/chain_evaluator.hpp"
@@ -31,7 +31,7 @@ std::string describe_direction(const Eigen::VectorXd& u, const std::vector<std::
   return out.empty() ? "a mixed direction" : out;
 }
 
-SlicePicture slice(const Analysis& a, int index, const symbolic::SingularityFunction& f,
+SlicePicture slice(const symbolic::GenericityAnalysis& genericity, int index, const symbolic::SingularityFunction& f,
                    const numeric::CompiledChain& compiled, const NumericTrigPolynomial& poly, const Chain& chain,
                    int resolution) {
   const int n = static_cast<int>(chain.size());
@@ -52,17 +52,15 @@ SlicePicture slice(const Analysis& a, int index, const symbolic::SingularityFunc
     if (j == y) { pic.y_lo = lo; pic.y_hi = hi; }
   }
   // Use a witness's values for the other joints when one involves both plotted joints.
-  for (const GenericityReport& g : a.genericity) {
-    if (g.witness.empty() || !g.witness.count(pic.x_variable) || !g.witness.count(pic.y_variable)) continue;
-    for (int j = 0; j < n; ++j) {
-      auto it = g.witness.find(chain.joints[static_cast<std::size_t>(j)].variable);
-      if (it == g.witness.end()) continue;
-      try {
-        q[static_cast<std::size_t>(j)] = to_double(parse_expression(it->second, {}), chain);
-      } catch (const std::exception&) {
-        // A witness value that is not a closed form keeps the default slice value.
-      }
-    }
+  for (const symbolic::PartGenericity& part : genericity.parts) {
+    const auto& w = part.design.witness;
+    auto has = [&](const std::string& v) {
+      return std::any_of(w.begin(), w.end(), [&](const symbolic::WitnessValue& x) { return x.joint == v; });
+    };
+    if (w.empty() || !has(pic.x_variable) || !has(pic.y_variable)) continue;
+    for (const symbolic::WitnessValue& value : w)
+      for (int j = 0; j < n; ++j)
+        if (chain.joints[static_cast<std::size_t>(j)].variable == value.joint) q[static_cast<std::size_t>(j)] = value.value;
     pic.witnesses.emplace_back(q[static_cast<std::size_t>(x)], q[static_cast<std::size_t>(y)]);
     break;
   }
@@ -96,14 +94,14 @@ void add_numeric_genericity(const Analysis& a, NumericReport& r, const numeric::
   residual << w.residual;
   for (const GenericityReport& g : a.genericity) {
     if (g.joints.size() != chain.size()) continue;
-    if (g.verdict == "generic") {
+    if (g.verdict == VerdictKind::generic) {
       ++r.genericity_disagreements;
       r.notes.push_back("the numeric witness search reached det J = 0 and grad det J = 0 (relative residual " +
-                        residual.str() + ") at " + at.str() + " on the " + g.part +
+                        residual.str() + ") at " + at.str() + " on the " + std::string(to_string(g.part)) +
                         ", which the exact test calls generic (a bug; please report it)");
-    } else if (g.verdict == "undecided") {
+    } else if (g.verdict == VerdictKind::undecided) {
       r.notes.push_back("numeric hint, not a verdict: the witness search reached det J = 0 and grad det J = 0 (relative "
-                        "residual " + residual.str() + ") at " + at.str() + "; the " + g.part +
+                        "residual " + residual.str() + ") at " + at.str() + "; the " + std::string(to_string(g.part)) +
                         " is probably non-generic, but this was not proven");
     }
   }
@@ -112,7 +110,8 @@ void add_numeric_genericity(const Analysis& a, NumericReport& r, const numeric::
 }  // namespace
 
 void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
-                 const symbolic::DeterminantAnalysis& det, const AnalyzeOptions& options) {
+                 const symbolic::DeterminantAnalysis& det, const symbolic::GenericityAnalysis& genericity,
+                 const AnalyzeOptions& options) {
   const NumericChain nc = to_numeric(chain, det.rows);
   const numeric::CompiledChain compiled = numeric::compile(nc);
   numeric::SamplingOptions so;
@@ -185,7 +184,7 @@ void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring
   a.numeric = r;
   if (options.pictures)
     for (std::size_t i = 0; i < det.factors.size(); ++i)
-      a.pictures.push_back(slice(a, static_cast<int>(i), det.factors[i], compiled, polys[i], chain, options.picture_resolution));
+      a.pictures.push_back(slice(genericity, static_cast<int>(i), det.factors[i], compiled, polys[i], chain, options.picture_resolution));
 }
 
 }  // namespace singscope::pipeline::detail

@@ -84,7 +84,7 @@ ConstraintDeterminantReport determinant_report(const ex& det, const symbolic::Tr
     fr.expression = text_of(p.display);
     fr.multiplicity = p.factor.multiplicity;
     fr.variables = p.variables;
-    fr.klass = std::string(symbolic::to_string(p.klass));
+    fr.klass = p.klass;
     fr.meaning = p.meaning;
     if (p.factor.components.size() > 1) fr.components = p.factor.components;
     r.factors.push_back(std::move(fr));
@@ -224,7 +224,7 @@ Analysis analyze_parallel(const ParallelMechanism& m, const AnalyzeOptions& opti
   a.determinant.constant = text_of(s.inverse.constant * s.direct.constant);
   for (const auto& f : p.inverse.factors) a.determinant.factors.push_back(f);
   for (const auto& f : p.direct.factors)
-    if (f.klass != "combined") a.determinant.factors.push_back(f);
+    if (f.klass != FactorClass::combined) a.determinant.factors.push_back(f);
   a.determinant.method = "loop constraints f_i = |C_i - B_i|^2 - L_i^2 differentiated: Jx = df/dx, Jq = -df/dq; det Jq and "
                          "det Jx by Laplace expansion, factored in the half-angle ring; the expression is det Jq * det Jx";
   a.notes.push_back("Pai & Leu's genericity test is for serial arms; a parallel mechanism gets none");

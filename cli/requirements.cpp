@@ -20,7 +20,7 @@ namespace {
 std::string joint_list(const GenericityReport& g) {
   std::string s;
   for (const auto& j : g.joints) s += (s.empty() ? "" : ", ") + j;
-  return g.part + " (" + s + ")";
+  return std::string(to_string(g.part)) + " (" + s + ")";
 }
 
 std::string conditions_text(const std::vector<std::string>& c) {
@@ -40,13 +40,13 @@ RequirementResult judge(const std::string& requirement, const Analysis& a) {
                           "with a 3-D task or a 6-joint arm with a spherical wrist)");
     }
     for (const GenericityReport& g : a.genericity) {
-      if (g.verdict == "generic") {
+      if (g.verdict == VerdictKind::generic) {
         r.reasons.push_back(joint_list(g) + " is generic");
         continue;
       }
       r.holds = false;
-      std::string why = joint_list(g) + " is " + g.verdict;
-      if (g.verdict == "conditional") why += " (non-generic when " + conditions_text(g.conditions) + ")";
+      std::string why = joint_list(g) + " is " + std::string(to_string(g.verdict));
+      if (g.verdict == VerdictKind::conditional) why += " (non-generic when " + conditions_text(g.conditions) + ")";
       else if (!g.witness.empty()) {
         why += " (witness";
         for (const auto& [k, v] : g.witness) why += " " + k + " = " + v;
@@ -73,13 +73,13 @@ RequirementResult judge(const std::string& requirement, const Analysis& a) {
     }
   } else if (requirement == "generic-within-limits") {
     for (const GenericityReport& g : a.genericity) {
-      if (g.verdict == "non-generic" && g.witness_inside_limits.value_or(true)) {
+      if (g.verdict == VerdictKind::non_generic && g.witness_inside_limits.value_or(true)) {
         r.holds = false;
         r.reasons.push_back(joint_list(g) + " has a non-genericity witness inside the joint limits" +
                             (g.witness_inside_limits ? "" : " (or it could not be placed)"));
-      } else if (g.verdict == "undecided" || g.verdict == "conditional") {
+      } else if (g.verdict == VerdictKind::undecided || g.verdict == VerdictKind::conditional) {
         r.holds = false;
-        r.reasons.push_back(joint_list(g) + " is " + g.verdict);
+        r.reasons.push_back(joint_list(g) + " is " + std::string(to_string(g.verdict)));
       }
     }
   }
@@ -223,7 +223,8 @@ RequirementResult compare_with_baseline(const Analysis& a, const Chain& chain, c
       r.reasons.push_back("genericity entry for " + joint_list(b) + " vanished");
     } else if (it->verdict != b.verdict) {
       r.holds = false;
-      r.reasons.push_back("verdict of " + joint_list(b) + " changed from " + b.verdict + " to " + it->verdict);
+      r.reasons.push_back("verdict of " + joint_list(b) + " changed from " + std::string(to_string(b.verdict)) + " to " +
+                          std::string(to_string(it->verdict)));
     }
   }
   for (const GenericityReport& g : a.genericity)

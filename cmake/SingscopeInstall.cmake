@@ -8,7 +8,7 @@
 # Layout under the prefix:
 #   bin/singscope
 #   lib/libsingscope_*.a
-#   include/singscope/{manipulators,symbolic,numeric,reports,cli}/*.hpp   (#include "symbolic/...")
+#   include/singscope/{vocabulary,manipulators,symbolic,numeric,reports,cli}/*.hpp   (#include "symbolic/...")
 #   lib/cmake/singscope/singscope{Config,ConfigVersion,Targets}.cmake, SingscopeDesignCheck.cmake
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -48,7 +48,7 @@ install(TARGETS
 
 # Public headers, one folder per stage as in the source tree. From cli/ only the pipeline's
 # header: the other cli headers belong to the program (they include CLI11).
-foreach(folder IN ITEMS manipulators symbolic numeric reports)
+foreach(folder IN ITEMS vocabulary manipulators symbolic numeric reports)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/
           DESTINATION ${SINGSCOPE_INSTALL_INCLUDEDIR}/${folder}
           FILES_MATCHING PATTERN "*.hpp"

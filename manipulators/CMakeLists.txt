@@ -1,12 +1,5 @@
 # manipulators/: the exact model (Chain), DH-file parsing, the built-in catalogue.
 
-# The GiNaC-free vocabulary that numeric/ may use too (kinds.hpp, numeric_chain.hpp).
-add_library(singscope_vocabulary kinds.cpp)
-add_library(singscope::vocabulary ALIAS singscope_vocabulary)
-target_include_directories(singscope_vocabulary PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/singscope>)
-target_link_libraries(singscope_vocabulary PRIVATE singscope::warnings)
-
 # The built-in arms: one YAML file each, in catalogue order, compiled in by embed_catalogue.cmake.
 set(singscope_catalogue_arms
   planar2r planar3r scara scara-rrpr ppr elbow wrist cylindrical spherical cartesian

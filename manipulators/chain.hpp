@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "manipulators/kinds.hpp"
+#include "vocabulary/kinds.hpp"
 #include "manipulators/source_location.hpp"
 
 namespace singscope {

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "manipulators/chain.hpp"
-#include "manipulators/numeric_chain.hpp"
+#include "vocabulary/numeric_chain.hpp"
 
 namespace singscope {
 

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "manipulators/numeric_trig_polynomial.hpp"
+#include "vocabulary/numeric_trig_polynomial.hpp"
 #include "numeric/chain_evaluator.hpp"
 #include "numeric/svd_sampling.hpp"
 #include "numeric/thresholds.hpp"

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "manipulators/numeric_chain.hpp"
+#include "vocabulary/numeric_chain.hpp"
 
 namespace singscope::numeric {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "manipulators/numeric_chain.hpp"
+#include "vocabulary/numeric_chain.hpp"
 #include "numeric/chain_evaluator.hpp"
 #include "numeric/thresholds.hpp"
 

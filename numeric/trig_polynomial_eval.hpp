@@ -1,10 +1,10 @@
 // Evaluation and gradient of a singularity function in its GiNaC-free form
-// (manipulators/numeric_trig_polynomial.hpp), for the agreement checks.
+// (vocabulary/numeric_trig_polynomial.hpp), for the agreement checks.
 #pragma once
 
 #include <span>
 
-#include "manipulators/numeric_trig_polynomial.hpp"
+#include "vocabulary/numeric_trig_polynomial.hpp"
 
 namespace singscope::numeric {
 

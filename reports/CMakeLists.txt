@@ -14,6 +14,7 @@ add_library(singscope::reports ALIAS singscope_reports)
 target_include_directories(singscope_reports PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/singscope>)
 target_link_libraries(singscope_reports
+  PUBLIC singscope::vocabulary
   PRIVATE singscope::warnings nlohmann_json::nlohmann_json fmt::fmt)
 # The JSON Schema of CONTRACT 5, for tests and for users validating reports.
 set(SINGSCOPE_REPORT_SCHEMA ${CMAKE_CURRENT_SOURCE_DIR}/schema/singscope.report.schema.json

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "vocabulary/outcomes.hpp"
+
 namespace singscope {
 
 /// One expression, as parser-readable text and as LaTeX (textbook notation: c_{23}, s_5, a_2).
@@ -86,7 +88,7 @@ struct FactorReport {
   ExprText expression;  ///< display form (compound angles where shorter)
   int multiplicity = 1;
   std::vector<std::string> variables;
-  std::string klass;    ///< wrist | elbow | shoulder | coupled | prismatic
+  FactorClass klass = FactorClass::coupled;
   std::string meaning;  ///< one sentence
   std::vector<std::string> components;  ///< irreducible components (half-angle form)
   std::optional<DirectionReport> direction;
@@ -111,14 +113,14 @@ struct RankStratum {
   int codimension = 0;  ///< (j - r)(k - r), Pai & Leu Prop. 1
   int dimension = 0;    ///< j - codimension (negative: must be empty)
   bool must_be_empty = false;
-  std::string found;    ///< what the analysis found there ("witness of rank 1", "", ...)
+  bool witness_here = false;  ///< the genericity witness has this rank
 };
 
 struct GenericityReport {
   std::vector<std::string> joints;  ///< the sub-manipulator's variables
   std::string task;                 ///< "position", "orientation", ...
-  std::string part;                 ///< "whole arm", "positioning", "orienting"
-  std::string verdict;              ///< generic | non-generic | conditional | undecided
+  GenericityPart part = GenericityPart::whole_arm;
+  VerdictKind verdict = VerdictKind::undecided;
   std::vector<std::string> conditions;     ///< parameter equations under which non-generic
   std::vector<std::string> degenerate_if;  ///< parameter equations making det vanish identically
   std::map<std::string, std::string> witness;  ///< variable -> exact value (expression syntax)
@@ -126,7 +128,6 @@ struct GenericityReport {
   std::optional<bool> witness_inside_limits;
   std::string method;       ///< how the verdict was reached
   std::string certificate;  ///< e.g. "Groebner basis {1}"
-  std::string explanation;  ///< one sentence for people
   std::vector<RankStratum> strata;
 };
 

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reports/detail/text_util.hpp"
+
 namespace singscope {
 
 namespace {
@@ -150,7 +152,7 @@ Json determinant_json(const DeterminantReport& d, const std::vector<std::string>
     factor["expression"] = f.expression.text;
     factor["multiplicity"] = f.multiplicity;
     factor["variables"] = strings(f.variables);
-    factor["class"] = f.klass;
+    factor["class"] = std::string(to_string(f.klass));
     factor["tex"] = f.expression.tex;
     factor["meaning"] = f.meaning;
     factor["components"] = strings(f.components);
@@ -217,20 +219,20 @@ Json genericity_json(const GenericityReport& g, const std::vector<std::string>& 
   Json out = Json::object();
   out["joints"] = strings(g.joints);
   out["task"] = g.task;
-  out["verdict"] = g.verdict;
+  out["verdict"] = std::string(to_string(g.verdict));
   out["conditions"] = strings(g.conditions);
   out["witness"] = variable_map(g.witness, variables, [](const std::string& v) { return Json(v); });
   out["method"] = g.method;
-  out["part"] = g.part;
+  out["part"] = std::string(to_string(g.part));
   out["degenerate_if"] = strings(g.degenerate_if);
   if (g.witness_rank) out["witness_rank"] = *g.witness_rank;
   if (g.witness_inside_limits) out["witness_inside_limits"] = *g.witness_inside_limits;
   out["certificate"] = g.certificate;
-  out["explanation"] = g.explanation;
+  out["explanation"] = detail::genericity_explanation(g);
   Json strata = Json::array();
   for (const auto& s : g.strata) {
     strata.push_back(Json{{"rank", s.rank}, {"codimension", s.codimension}, {"dimension", s.dimension},
-                          {"must_be_empty", s.must_be_empty}, {"found", s.found}});
+                          {"must_be_empty", s.must_be_empty}, {"found", detail::stratum_found(s)}});
   }
   out["rank_strata"] = strata;
   return out;
@@ -491,7 +493,12 @@ DeterminantReport read_determinant(const Node& node) {
     f.multiplicity = item.at("multiplicity").small_integer();
     if (f.multiplicity < 1) item.at("multiplicity").fail("expected a positive integer");
     f.variables = item.at("variables").strings();
-    f.klass = item.at("class").string();
+    const std::string klass = item.at("class").string();
+    const auto parsed_class = factor_class_from_string(klass);
+    if (!parsed_class)
+      item.at("class").fail("expected wrist, elbow, shoulder, coupled, prismatic, none, inverse, direct or combined, got \"" +
+                            klass + "\"");
+    f.klass = *parsed_class;
     f.meaning = item.string_or("meaning");
     f.components = item.strings_or("components");
     if (item.has("direction")) f.direction = read_direction(item.at("direction"));
@@ -510,18 +517,26 @@ GenericityReport read_genericity(const Node& node) {
   GenericityReport g;
   g.joints = node.at("joints").strings();
   g.task = node.at("task").string();
-  g.verdict = node.at("verdict").string();
-  if (g.verdict != "generic" && g.verdict != "non-generic" && g.verdict != "conditional" && g.verdict != "undecided")
-    node.at("verdict").fail("expected generic, non-generic, conditional or undecided, got \"" + g.verdict + "\"");
+  const std::string verdict = node.at("verdict").string();
+  const auto parsed_verdict = verdict_from_string(verdict);
+  if (!parsed_verdict)
+    node.at("verdict").fail("expected generic, non-generic, conditional or undecided, got \"" + verdict + "\"");
+  g.verdict = *parsed_verdict;
   g.conditions = node.at("conditions").strings();
   for (const auto& [name, value] : node.at("witness").members()) g.witness[name] = value.string();
   g.method = node.at("method").string();
-  g.part = node.string_or("part");
+  if (node.has("part")) {
+    const std::string part = node.at("part").string();
+    const auto parsed_part = genericity_part_from_string(part);
+    if (!parsed_part)
+      node.at("part").fail("expected whole arm, positioning part, orienting part or whole arm (corank-1 test), got \"" +
+                           part + "\"");
+    g.part = *parsed_part;
+  }
   g.degenerate_if = node.strings_or("degenerate_if");
   if (node.has("witness_rank")) g.witness_rank = node.at("witness_rank").small_integer();
   if (node.has("witness_inside_limits")) g.witness_inside_limits = node.at("witness_inside_limits").boolean();
   g.certificate = node.string_or("certificate");
-  g.explanation = node.string_or("explanation");
   if (node.has("rank_strata")) {
     for (const auto& item : node.at("rank_strata").items()) {
       RankStratum s;
@@ -529,7 +544,7 @@ GenericityReport read_genericity(const Node& node) {
       s.codimension = item.at("codimension").small_integer();
       s.dimension = item.at("dimension").small_integer();
       s.must_be_empty = item.at("must_be_empty").boolean();
-      s.found = item.string_or("found");
+      s.witness_here = !item.string_or("found").empty();
       g.strata.push_back(s);
     }
   }

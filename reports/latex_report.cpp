@@ -320,7 +320,7 @@ void determinant_section(std::string& out, const Analysis& a) {
       std::vector<std::string> joints;
       for (const auto& v : f.variables) joints.push_back("$" + variable_tex(v) + "$");
       const std::string label = detail::factor_label(i);
-      out += tex_row({"$" + label.substr(0, 1) + "_{" + label.substr(1) + "}$", math(f.expression), escape(f.klass),
+      out += tex_row({"$" + label.substr(0, 1) + "_{" + label.substr(1) + "}$", math(f.expression), escape(std::string(to_string(f.klass))),
                       join(joints, ", "), std::to_string(f.multiplicity)});
     }
     out += "\\bottomrule\n\\end{tabular}\n\\caption{Singularity functions: $\\det J$ is the constant times their "
@@ -329,7 +329,7 @@ void determinant_section(std::string& out, const Analysis& a) {
   for (std::size_t i = 0; i < d.factors.size(); ++i) {
     const auto& f = d.factors[i];
     const std::string label = detail::factor_label(i);
-    out += "\\subsection*{$" + label.substr(0, 1) + "_{" + label.substr(1) + "}$: " + escape(f.klass) + " singularity}\n";
+    out += "\\subsection*{$" + label.substr(0, 1) + "_{" + label.substr(1) + "}$: " + escape(std::string(to_string(f.klass))) + " singularity}\n";
     out += "\\begin{equation*}\n" + (f.expression.tex.empty() ? "\\text{" + tt(f.expression.text) + "}" : f.expression.tex) +
            " = 0\n\\end{equation*}\n";
     if (!f.meaning.empty()) out += escape(f.meaning) + "\n";
@@ -375,7 +375,7 @@ void parallel_section(std::string& out, const Analysis& a) {
   out += "\\end{itemize}\n";
   auto det = [&](const char* what, const ConstraintDeterminantReport& d) {
     out += std::string("\\paragraph{") + what + "} constant " + math(d.constant) + ".\n\\begin{itemize}\n";
-    for (const auto& f : d.factors) out += "\\item " + math(f.expression) + " (" + escape(f.klass) + "): " + escape(f.meaning) + "\n";
+    for (const auto& f : d.factors) out += "\\item " + math(f.expression) + " (" + escape(std::string(to_string(f.klass))) + "): " + escape(f.meaning) + "\n";
     out += "\\end{itemize}\n";
   };
   det("det Jq (inverse-kinematics singularities)", p.inverse);
@@ -396,10 +396,10 @@ void genericity_section(std::string& out, const Analysis& a) {
   for (const auto& g : a.genericity) {
     std::vector<std::string> joints;
     for (const auto& v : g.joints) joints.push_back(variable_tex(v));
-    out += "\\subsection*{" + escape(g.part.empty() ? "sub-arm" : g.part) + " ($" + join(joints, ", ") + "$; task " +
+    out += "\\subsection*{" + escape(std::string(to_string(g.part))) + " ($" + join(joints, ", ") + "$; task " +
            escape(g.task) + "): " + escape(detail::verdict_phrase(g.verdict)) + "}\n";
-    if (!g.explanation.empty()) out += escape(g.explanation) + "\n";
-    out += "\\begin{itemize}\n\\item verdict: \\textbf{" + escape(g.verdict) + "}\n";
+    out += escape(detail::genericity_explanation(g)) + "\n";
+    out += "\\begin{itemize}\n\\item verdict: \\textbf{" + escape(std::string(to_string(g.verdict))) + "}\n";
     if (!g.conditions.empty()) {
       std::vector<std::string> c;
       for (const auto& e : g.conditions) c.push_back(tt(e));
@@ -428,9 +428,9 @@ void genericity_section(std::string& out, const Analysis& a) {
       for (const auto& s : g.strata) {
         out += tex_row({std::to_string(s.rank), std::to_string(s.codimension),
                         s.must_be_empty ? std::to_string(s.dimension) + " (must be empty)" : std::to_string(s.dimension),
-                        s.found.empty() ? "---" : escape(s.found)});
+                        s.witness_here ? escape(detail::stratum_found(s)) : "---"});
       }
-      out += "\\bottomrule\n\\end{tabular}\n\\caption{Rank strata of the " + escape(g.part.empty() ? "sub-arm" : g.part) +
+      out += "\\bottomrule\n\\end{tabular}\n\\caption{Rank strata of the " + escape(std::string(to_string(g.part))) +
              ": predicted dimensions for a generic map (Pai \\& Leu, Prop.~1).}\n\\end{table}\n\n";
     }
   }
@@ -483,7 +483,7 @@ void method_section(std::string& out, const Analysis& a, const RenderOptions& op
                      escape(d.reference_point.empty() ? "the last frame's origin" : d.reference_point),
                      d.method.empty() ? "." : "; " + escape(d.method));
   for (const auto& g : a.genericity) {
-    if (!g.method.empty()) out += "\\item genericity of the " + escape(g.part.empty() ? join(g.joints, " ") : g.part) + ": " + escape(g.method) + "\n";
+    if (!g.method.empty()) out += "\\item genericity of the " + escape(std::string(to_string(g.part))) + ": " + escape(g.method) + "\n";
   }
   if (a.complete) {
     for (const auto& note : a.notes) out += "\\item note: " + escape(note) + "\n";

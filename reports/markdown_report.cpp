@@ -148,13 +148,13 @@ void determinant_section(std::string& out, const Analysis& a, const RenderOption
       const auto& f = d.factors[i];
       std::vector<std::string> joints;
       for (const auto& v : f.variables) joints.push_back(code(v));
-      out += row({detail::factor_label(i), math(f.expression), prose(f.klass), join(joints, ", "), std::to_string(f.multiplicity)});
+      out += row({detail::factor_label(i), math(f.expression), prose(std::string(to_string(f.klass))), join(joints, ", "), std::to_string(f.multiplicity)});
     }
     out += "\n";
   }
   for (std::size_t i = 0; i < d.factors.size(); ++i) {
     const auto& f = d.factors[i];
-    out += fmt::format("### {}: {} = 0 ({})\n\n", detail::factor_label(i), math(f.expression), prose(f.klass));
+    out += fmt::format("### {}: {} = 0 ({})\n\n", detail::factor_label(i), math(f.expression), prose(std::string(to_string(f.klass))));
     if (!f.meaning.empty()) out += prose(f.meaning) + "\n\n";
     out += "- expression: " + code(f.expression.text) + "\n";
     if (!f.components.empty()) {
@@ -196,7 +196,7 @@ void parallel_section(std::string& out, const Analysis& a) {
   auto det = [&](const char* what, const ConstraintDeterminantReport& d) {
     out += std::string("\n**") + what + "** (constant " + math(d.constant) + ")\n\n";
     out += row({"factor", "class", "meaning"}) + rule(3);
-    for (const auto& f : d.factors) out += row({math(f.expression) + (f.multiplicity > 1 ? "^" + std::to_string(f.multiplicity) : ""), cell(f.klass), cell(f.meaning)});
+    for (const auto& f : d.factors) out += row({math(f.expression) + (f.multiplicity > 1 ? "^" + std::to_string(f.multiplicity) : ""), cell(std::string(to_string(f.klass))), cell(f.meaning)});
   };
   det("det Jq: inverse-kinematics singularities", p.inverse);
   det("det Jx: direct-kinematics singularities", p.direct);
@@ -220,13 +220,13 @@ void genericity_section(std::string& out, const Analysis& a) {
     std::vector<std::string> w;
     for (const auto& [name, value] : detail::ordered_entries(g.witness, a.manipulator.variables)) w.push_back(name + " = " + value);
     const auto c = codes(g.conditions);
-    out += row({prose(g.part), code(join(g.joints, " ")), prose(g.task), "**" + g.verdict + "**", c.empty() ? "—" : join(c, ", "),
+    out += row({prose(std::string(to_string(g.part))), code(join(g.joints, " ")), prose(g.task), "**" + std::string(to_string(g.verdict)) + "**", c.empty() ? "—" : join(c, ", "),
                 w.empty() ? "—" : code(join(w, ", "))});
   }
   out += "\n";
   for (const auto& g : a.genericity) {
-    out += "### " + prose(g.part.empty() ? join(g.joints, " ") : g.part) + ": " + detail::verdict_phrase(g.verdict) + "\n\n";
-    if (!g.explanation.empty()) out += prose(g.explanation) + "\n\n";
+    out += "### " + prose(std::string(to_string(g.part))) + ": " + detail::verdict_phrase(g.verdict) + "\n\n";
+    out += prose(detail::genericity_explanation(g)) + "\n\n";
     if (!g.certificate.empty()) out += "- certificate: " + prose(g.certificate) + "\n";
     if (!g.witness.empty()) {
       std::vector<std::string> w;
@@ -247,7 +247,7 @@ void genericity_section(std::string& out, const Analysis& a) {
       for (const auto& s : g.strata) {
         out += row({std::to_string(s.rank), std::to_string(s.codimension),
                     s.must_be_empty ? std::to_string(s.dimension) + " (must be empty)" : std::to_string(s.dimension),
-                    s.found.empty() ? "—" : prose(s.found)});
+                    s.witness_here ? prose(detail::stratum_found(s)) : "—"});
       }
       out += "\n";
     }
@@ -301,7 +301,7 @@ void method_section(std::string& out, const Analysis& a, const RenderOptions& op
                      d.reference_point.empty() ? "the last frame's origin" : prose(d.reference_point),
                      d.method.empty() ? "." : "; " + prose(d.method));
   for (const auto& g : a.genericity) {
-    if (!g.method.empty()) out += "- genericity of the " + prose(g.part.empty() ? join(g.joints, " ") : g.part) + ": " + prose(g.method) + "\n";
+    if (!g.method.empty()) out += "- genericity of the " + prose(std::string(to_string(g.part))) + ": " + prose(g.method) + "\n";
   }
   if (a.complete) {
     for (const auto& note : a.notes) out += "- note: " + prose(note) + "\n";

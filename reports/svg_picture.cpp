@@ -263,7 +263,7 @@ std::string render_svg(const Analysis& analysis, const SlicePicture& p) {
 
   // Title and subtitle.
   text(out, page_width / 2, 30, "middle", 17,
-       escape_xml(fmt::format("{}: {} = 0 ({})", analysis.manipulator.name, factor.expression.text, factor.klass)),
+       escape_xml(fmt::format("{}: {} = 0 ({})", analysis.manipulator.name, factor.expression.text, to_string(factor.klass))),
        " font-weight=\"bold\"");
   text(out, page_width / 2, 52, "middle", 12,
        escape_xml(fmt::format("Singular set of {} in the ({}, {}) slice of joint space, over normalised \u03c3_min",

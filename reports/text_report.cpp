@@ -80,7 +80,7 @@ void determinant_section(std::string& out, const Analysis& a) {
   std::vector<std::vector<std::string>> rows{{"", "factor", "class", "joints", "mult."}};
   for (std::size_t i = 0; i < d.factors.size(); ++i) {
     const auto& f = d.factors[i];
-    rows.push_back({detail::factor_label(i), f.expression.text, f.klass, join(f.variables, " "), std::to_string(f.multiplicity)});
+    rows.push_back({detail::factor_label(i), f.expression.text, std::string(to_string(f.klass)), join(f.variables, " "), std::to_string(f.multiplicity)});
   }
   if (!d.factors.empty()) out += detail::aligned_table(rows, "  ");
   for (std::size_t i = 0; i < d.factors.size(); ++i) {
@@ -114,7 +114,7 @@ void parallel_section(std::string& out, const Analysis& a) {
   auto det = [&](const char* what, const ConstraintDeterminantReport& d) {
     out += std::string("  ") + what + ": constant " + d.constant.text + "\n";
     for (const auto& f : d.factors) {
-      out += "    " + f.expression.text + (f.multiplicity > 1 ? "  ^" + std::to_string(f.multiplicity) : "") + "  [" + f.klass + "]\n";
+      out += "    " + f.expression.text + (f.multiplicity > 1 ? "  ^" + std::to_string(f.multiplicity) : "") + "  [" + std::string(to_string(f.klass)) + "]\n";
       out += "      " + f.meaning + "\n";
     }
   };
@@ -138,7 +138,7 @@ void genericity_section(std::string& out, const Analysis& a) {
   if (a.genericity.empty()) return;
   out += "\nGenericity (Pai & Leu)\n";
   for (const auto& g : a.genericity) {
-    out += fmt::format("  {} ({}; task {}): {}\n", g.part.empty() ? "sub-arm" : g.part, join(g.joints, " "), g.task,
+    out += fmt::format("  {} ({}; task {}): {}\n", to_string(g.part), join(g.joints, " "), g.task,
                        detail::verdict_phrase(g.verdict));
     if (!g.conditions.empty()) out += "      non-generic if: " + join(g.conditions, "; ") + "\n";
     if (!g.degenerate_if.empty()) out += "      assuming not: " + join(g.degenerate_if, "; ") + " (degenerate)\n";
@@ -151,13 +151,13 @@ void genericity_section(std::string& out, const Analysis& a) {
       if (g.witness_inside_limits) extra += *g.witness_inside_limits ? ", inside the joint limits" : ", outside the joint limits";
       out += "      witness: " + join(w, ", ") + extra + "\n";
     }
-    if (!g.explanation.empty()) out += "      " + g.explanation + "\n";
+    out += "      " + detail::genericity_explanation(g) + "\n";
     if (!g.strata.empty()) {
       std::vector<std::vector<std::string>> rows{{"rank", "codim", "dim", "found"}};
       for (const auto& s : g.strata) {
         rows.push_back({std::to_string(s.rank), std::to_string(s.codimension),
                         s.must_be_empty ? std::to_string(s.dimension) + " (must be empty)" : std::to_string(s.dimension),
-                        s.found.empty() ? "-" : s.found});
+                        s.witness_here ? detail::stratum_found(s) : "-"});
       }
       out += detail::aligned_table(rows, "      ");
     }
@@ -198,7 +198,7 @@ void method_section(std::string& out, const Analysis& a, const RenderOptions& op
   out += fmt::format("  det J in frame {}, about {}", d.frame, d.reference_point.empty() ? "the last frame's origin" : d.reference_point);
   out += d.method.empty() ? "\n" : ": " + d.method + "\n";
   for (const auto& g : a.genericity) {
-    if (!g.method.empty()) out += "  genericity of " + (g.part.empty() ? join(g.joints, " ") : g.part) + ": " + g.method + "\n";
+    if (!g.method.empty()) out += "  genericity of " + std::string(to_string(g.part)) + ": " + g.method + "\n";
   }
   if (a.complete) {
     for (const auto& note : a.notes) out += "  note: " + note + "\n";

@@ -4,6 +4,9 @@ add_library(singscope_symbolic
   ideal_singular.cpp
   real_roots.cpp
   genericity.cpp
+  rank_strata.cpp
+  decoupling.cpp
+  genericity_analysis.cpp
   trig_ring.cpp
   ring_arithmetic.cpp
   kinematics.cpp

@@ -621,12 +621,14 @@ void set_witness(Verdict& verdict, const RealSearch& point, const std::vector<Ge
         const numeric c = GiNaC::ex_to<numeric>(c_it->second), s = GiNaC::ex_to<numeric>(s_it->second);
         w.exact = point.exact || (point.exact_coordinates.count(j.cos) && point.exact_coordinates.count(j.sin));
         w.text = w.exact ? angle_text(c, s) : decimal_angle(c, s);
+        w.value = std::atan2(to_double_value(s), to_double_value(c));
       } else {
         const exmap any = free_joint_value(j);
         const numeric c = GiNaC::ex_to<numeric>(any.at(j.cos)), s = GiNaC::ex_to<numeric>(any.at(j.sin));
         verdict.witness_point[j.cos] = c;
         verdict.witness_point[j.sin] = s;
         w.text = angle_text(c, s);
+        w.value = std::atan2(to_double_value(s), to_double_value(c));
       }
     } else {
       const auto it = point.point.find(j.variable);
@@ -634,10 +636,12 @@ void set_witness(Verdict& verdict, const RealSearch& point, const std::vector<Ge
         const numeric v = GiNaC::ex_to<numeric>(it->second);
         w.exact = point.exact || point.exact_coordinates.count(j.variable);
         w.text = w.exact ? text_of(v) : to_decimal(v, 18);
+        w.value = to_double_value(v);
       } else {
         const exmap any = free_joint_value(j);
         verdict.witness_point[j.variable] = any.at(j.variable);
         w.text = text_of(any.at(j.variable));
+        w.value = to_double_value(any.at(j.variable));
       }
     }
     verdict.witness.push_back(w);
@@ -850,16 +854,6 @@ GenericityParameter GenericityParameter::angle_pair(std::string name, const GiNa
   p.sin = sin;
   p.value = std::move(value);
   return p;
-}
-
-std::string to_string(VerdictKind kind) {
-  switch (kind) {
-    case VerdictKind::generic: return "generic";
-    case VerdictKind::non_generic: return "non-generic";
-    case VerdictKind::conditional: return "conditional";
-    case VerdictKind::undecided: return "undecided";
-  }
-  return "undecided";
 }
 
 ex trig_derivative(const ex& e, const GenericityJoint& joint) {

@@ -16,7 +16,8 @@
 #include <utility>
 #include <vector>
 
-#include "manipulators/kinds.hpp"
+#include "vocabulary/kinds.hpp"
+#include "vocabulary/outcomes.hpp"
 #include "symbolic/ideal.hpp"
 
 namespace singscope::symbolic {
@@ -67,16 +68,12 @@ struct GenericityOptions {
   bool settle_limits = true;
 };
 
-enum class VerdictKind { generic, non_generic, conditional, undecided };
-
-/// "generic", "non-generic", "conditional", "undecided" (the CONTRACT 5 spelling).
-std::string to_string(VerdictKind kind);
-
 /// The value of one joint variable at a witness.
 struct WitnessValue {
   std::string joint;
   std::string text;  ///< exact ("pi/2", "atan2(4/5, 3/5)", "3/2") or >= 17 significant digits
   bool exact = false;
+  double value = 0;  ///< the same value rounded to double (radians or length), for numeric use
 };
 
 struct Verdict {

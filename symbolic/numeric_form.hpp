@@ -6,7 +6,7 @@
 #include <ginac/ginac.h>
 
 #include "manipulators/chain.hpp"
-#include "manipulators/numeric_trig_polynomial.hpp"
+#include "vocabulary/numeric_trig_polynomial.hpp"
 #include "symbolic/trig_ring.hpp"
 
 namespace singscope::symbolic {

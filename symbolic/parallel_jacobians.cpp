@@ -10,15 +10,6 @@ namespace singscope::symbolic {
 
 using GiNaC::ex;
 
-std::string_view to_string(ParallelClass c) {
-  switch (c) {
-    case ParallelClass::inverse: return "inverse";
-    case ParallelClass::direct: return "direct";
-    case ParallelClass::combined: return "combined";
-  }
-  return "combined";
-}
-
 namespace {
 
 ExVec3 add(const ExVec3& a, const ExVec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
@@ -60,7 +51,7 @@ std::string variable_list(const std::vector<std::string>& v) {
   return out;
 }
 
-std::vector<ParallelFactor> classify(const TrigFactorization& mine, const TrigFactorization& other, ParallelClass kind,
+std::vector<ParallelFactor> classify(const TrigFactorization& mine, const TrigFactorization& other, FactorClass kind,
                                      const TrigRing& ring, const Chain& chain) {
   std::vector<ParallelFactor> out;
   for (const TrigFactor& f : mine.factors) {
@@ -72,12 +63,12 @@ std::vector<ParallelFactor> classify(const TrigFactorization& mine, const TrigFa
       const ex ratio = GiNaC::normal(f.expression / g.expression);
       return GiNaC::is_a<GiNaC::numeric>(ratio);
     });
-    p.klass = shared ? ParallelClass::combined : kind;
+    p.klass = shared ? FactorClass::combined : kind;
     const std::string vars = variable_list(p.variables);
-    if (p.klass == ParallelClass::combined)
+    if (p.klass == FactorClass::combined)
       p.meaning = "Combined singularity (" + vars + "): both Jx and Jq lose rank, so an actuator motion is lost and "
                   "the platform gains a free motion at once.";
-    else if (kind == ParallelClass::inverse)
+    else if (kind == FactorClass::inverse)
       p.meaning = "Inverse-kinematics singularity (" + vars + "): a limb's actuated link and distal link line up "
                   "with the platform point (the limb is stretched or folded), so that actuator can move while the "
                   "platform does not (a workspace boundary).";
@@ -165,8 +156,8 @@ ParallelAnalysis analyze_parallel(const ParallelMechanism& m) {
   a.inverse = product_factorization(limbs);
   if (!a.inverse.zero && !ring.normal_form(expand_factorization(a.inverse, ring) - a.det_q).is_zero())
     throw std::logic_error("the limbs' factors of det Jq do not multiply back to det Jq");
-  a.direct_factors = classify(a.direct, a.inverse, ParallelClass::direct, ring, *a.variables_chain);
-  a.inverse_factors = classify(a.inverse, a.direct, ParallelClass::inverse, ring, *a.variables_chain);
+  a.direct_factors = classify(a.direct, a.inverse, FactorClass::direct, ring, *a.variables_chain);
+  a.inverse_factors = classify(a.inverse, a.direct, FactorClass::inverse, ring, *a.variables_chain);
   return a;
 }
 

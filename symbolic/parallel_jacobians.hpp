@@ -14,16 +14,14 @@
 #include "manipulators/parallel.hpp"
 #include "symbolic/determinant.hpp"
 #include "symbolic/trig_factorization.hpp"
+#include "vocabulary/outcomes.hpp"
 
 namespace singscope::symbolic {
-
-enum class ParallelClass { inverse, direct, combined };
-std::string_view to_string(ParallelClass c);
 
 struct ParallelFactor {
   TrigFactor factor;
   GiNaC::ex display;  ///< with compound angles when shorter
-  ParallelClass klass = ParallelClass::inverse;
+  FactorClass klass = FactorClass::inverse;  ///< inverse | direct | combined
   std::vector<std::string> variables;
   std::string meaning;
 };

@@ -10,17 +10,6 @@ namespace singscope::symbolic {
 
 using GiNaC::ex;
 
-std::string_view to_string(SingularityClass c) {
-  switch (c) {
-    case SingularityClass::wrist: return "wrist";
-    case SingularityClass::elbow: return "elbow";
-    case SingularityClass::shoulder: return "shoulder";
-    case SingularityClass::coupled: return "coupled";
-    case SingularityClass::prismatic_stroke: return "prismatic";
-  }
-  return "coupled";
-}
-
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -46,23 +35,23 @@ void classify(SingularityFunction& f, const JointRoles& roles, const Chain& chai
     return chain.joints[static_cast<std::size_t>(j)].type == JointType::prismatic;
   });
   if (!roles.wrist.empty() && subset(f.joints, roles.wrist)) {
-    f.klass = SingularityClass::wrist;
+    f.klass = FactorClass::wrist;
     f.meaning = "Wrist singularity (" + vars + "): two wrist axes line up, so the wrist loses one "
                 "rotation and the aligned joints can turn against each other without moving the tool.";
   } else if (all_prismatic) {
-    f.klass = SingularityClass::prismatic_stroke;
+    f.klass = FactorClass::prismatic;
     f.meaning = "Prismatic stroke singularity (" + vars + "): at this extension the sliding joint no "
                 "longer adds an independent direction (e.g. the wrist centre reaches the shoulder axes).";
   } else if (roles.elbow && f.joints == std::vector<int>{*roles.elbow}) {
-    f.klass = SingularityClass::elbow;
+    f.klass = FactorClass::elbow;
     f.meaning = "Elbow singularity (" + vars + "): the arm is fully stretched or folded, so the wrist "
                 "centre is on the boundary of the workspace and cannot move along the arm.";
   } else if (subset(f.joints, roles.arm)) {
-    f.klass = SingularityClass::shoulder;
+    f.klass = FactorClass::shoulder;
     f.meaning = "Shoulder singularity (" + vars + "): the wrist centre lies over the first joint's "
                 "axis, so turning the first joint no longer moves it in a new direction.";
   } else {
-    f.klass = SingularityClass::coupled;
+    f.klass = FactorClass::coupled;
     f.meaning = "Coupled singularity (" + vars + "): arm and wrist joints together lose a direction "
                 "(a wrist offset couples them, as in the d5 term of UR arms).";
   }

@@ -11,19 +11,16 @@
 
 #include "symbolic/jacobian.hpp"
 #include "symbolic/trig_factorization.hpp"
+#include "vocabulary/outcomes.hpp"
 
 namespace singscope::symbolic {
-
-enum class SingularityClass { wrist, elbow, shoulder, coupled, prismatic_stroke };
-std::string_view to_string(SingularityClass c);
-inline std::ostream& operator<<(std::ostream& os, SingularityClass c) { return os << to_string(c); }
 
 struct SingularityFunction {
   GiNaC::ex expression;  ///< ring normal form (pairs cos(qi), sin(qi)), canonical
   GiNaC::ex display;     ///< the same function with compound angles (cos(q2+q3)) when shorter
   int multiplicity = 1;
   std::vector<int> joints;  ///< 0-based joints whose variables it contains
-  SingularityClass klass = SingularityClass::coupled;
+  FactorClass klass = FactorClass::coupled;  ///< wrist | elbow | shoulder | coupled | prismatic
   std::string meaning;      ///< one plain sentence
   std::vector<std::string> components;  ///< irreducible components (half-angle form)
 };

@@ -138,12 +138,40 @@ std::string joint_type(const ManipulatorReport& manipulator, const std::string& 
   return "";
 }
 
-std::string verdict_phrase(const std::string& verdict) {
-  if (verdict == "generic") return "generic";
-  if (verdict == "non-generic") return "NOT generic";
-  if (verdict == "conditional") return "generic unless a condition holds";
-  if (verdict == "undecided") return "undecided";
-  return verdict;
+std::string verdict_phrase(VerdictKind verdict) {
+  switch (verdict) {
+    case VerdictKind::generic: return "generic";
+    case VerdictKind::non_generic: return "NOT generic";
+    case VerdictKind::conditional: return "generic unless a condition holds";
+    case VerdictKind::undecided: return "undecided";
+  }
+  return "undecided";
+}
+
+std::string genericity_explanation(const GenericityReport& g) {
+  const std::string who = "The " + std::string(to_string(g.part)) + " (" + join(g.joints, ", ") + ")";
+  switch (g.verdict) {
+    case VerdictKind::generic:
+      return who + " is generic: wherever det J = 0 its gradient is non-zero, so the singular set is a smooth " +
+             (g.joints.size() == 3 ? "surface." : "hypersurface of the joint space.");
+    case VerdictKind::non_generic:
+      return who + " is non-generic: at the witness det J and its gradient vanish together" +
+             (g.witness_rank ? ", and the rank of J drops to " + std::to_string(*g.witness_rank) : std::string()) +
+             (g.witness_inside_limits ? (*g.witness_inside_limits ? "; this happens inside the joint limits"
+                                                                  : "; no such configuration lies inside the joint limits")
+                                      : std::string()) +
+             ".";
+    case VerdictKind::conditional:
+      return who + " is generic except when its parameters satisfy the listed conditions.";
+    case VerdictKind::undecided: break;
+  }
+  return who + ": genericity could not be decided (" + g.method + ").";
+}
+
+std::string stratum_found(const RankStratum& s) {
+  if (!s.witness_here) return "";
+  return "witness of rank " + std::to_string(s.rank) +
+         (s.must_be_empty ? " (a generic arm never reaches this stratum)" : "");
 }
 
 namespace {

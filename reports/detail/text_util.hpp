@@ -52,7 +52,13 @@ std::string aligned_table(const std::vector<std::vector<std::string>>& rows, std
 std::string joint_type(const ManipulatorReport& manipulator, const std::string& variable);
 
 /// A short English phrase for a verdict: "generic", "NOT generic", ...
-std::string verdict_phrase(const std::string& verdict);
+std::string verdict_phrase(VerdictKind verdict);
+
+/// One sentence for people on a genericity entry (the JSON `explanation`).
+std::string genericity_explanation(const GenericityReport& g);
+
+/// What the analysis found in a rank stratum ("witness of rank 1"), "" when nothing.
+std::string stratum_found(const RankStratum& s);
 
 /// The factored determinant as text: "-a2 * sin(q5) * (a3*sin(q3) + d4*cos(q3))^2".
 std::string factored_text(const DeterminantReport& determinant);

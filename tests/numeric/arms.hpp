@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "manipulators/numeric_chain.hpp"
+#include "vocabulary/numeric_chain.hpp"
 
 namespace singscope::test_arms {
 

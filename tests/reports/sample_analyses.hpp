@@ -94,7 +94,7 @@ inline Analysis puma560() {
   FactorReport wrist;
   wrist.expression = expr("sin(q5)", "s_{5}");
   wrist.variables = {"q5"};
-  wrist.klass = "wrist";
+  wrist.klass = FactorClass::wrist;
   wrist.meaning = "Axes 4 and 6 line up, so the wrist loses one rotation and gains a self-motion.";
   wrist.components = {"t5 = 0", "q5 = pi"};
   wrist.direction = DirectionReport{{{"q1", 0}, {"q2", 0}, {"q3", 0}, {"q4", 0}, {"q5", 0}, {"q6", 0}},
@@ -105,13 +105,13 @@ inline Analysis puma560() {
   FactorReport elbow;
   elbow.expression = expr("a3*sin(q3)+d4*cos(q3)", "a_{3} s_{3} + d_{4} c_{3}");
   elbow.variables = {"q3"};
-  elbow.klass = "elbow";
+  elbow.klass = FactorClass::elbow;
   elbow.meaning = "Upper arm and forearm are stretched out or folded back: the wrist centre is on the workspace boundary.";
   elbow.components = {"d4*t3^2 - 2*a3*t3 - d4 = 0"};
   FactorReport shoulder;
   shoulder.expression = expr("a2*cos(q2)+a3*cos(q2+q3)-d4*sin(q2+q3)", "a_{2} c_{2} + a_{3} c_{23} - d_{4} s_{23}");
   shoulder.variables = {"q2", "q3"};
-  shoulder.klass = "shoulder";
+  shoulder.klass = FactorClass::shoulder;
   shoulder.meaning = "The wrist centre lies on the axis of joint 1, so turning joint 1 does not move it.";
   d.factors = {wrist, elbow, shoulder};
   d.frame = 3;
@@ -121,24 +121,21 @@ inline Analysis puma560() {
   GenericityReport positioning;
   positioning.joints = {"q1", "q2", "q3"};
   positioning.task = "position";
-  positioning.part = "positioning";
-  positioning.verdict = "non-generic";
+  positioning.part = GenericityPart::positioning;
+  positioning.verdict = VerdictKind::non_generic;
   positioning.witness = {{"q2", "pi/2"}, {"q3", "-atan(4318/203)"}};
   positioning.witness_rank = 1;
   positioning.witness_inside_limits = true;
   positioning.method = "Groebner basis of <D, grad D> is not {1}; a real point was isolated and checked exactly.";
-  positioning.explanation = "The elbow and shoulder singular sets meet; there the rank drops to 1.";
-  positioning.strata = {{2, 1, 2, false, "elbow and shoulder surfaces"}, {1, 4, -1, true, "witness of rank 1"},
-                        {0, 9, -6, true, ""}};
+  positioning.strata = {{2, 1, 2, false, false}, {1, 4, -1, true, true}, {0, 9, -6, true, false}};
   GenericityReport orienting;
   orienting.joints = {"q4", "q5", "q6"};
   orienting.task = "orientation";
-  orienting.part = "orienting";
-  orienting.verdict = "generic";
+  orienting.part = GenericityPart::orienting;
+  orienting.verdict = VerdictKind::generic;
   orienting.certificate = "Groebner basis {1}";
   orienting.method = "Groebner basis of <D, grad D, c^2 + s^2 - 1> (Pai & Leu, Thm 2).";
-  orienting.explanation = "The wrist singular set sin(q5) = 0 is a smooth surface.";
-  orienting.strata = {{2, 1, 2, false, "wrist surface"}, {1, 4, -1, true, ""}};
+  orienting.strata = {{2, 1, 2, false, false}, {1, 4, -1, true, false}};
   a.genericity = {positioning, orienting};
 
   NumericReport n;
@@ -195,7 +192,7 @@ inline Analysis scara() {
   FactorReport elbow;
   elbow.expression = expr("sin(q2)", "s_{2}");
   elbow.variables = {"q2"};
-  elbow.klass = "elbow";
+  elbow.klass = FactorClass::elbow;
   elbow.meaning = "The two links are in line | stretched or folded (the reach is extreme).";
   elbow.components = {"t2 = 0", "q2 = pi"};
   d.factors = {elbow};
@@ -206,13 +203,12 @@ inline Analysis scara() {
   GenericityReport whole;
   whole.joints = {"q1", "q2", "q3"};
   whole.task = "position";
-  whole.part = "whole arm";
-  whole.verdict = "conditional";
+  whole.part = GenericityPart::whole_arm;
+  whole.verdict = VerdictKind::conditional;
   whole.conditions = {"a2 = 0"};
   whole.degenerate_if = {"a1 = 0"};
   whole.method = "elimination of the joint variables from <D, grad D> leaves the parameter ideal <a2>";
-  whole.explanation = "Generic for every a2 except a2 = 0, where the singular set has a singular point.";
-  whole.strata = {{2, 1, 2, false, ""}, {1, 4, -1, true, ""}};
+  whole.strata = {{2, 1, 2, false, false}, {1, 4, -1, true, false}};
   a.genericity = {whole};
   a.pictures.push_back(make_slice(0, "q2", -pi, pi, "q3", 0, 0.3, {{"q1", 0}}, 41, scara_elbow, nullptr));
   a.notes = {"no numeric verification: parameter a2 has no value"};

@@ -139,7 +139,7 @@ BOOST_AUTO_TEST_CASE(a_minimal_contract_report_is_readable) {
   const Analysis a = analysis_from_json(minimal);
   BOOST_TEST(a.manipulator.variables.size() == 2u);
   BOOST_TEST(!a.manipulator.parameters[1].value.has_value());
-  BOOST_TEST(a.determinant.factors[0].klass == "elbow");
+  BOOST_TEST(a.determinant.factors[0].klass == FactorClass::elbow);
   BOOST_TEST(!a.numeric.has_value());
   BOOST_TEST(validate(render_json(a)).status == 0);
 }

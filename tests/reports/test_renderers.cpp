@@ -140,7 +140,7 @@ BOOST_AUTO_TEST_CASE(text_report_is_aligned_and_complete) {
   position(text, "singscope report: PUMA 560\n");
   position(text, "  det J = -a2 * sin(q5) * (a3*sin(q3)+d4*cos(q3)) * (a2*cos(q2)+a3*cos(q2+q3)-d4*sin(q2+q3))\n");
   position(text, "  s1  sin(q5)                                 wrist     q5      1\n");
-  position(text, "  positioning (q1 q2 q3; task position): NOT generic\n");
+  position(text, "  positioning part (q1 q2 q3; task position): NOT generic\n");
   position(text, "      witness: q2 = pi/2, q3 = -atan(4318/203), rank 1, inside the joint limits\n");
   position(text, "picture: puma-factor3.svg");
   for (std::size_t at = text.find(" \n"); at != std::string::npos; at = std::string::npos)

@@ -3,6 +3,7 @@ if(TARGET singscope::symbolic)
   singscope_add_test(ideal SOURCES test_ideal.cpp LIBS singscope::symbolic)
   singscope_add_test(real_roots SOURCES test_real_roots.cpp LIBS singscope::symbolic)
   singscope_add_test(genericity SOURCES test_genericity.cpp LIBS singscope::symbolic)
+  singscope_add_test(genericity_analysis SOURCES test_genericity_analysis.cpp LIBS singscope::symbolic)
 endif()
 if(TARGET singscope::symbolic)
   singscope_add_test(singularity_functions SOURCES test_singularity_functions.cpp

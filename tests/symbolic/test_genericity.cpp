@@ -20,16 +20,13 @@
 #include "symbolic/genericity.hpp"
 #include "symbolic/real_roots.hpp"
 
-namespace singscope::symbolic {
-std::ostream& operator<<(std::ostream& out, VerdictKind kind) { return out << to_string(kind); }
-}  // namespace singscope::symbolic
-
 namespace {
 
 using GiNaC::ex;
 using GiNaC::numeric;
 using GiNaC::symbol;
 using singscope::symbol_named;
+using singscope::VerdictKind;
 using namespace singscope::symbolic;
 
 std::string numbered(const std::string& prefix, int i, const std::string& suffix = "") {

@@ -40,7 +40,7 @@ Analysis run(const Chain& chain) {
 
 const GenericityReport* entry(const Analysis& a, const std::string& part) {
   for (const auto& g : a.genericity) {
-    if (g.part == part) return &g;
+    if (to_string(g.part) == part) return &g;
   }
   return nullptr;
 }
@@ -134,7 +134,7 @@ bool witness_is_singular_and_critical(const Chain& chain, const GenericityReport
 
 void check_witness(const Chain& chain, const GenericityReport& g) {
   BOOST_TEST_INFO(chain.name << ": " << describe(g));
-  BOOST_REQUIRE(g.verdict == "non-generic");
+  BOOST_REQUIRE(g.verdict == VerdictKind::non_generic);
   BOOST_REQUIRE(!g.witness.empty());
   std::string why;
   BOOST_TEST(witness_is_singular_and_critical(chain, g, why), why);
@@ -330,7 +330,7 @@ BOOST_AUTO_TEST_CASE(catalogue_is_decided_everywhere) {
     const Analysis a = run(builtin(name));
     for (const auto& g : a.genericity) {
       BOOST_TEST_MESSAGE(name << ": " << describe(g));
-      BOOST_TEST(g.verdict != "undecided", name << ": " << describe(g));
+      BOOST_TEST(g.verdict != VerdictKind::undecided, name << ": " << describe(g));
     }
     for (const auto& n : a.notes) BOOST_TEST_MESSAGE(name << " note: " << n);
   }
@@ -346,7 +346,7 @@ BOOST_AUTO_TEST_CASE(puma560_and_kr6_positioning_non_generic_orienting_generic) 
     BOOST_REQUIRE(pos != nullptr);
     BOOST_REQUIRE(ori != nullptr);
     check_witness(chain, *pos);
-    BOOST_TEST(ori->verdict == "generic");
+    BOOST_TEST(ori->verdict == VerdictKind::generic);
     BOOST_TEST(pos->witness_rank.has_value());
   }
   const Chain puma = builtin("puma560");
@@ -370,7 +370,7 @@ BOOST_AUTO_TEST_CASE(three_joint_catalogue_verdicts) {
     BOOST_TEST_INFO(name);
     BOOST_REQUIRE(g != nullptr);
     BOOST_TEST_INFO(describe(*g));
-    BOOST_TEST(g->verdict == "generic");
+    BOOST_TEST(g->verdict == VerdictKind::generic);
     BOOST_TEST(!g->certificate.empty());
   }
   const Chain elbow = builtin("elbow");
@@ -412,7 +412,7 @@ BOOST_AUTO_TEST_CASE(corank_1_test_beyond_three_joints) {
     const auto* g = entry(a, "whole arm (corank-1 test)");
     BOOST_TEST_INFO(name);
     BOOST_REQUIRE(g != nullptr);
-    BOOST_TEST(g->verdict == "generic");
+    BOOST_TEST(g->verdict == VerdictKind::generic);
   }
 }
 
@@ -428,13 +428,13 @@ BOOST_AUTO_TEST_CASE(random_arms_numeric_search_agrees) {
     if (a.genericity.empty()) continue;  // degenerate (det J identically zero)
     const GenericityReport& g = a.genericity.front();
     BOOST_TEST_INFO("seed " << seed << " trial " << trial << ", arm:\n" << to_dh_file(chain) << describe(g));
-    if (g.verdict == "generic") {
+    if (g.verdict == VerdictKind::generic) {
       ++generic;
       Determinant d = determinant_of(chain);
       std::vector<double> q;
       const double r = least_critical_residual(d, 30, random, q);
       BOOST_TEST(r > 1e-9, "numeric search found det = 0, grad det = 0 (relative residual " << r << ") on an arm called generic");
-    } else if (g.verdict == "non-generic") {
+    } else if (g.verdict == VerdictKind::non_generic) {
       ++non_generic;
       std::string why;
       BOOST_TEST(witness_is_singular_and_critical(chain, g, why), why);

@@ -196,7 +196,7 @@ BOOST_AUTO_TEST_CASE(planar_rpr_inverse_singularities_are_zero_lengths) {
   BOOST_TEST_REQUIRE(e != nullptr);
   const auto s = symbolic::analyze_parallel(parse_parallel(e->yaml, e->name));
   BOOST_TEST_REQUIRE(s.inverse_factors.size() == 3u);
-  for (std::size_t i = 0; i < 3; ++i) BOOST_TEST(symbolic::to_string(s.inverse_factors[i].klass) == "inverse");
+  for (std::size_t i = 0; i < 3; ++i) BOOST_TEST(s.inverse_factors[i].klass == FactorClass::inverse);
 }
 
 BOOST_AUTO_TEST_CASE(bad_parallel_files_name_the_place) {

@@ -95,7 +95,7 @@ BOOST_AUTO_TEST_CASE(planar_2r) {
   BOOST_TEST(task_name(a.rows) == "planar-position");
   check_constant(a, "l1*l2");
   check_factors(a, {{"sin(q2)", 1}});
-  BOOST_TEST(a.det.factors[0].klass == symbolic::SingularityClass::elbow);
+  BOOST_TEST(a.det.factors[0].klass == FactorClass::elbow);
 }
 
 BOOST_AUTO_TEST_CASE(elbow_rrr) {
@@ -111,7 +111,7 @@ BOOST_AUTO_TEST_CASE(scara_rrp) {
                "joints:\n  - {type: R, d: d1, a: a1}\n  - {type: R, a: a2, alpha: pi}\n  - {type: P}\n");
   check_constant(a, "a1*a2");
   check_factors(a, {{"sin(q2)", 1}});
-  BOOST_TEST(a.det.factors[0].klass == symbolic::SingularityClass::elbow);
+  BOOST_TEST(a.det.factors[0].klass == FactorClass::elbow);
 }
 
 BOOST_AUTO_TEST_CASE(stanford_positioning_and_arm) {
@@ -123,9 +123,9 @@ BOOST_AUTO_TEST_CASE(stanford_positioning_and_arm) {
                "  - {type: R, alpha: -pi/2}\n  - {type: R, alpha: pi/2}\n  - {type: R, d: d6}\n");
   check_factors(a, {{"q3", 2}, {"sin(q2)", 1}, {"sin(q5)", 1}});
   for (const auto& f : a.det.factors) {
-    if (f.joints == std::vector<int>{2}) BOOST_TEST(f.klass == symbolic::SingularityClass::prismatic_stroke);
-    if (f.joints == std::vector<int>{1}) BOOST_TEST(f.klass == symbolic::SingularityClass::shoulder);
-    if (f.joints == std::vector<int>{4}) BOOST_TEST(f.klass == symbolic::SingularityClass::wrist);
+    if (f.joints == std::vector<int>{2}) BOOST_TEST(f.klass == FactorClass::prismatic);
+    if (f.joints == std::vector<int>{1}) BOOST_TEST(f.klass == FactorClass::shoulder);
+    if (f.joints == std::vector<int>{4}) BOOST_TEST(f.klass == FactorClass::wrist);
   }
 }
 
@@ -135,7 +135,7 @@ BOOST_AUTO_TEST_CASE(spherical_wrist) {
   BOOST_TEST(task_name(a.rows) == "orientation");
   check_constant(a, "1");
   check_factors(a, {{"sin(q5)", 1}});
-  BOOST_TEST(a.det.factors[0].klass == symbolic::SingularityClass::wrist);
+  BOOST_TEST(a.det.factors[0].klass == FactorClass::wrist);
 }
 
 BOOST_AUTO_TEST_CASE(puma_560) {
@@ -149,12 +149,12 @@ BOOST_AUTO_TEST_CASE(puma_560) {
                     {"a2*cos(q2) + a3*cos(q2+q3) - d4*sin(q2+q3)", 1}});
   BOOST_TEST(!a.det.determinant.has(symbol_named("d3")));
   for (const auto& f : a.det.factors) {
-    if (f.joints == std::vector<int>{2}) BOOST_TEST(f.klass == symbolic::SingularityClass::elbow);
+    if (f.joints == std::vector<int>{2}) BOOST_TEST(f.klass == FactorClass::elbow);
     if (f.joints == std::vector<int>{1, 2}) {
-      BOOST_TEST(f.klass == symbolic::SingularityClass::shoulder);
+      BOOST_TEST(f.klass == FactorClass::shoulder);
       BOOST_TEST(symbolic::term_count(f.display) == 3, "compound form " << f.display);
     }
-    if (f.joints == std::vector<int>{4}) BOOST_TEST(f.klass == symbolic::SingularityClass::wrist);
+    if (f.joints == std::vector<int>{4}) BOOST_TEST(f.klass == FactorClass::wrist);
   }
 }
 
@@ -177,7 +177,7 @@ BOOST_AUTO_TEST_CASE(ur5) {
   check_factors(a, {{"sin(q3)", 1}, {"sin(q5)", 1}, {"a2*cos(q2) + a3*cos(q2+q3) + d5*sin(q2+q3+q4)", 1}});
   for (const char* p : {"d1", "d4", "d6"}) BOOST_TEST(!a.det.determinant.has(symbol_named(p)));
   for (const auto& f : a.det.factors)
-    if (f.joints.size() == 3) BOOST_TEST(f.klass == symbolic::SingularityClass::coupled);
+    if (f.joints.size() == 3) BOOST_TEST(f.klass == FactorClass::coupled);
 }
 
 BOOST_AUTO_TEST_CASE(pai_leu_ppr) {

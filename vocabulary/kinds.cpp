@@ -1,4 +1,4 @@
-#include "manipulators/kinds.hpp"
+#include "vocabulary/kinds.hpp"
 
 #include <utility>
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "manipulators/kinds.hpp"
+#include "vocabulary/kinds.hpp"
 
 namespace singscope {
 

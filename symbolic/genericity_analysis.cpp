@@ -1,0 +1,132 @@
+#include "symbolic/genericity_analysis.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <utility>
+
+#include "manipulators/errors.hpp"
+#include "manipulators/symbols.hpp"
+#include "manipulators/to_numeric.hpp"
+#include "symbolic/expression_text.hpp"
+#include "symbolic/trig_factorization.hpp"
+
+namespace singscope::symbolic {
+
+using GiNaC::ex;
+
+namespace {
+
+std::vector<GenericityJoint> genericity_joints(const SubManipulator& p, const Chain& chain,
+                                               const TrigRing& ring) {
+  std::vector<GenericityJoint> out;
+  for (int j : p.joints) {
+    const Joint& joint = chain.joints[static_cast<std::size_t>(j)];
+    if (const auto* pair = ring.joint_pair(j))
+      out.push_back(GenericityJoint::revolute(joint.variable, pair->cos, pair->sin));
+    else
+      out.push_back(GenericityJoint::prismatic(joint.variable, *ring.joint_plain(j)));
+    out.back().limits =
+        std::pair{to_double(joint.limits.lo, chain), to_double(joint.limits.hi, chain)};
+  }
+  return out;
+}
+
+/// The design's constants in D as genericity parameters, with their values or free.
+std::vector<GenericityParameter> genericity_parameters(const ex& D, const Chain& chain,
+                                                       const TrigRing& ring, bool with_values) {
+  std::vector<GenericityParameter> out;
+  for (const TrigVariable& t : ring.trig_variables()) {
+    if (t.joint >= 0 || !(D.has(t.cos) || D.has(t.sin))) continue;
+    std::optional<ex> value;
+    std::string name = to_text(t.angle);
+    if (GiNaC::is_a<GiNaC::symbol>(t.angle)) {
+      const Parameter* p = chain.find_parameter(name);
+      if (with_values && p && p->value) value = *p->value;
+    }
+    out.push_back(GenericityParameter::angle_pair(name, t.cos, t.sin, value));
+  }
+  for (const Parameter& p : chain.parameters) {
+    const GiNaC::symbol& s = symbol_named(p.name);
+    if (!D.has(s)) continue;
+    out.push_back(GenericityParameter::plain(p.name, s, with_values ? p.value : std::nullopt));
+  }
+  return out;
+}
+
+PartGenericity decide(const SubManipulator& p, const Chain& chain, const TrigRing& ring,
+                      const Deadline& deadline) {
+  std::vector<DeterminantFactor> factors;
+  for (const auto& t : factor_trig(p.determinant, ring).factors)
+    factors.push_back({t.expression, t.multiplicity});
+  const auto joints = genericity_joints(p, chain, ring);
+  GenericityOptions opts;
+  opts.deadline = deadline;
+  const auto with_values = genericity_parameters(p.determinant, chain, ring, true);
+  const bool any_value = std::any_of(with_values.begin(), with_values.end(),
+                                     [](const auto& q) { return q.value.has_value(); });
+  PartGenericity out;
+  out.sub = p;
+  out.design = decide_genericity(p.determinant, joints, with_values, factors, opts);
+  // The family verdict (parameters left symbolic) gives the conditions only; its witnesses go
+  // unused, so it skips the joint-limit search.
+  GenericityOptions family_opts = opts;
+  family_opts.settle_limits = false;
+  const Verdict family =
+      any_value ? decide_genericity(p.determinant, joints,
+                                    genericity_parameters(p.determinant, chain, ring, false),
+                                    factors, family_opts)
+                : out.design;
+  out.conditions = family.conditions;
+  out.degenerate_if = family.degenerate_if;
+  if (!out.design.limits_method.empty())
+    out.design.method += "; joint limits: " + out.design.limits_method;
+  if (out.design.kind == VerdictKind::non_generic && !out.design.witness_point.empty()) {
+    const auto size = static_cast<unsigned>(p.block.size());
+    GiNaC::matrix M(size, size);
+    const GiNaC::exmap values = chain.parameter_values();
+    for (unsigned r = 0; r < size; ++r)
+      for (unsigned c = 0; c < size; ++c) M(r, c) = p.block[r][c].subs(values);
+    out.witness_rank = exact_rank_at(M, out.design.witness_point);
+  }
+  return out;
+}
+
+}  // namespace
+
+GenericityAnalysis analyze_genericity(const Chain& chain, const TrigRing& ring,
+                                      const Kinematics& kin, const DeterminantAnalysis& det,
+                                      const Deadline& deadline) {
+  GenericityAnalysis out;
+  const std::vector<SubManipulator> parts = genericity_parts(kin, det, ring);
+  out.corank1 = parts.size() == 1 && parts[0].part == GenericityPart::whole_arm_corank1;
+  for (const SubManipulator& p : parts) {
+    Deadline part_deadline = deadline;
+    if (out.corank1) {
+      const auto bound = std::chrono::steady_clock::now() + std::chrono::seconds(kCorank1Seconds);
+      if (!part_deadline || *part_deadline > bound) part_deadline = bound;
+    }
+    try {
+      out.parts.push_back(decide(p, chain, ring, part_deadline));
+      if (out.corank1 && out.parts.back().design.kind == VerdictKind::undecided)
+        out.parts.back().design.method +=
+            " (the corank-1 test of an arm that is neither a 3-joint arm with a 3-D task nor a "
+            "spherical-wrist 6R is given " +
+            std::to_string(kCorank1Seconds) + " s)";
+    } catch (const LimitError& e) {
+      PartGenericity g;
+      g.sub = p;
+      g.design.kind = VerdictKind::undecided;
+      g.design.method = std::string("limit reached: ") + e.what();
+      g.limit_reached = true;
+      out.parts.push_back(std::move(g));
+      out.complete = false;
+    }
+  }
+  // Both halves have singularities when both determinants involve joint variables (a non-zero
+  // joint-free determinant has no zero set).
+  out.halves_meet = parts.size() == 2 && !ring.is_joint_free(parts[0].determinant) &&
+                    !ring.is_joint_free(parts[1].determinant);
+  return out;
+}
+
+}  // namespace singscope::symbolic

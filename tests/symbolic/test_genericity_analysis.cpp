@@ -1,0 +1,120 @@
+// The typed genericity stage: which sub-manipulators Pai & Leu's test is applied to
+// (decoupling), the rank-strata counts, the whole-arm analysis with its exact witness values,
+// and the vocabulary's spellings. Independent checks: det A det D against det J recomputed by
+// the Laplace code, witness doubles against the exact witness evaluated by GiNaC, and the strata
+// against the formula (j - r)(k - r) written out by hand.
+#define BOOST_TEST_MODULE genericity_analysis
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+
+#include "manipulators/catalogue.hpp"
+#include "symbolic/decoupling.hpp"
+#include "symbolic/genericity_analysis.hpp"
+#include "symbolic/jacobian.hpp"
+#include "symbolic/rank_strata.hpp"
+#include "symbolic/singularity_functions.hpp"
+#include "vocabulary/outcomes.hpp"
+
+namespace {
+
+using namespace singscope;
+
+struct Arm {
+  Chain chain;
+  symbolic::TrigRing ring;
+  symbolic::Kinematics kin;
+  symbolic::DeterminantAnalysis det;
+  explicit Arm(const std::string& name)
+      : chain(load_robot(name)),
+        ring(chain),
+        kin(chain, ring),
+        det(symbolic::analyze_determinant(
+            kin, symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0)))) {}
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(rank_strata_follow_pai_and_leu) {
+  const auto s = symbolic::rank_strata(3, 3);
+  BOOST_REQUIRE_EQUAL(s.size(), 3u);
+  BOOST_TEST(s[0].rank == 2);
+  BOOST_TEST(s[0].codimension == 1);
+  BOOST_TEST(s[1].codimension == 4);
+  BOOST_TEST(s[1].must_be_empty);
+  BOOST_TEST(s[2].codimension == 9);
+  // A redundant 7-joint arm in a 6-D task: rank 5 has codimension 2, rank 4 has 6.
+  const auto r = symbolic::rank_strata(7, 6);
+  BOOST_REQUIRE_EQUAL(r.size(), 6u);
+  BOOST_TEST(r[0].rank == 5);
+  BOOST_TEST(r[0].codimension == 2);
+  BOOST_TEST(r[0].dimension == 5);
+  BOOST_TEST(r[1].codimension == 6);
+  BOOST_TEST(!r[1].must_be_empty);
+  BOOST_TEST(symbolic::expected_codimension(6, 7, 5) == 2);
+}
+
+BOOST_AUTO_TEST_CASE(spherical_wrist_arm_splits_into_halves_whose_product_is_det_j) {
+  Arm puma("puma560");
+  const auto parts = symbolic::genericity_parts(puma.kin, puma.det, puma.ring);
+  BOOST_REQUIRE_EQUAL(parts.size(), 2u);
+  BOOST_TEST(parts[0].part == GenericityPart::positioning);
+  BOOST_TEST(parts[1].part == GenericityPart::orienting);
+  BOOST_TEST((parts[1].joints == std::vector<int>{3, 4, 5}));
+  // Independent of the split's own check: recompute both 3x3 determinants here.
+  const GiNaC::ex product = symbolic::determinant(parts[0].block, puma.ring) *
+                            symbolic::determinant(parts[1].block, puma.ring);
+  BOOST_TEST(puma.ring.normal_form(product - puma.det.determinant).is_zero());
+}
+
+BOOST_AUTO_TEST_CASE(three_joint_arm_is_one_part_and_other_square_arms_get_the_corank1_test) {
+  Arm elbow("elbow");
+  const auto whole = symbolic::genericity_parts(elbow.kin, elbow.det, elbow.ring);
+  BOOST_REQUIRE_EQUAL(whole.size(), 1u);
+  BOOST_TEST(whole[0].part == GenericityPart::whole_arm);
+  Arm scara("scara-rrpr");
+  const auto corank1 = symbolic::genericity_parts(scara.kin, scara.det, scara.ring);
+  BOOST_REQUIRE_EQUAL(corank1.size(), 1u);
+  BOOST_TEST(corank1[0].part == GenericityPart::whole_arm_corank1);
+  BOOST_TEST(corank1[0].joints.size() == scara.chain.size());
+}
+
+BOOST_AUTO_TEST_CASE(puma_positioning_witness_values_match_the_exact_witness) {
+  Arm puma("puma560");
+  const auto ga = symbolic::analyze_genericity(puma.chain, puma.ring, puma.kin, puma.det, {});
+  BOOST_REQUIRE_EQUAL(ga.parts.size(), 2u);
+  BOOST_TEST(ga.halves_meet);
+  BOOST_TEST(!ga.corank1);
+  const auto& pos = ga.parts[0];
+  BOOST_REQUIRE(pos.design.kind == VerdictKind::non_generic);
+  BOOST_REQUIRE(pos.witness_rank.has_value());
+  BOOST_TEST(*pos.witness_rank < 3);
+  BOOST_TEST(ga.parts[1].design.kind == VerdictKind::generic);
+  // Each double is the exact witness's (cos, sin) pair turned into an angle by GiNaC.
+  for (const auto& w : pos.design.witness) {
+    const int j = std::stoi(w.joint.substr(1)) - 1;
+    const auto* pair = puma.ring.joint_pair(j);
+    BOOST_REQUIRE(pair);
+    const double c =
+        GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(pos.design.witness_point.at(pair->cos)))
+            .to_double();
+    const double s =
+        GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(pos.design.witness_point.at(pair->sin)))
+            .to_double();
+    BOOST_TEST(std::abs(w.value - std::atan2(s, c)) < 1e-12, w.joint << " = " << w.text);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(outcome_spellings_read_back) {
+  for (VerdictKind k : {VerdictKind::generic, VerdictKind::non_generic, VerdictKind::conditional,
+                        VerdictKind::undecided})
+    BOOST_TEST((verdict_from_string(to_string(k)) == k));
+  for (FactorClass c : {FactorClass::wrist, FactorClass::elbow, FactorClass::shoulder,
+                        FactorClass::coupled, FactorClass::prismatic, FactorClass::none,
+                        FactorClass::inverse, FactorClass::direct, FactorClass::combined})
+    BOOST_TEST((factor_class_from_string(to_string(c)) == c));
+  for (GenericityPart p : {GenericityPart::whole_arm, GenericityPart::positioning,
+                           GenericityPart::orienting, GenericityPart::whole_arm_corank1})
+    BOOST_TEST((genericity_part_from_string(to_string(p)) == p));
+  BOOST_TEST(to_string(VerdictKind::non_generic) == "non-generic");
+  BOOST_TEST(!verdict_from_string("maybe").has_value());
+}
