@@ -241,7 +241,7 @@ NonSquareExplanation explain_non_square(const CompiledChain& chain,
                                         const SamplingResult& samples, const AgreementOptions& options) {
   options.validate(factors.size());
   const int n = chain.joint_count();
-  if (chain.row_count() >= n) throw std::invalid_argument("numeric: explain_non_square needs fewer task rows than joints");
+  if (chain.row_count() == n) throw std::invalid_argument("numeric: explain_non_square needs a non-square Jacobian");
   for (const auto* list : {&factors, &minors})
     for (const NumericTrigPolynomial& f : *list)
       if (f.joints != n)
@@ -251,7 +251,9 @@ NonSquareExplanation explain_non_square(const CompiledChain& chain,
     throw std::invalid_argument("numeric: the samples come from a chain of another size");
   std::vector<double> scales;
   for (const NumericTrigPolynomial& m : minors) scales.push_back(std::max(coefficient_scale(m), 1e-300));
-  const int rank = n - chain.row_count() + 1;
+  // Codimension of the corank-1 set of a rows x n map, |rows - n| + 1 (at most n): the number of
+  // normal directions the projection may step along.
+  const int rank = std::min(n, std::abs(n - chain.row_count()) + 1);
   NonSquareExplanation r;
   std::vector<double> g(n), q(n), point(n), trial(n), grad(n);
   JacobianWorkspace ws(chain);

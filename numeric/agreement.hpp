@@ -81,7 +81,8 @@ AgreementResult check_agreement(const CompiledChain& chain,
                                 std::span<const NumericTrigPolynomial> factors,
                                 const SamplingResult& samples, const AgreementOptions& options);
 
-/// The near-singular samples of a non-square J (rows < joints) against its maximal minors.
+/// The near-singular samples of a non-square J (rows < joints, redundant; or rows > joints, a
+/// 4- or 5-joint arm in a 6-D task) against its maximal minors.
 struct NonSquareExplanation {
   std::uint64_t checked = 0, unexplained = 0;
   std::vector<double> first_unexplained;  ///< a configuration to replay, if any
@@ -89,8 +90,8 @@ struct NonSquareExplanation {
   double max_distance = 0;  ///< worst |q* - q|_inf among those
 };
 
-/// For rows < joints the singular set is where every maximal minor vanishes: codimension
-/// joints - rows + 1 at a corank-1 point, and its two normal gains can differ 100x (Panda: a thin
+/// For a non-square J the singular set is where every maximal minor vanishes: codimension
+/// |joints - rows| + 1 at a corank-1 point, and its two normal gains can differ 100x (Panda: a thin
 /// slab of condition number > 1000 about the stretched elbow reaches 1.3 rad from the set). A
 /// near-singular sample q is explained when (a) some factor's first-order distance is at most
 /// explained_distance, or (b) Gauss-Newton on the minors (each divided by its coefficient scale,
@@ -98,7 +99,7 @@ struct NonSquareExplanation {
 /// sigma_min / sigma_max < rank_drop, and either |q* - q|_inf <= explained_distance or every one
 /// of segment_points points of the segment q -> q*, after at most 20 steepest-descent steps of
 /// sigma_min / sigma_max, is below samples.threshold (a path inside the near-singular region).
-/// `minors` are the nonzero ones; throws std::invalid_argument unless rows < joints.
+/// `minors` are the nonzero ones; throws std::invalid_argument for a square J.
 NonSquareExplanation explain_non_square(const CompiledChain& chain,
                                         std::span<const NumericTrigPolynomial> factors,
                                         std::span<const NumericTrigPolynomial> minors,

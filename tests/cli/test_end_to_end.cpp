@@ -57,6 +57,29 @@ BOOST_AUTO_TEST_CASE(every_catalogue_arm_reports_valid_json_with_numeric_agreeme
   BOOST_TEST(v.status == 0, v.output);
 }
 
+// More task rows than joints (a 6 x 4 or 6 x 5 Jacobian): the rank-deficient set is where all
+// maximal minors vanish, and the numeric check projects onto it as for redundant arms. These
+// inputs exited 70 ("explain_non_square needs fewer task rows than joints").
+BOOST_AUTO_TEST_CASE(arms_with_fewer_joints_than_task_rows_are_analysed_and_checked) {
+  ScratchDir dir("singscope-e2e-tall");
+  const std::string youbot = quoted(source_dir() / "tests/cli/arms/youbot-arm.yaml");
+  for (const std::string robot : {std::string("scara-rrpr --task spatial"), std::string("planar3r --task spatial"), youbot}) {
+    const SplitResult r = run_singscope("analyze " + robot + " --format json --samples 3000", dir);
+    BOOST_TEST_CONTEXT(robot << ": " << r.err) {
+      BOOST_TEST_REQUIRE(r.status == 0);
+      const auto j = nlohmann::json::parse(r.out);
+      BOOST_TEST(j["determinant"]["square"] == false);
+      BOOST_TEST(!j["determinant"]["factors"].empty());
+      BOOST_TEST_REQUIRE(j.contains("numeric"));
+      BOOST_TEST(j["numeric"]["near_singular"].get<long>() > 0);
+      BOOST_TEST(j["numeric"]["unexplained_near_singular"].get<long>() == 0);
+      BOOST_TEST(j["numeric"]["spurious_factors"].get<long>() == 0);
+    }
+    const SplitResult c = run_singscope("check " + robot + " --require not-degenerate --require agreement --samples 3000", dir);
+    BOOST_TEST(c.status == 0, robot << ": " << c.out << c.err);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(parallel_mechanisms_report_the_parallel_key) {
   ScratchDir dir("singscope-e2e");
   for (const char* name : {"delta", "rpr3"}) {
