@@ -13,8 +13,9 @@ using GiNaC::ex;
 namespace {
 
 // GiNaC orders the terms of sums and the factors of products by hash values that change from
-// one process to the next, so its printing is not reproducible. This printer sorts them: within a
-// product the factors by (kind, name), sums by their terms' printed monomials. Parameters come
+// one process to the next (they mix in type-info addresses, so they move with ASLR), so its
+// printing is not reproducible. This printer sorts them: within a product the factors by (kind,
+// name, exponent), sums by their terms' printed monomials, ties by the printed text. Parameters come
 // before trigonometric pairs (a3*sin(q3)), as textbooks write them.
 
 enum class Mode { text, tex };
@@ -67,7 +68,11 @@ Factor factor_of(const ex& f, Mode mode) {
     const std::string e = atom(exponent, Mode::text);
     b += mode == Mode::tex ? "^{" + e + "}" : "^" + (GiNaC::is_a<GiNaC::numeric>(exponent) && exponent.info(GiNaC::info_flags::posint) ? e : "(" + e + ")");
   }
-  return {factor_key(base), b};
+  // The exponent is part of the key, so that x and x^2 are not a tie left to GiNaC's order.
+  std::string power = atom(exponent, Mode::text);
+  if (GiNaC::is_a<GiNaC::numeric>(exponent) && exponent.info(GiNaC::info_flags::posint) && power.size() < 6)
+    power.insert(0, 6 - power.size(), '0');
+  return {factor_key(base) + "^" + power, b};
 }
 
 /// A product as (rational coefficient, sorted factors).
@@ -82,7 +87,8 @@ std::pair<GiNaC::numeric, std::vector<Factor>> product_of(const ex& term, Mode m
     for (const ex& f : term) add_factor(f);
   else
     add_factor(term);
-  std::sort(factors.begin(), factors.end(), [](const Factor& a, const Factor& b) { return a.key < b.key; });
+  std::sort(factors.begin(), factors.end(),
+            [](const Factor& a, const Factor& b) { return a.key != b.key ? a.key < b.key : a.body < b.body; });
   return {c, factors};
 }
 
@@ -129,7 +135,8 @@ std::string print(const ex& e, Mode mode) {
     const std::string text = term_text(t, mode, negative, key);
     terms.emplace_back(key.empty() ? "~" : key, (negative ? "-" : "+") + text);
   }
-  std::stable_sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Keys tie only for terms whose factors print alike; the text then decides, never GiNaC's order.
+  std::sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) { return a < b; });
   std::string out;
   for (const auto& [key, text] : terms) out += out.empty() && text[0] == '+' ? text.substr(1) : text;
   return out;

@@ -768,6 +768,8 @@ std::vector<ex> distinct_factors(const ex& e) {
     if (GiNaC::is_a<GiNaC::power>(op)) op = op.op(0);
     if (!GiNaC::is_a<numeric>(op)) out.push_back(op);
   }
+  // GiNaC's operand order changes from one process to the next; the printed order does not.
+  std::sort(out.begin(), out.end(), [](const ex& a, const ex& b) { return to_text(a) < to_text(b); });
   return out;
 }
 

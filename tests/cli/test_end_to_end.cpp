@@ -80,6 +80,21 @@ BOOST_AUTO_TEST_CASE(arms_with_fewer_joints_than_task_rows_are_analysed_and_chec
   }
 }
 
+// GiNaC orders sums and products by hashes that move with address-space randomisation, so two
+// processes printed the same report differently (orthogonal3r's certificate polynomial,
+// planar2r's degenerate conditions, the delta's det Jx) about one run in two. Four processes
+// per arm must agree byte for byte.
+BOOST_AUTO_TEST_CASE(reports_are_identical_from_one_process_to_the_next) {
+  ScratchDir dir("singscope-e2e-repeat");
+  for (const std::string robot : {"orthogonal3r", "planar2r", "elbow", "delta"}) {
+    const SplitResult first = run_singscope("analyze " + robot + " --format json --no-numeric", dir);
+    BOOST_TEST_REQUIRE(first.status == 0, robot << ": " << first.err);
+    for (int run = 1; run < 4; ++run)
+      BOOST_TEST(run_singscope("analyze " + robot + " --format json --no-numeric", dir).out == first.out,
+                 robot << ", process " << run);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(parallel_mechanisms_report_the_parallel_key) {
   ScratchDir dir("singscope-e2e");
   for (const char* name : {"delta", "rpr3"}) {
