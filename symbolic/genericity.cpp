@@ -818,6 +818,17 @@ std::pair<ex, ex> exact_cos_sin(const ex& angle) {
 }
 
 
+/// Why the Groebner stage is not attempted under options.max_groebner_terms, or nullopt.
+std::optional<std::string> groebner_work_limit(const ex& D, const GenericityOptions& options) {
+  if (!options.max_groebner_terms) return std::nullopt;
+  const ex expanded = D.expand();
+  const std::size_t terms = GiNaC::is_a<GiNaC::add>(expanded) ? expanded.nops() : 1;
+  if (terms <= *options.max_groebner_terms) return std::nullopt;
+  return "undecided: no witness from the factors of det J, and det J has " + std::to_string(terms) +
+         " terms, more than the " + std::to_string(*options.max_groebner_terms) +
+         " up to which the Groebner stage is attempted (a work limit on the input, the same on every machine)";
+}
+
 }  // namespace
 
 GenericityJoint GenericityJoint::revolute(std::string name, const symbol& cos, const symbol& sin) {
@@ -1039,6 +1050,11 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
           return verdict;
         }
       }
+      if (const auto too_big = groebner_work_limit(d, options)) {
+        verdict.kind = VerdictKind::undecided;
+        verdict.method = *too_big;
+        return verdict;
+      }
       const auto summary = summarize_ideal(system, joint_symbols, options.deadline);
       if (summary.dimension < 0) {
         verdict.kind = VerdictKind::generic;
@@ -1093,6 +1109,11 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
       bool covered = false;
       for (const auto& f : content_factors) covered = covered || in_radical(f, piece, free_parameters, options.deadline);
       if (!covered) verdict.degenerate_if.push_back(piece_text(piece, parameter_circles, free_parameters, options.deadline));
+    }
+    if (const auto too_big = groebner_work_limit(d, options)) {
+      verdict.kind = VerdictKind::undecided;
+      verdict.method = *too_big;
+      return verdict;
     }
     const symbol y("y");
     std::vector<ex> saturated = system;

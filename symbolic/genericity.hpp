@@ -66,7 +66,13 @@ struct GenericityOptions {
   /// Whether to decide if a witness lies within the joint limits (and move it inside); a caller
   /// that reads only the parameter conditions of a verdict can skip that search.
   bool settle_limits = true;
+  /// Work limit of the Groebner stage: when D has more terms than this (in the expanded ring
+  /// normal form), the test stops after the factor-structure witnesses with an `undecided`
+  /// verdict saying so. A count of the input, never a time, so the verdict is the same on any
+  /// machine; nullopt: no limit (only `deadline`).
+  std::optional<std::size_t> max_groebner_terms;
 };
+
 
 /// The value of one joint variable at a witness.
 struct WitnessValue {

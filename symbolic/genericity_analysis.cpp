@@ -1,7 +1,6 @@
 #include "symbolic/genericity_analysis.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <utility>
 
 #include "manipulators/errors.hpp"
@@ -54,13 +53,14 @@ std::vector<GenericityParameter> genericity_parameters(const ex& D, const Chain&
 }
 
 PartGenericity decide(const SubManipulator& p, const Chain& chain, const TrigRing& ring,
-                      const Deadline& deadline) {
+                      const Deadline& deadline, std::optional<std::size_t> max_groebner_terms) {
   std::vector<DeterminantFactor> factors;
   for (const auto& t : factor_trig(p.determinant, ring).factors)
     factors.push_back({t.expression, t.multiplicity});
   const auto joints = genericity_joints(p, chain, ring);
   GenericityOptions opts;
   opts.deadline = deadline;
+  opts.max_groebner_terms = max_groebner_terms;
   const auto with_values = genericity_parameters(p.determinant, chain, ring, true);
   const bool any_value = std::any_of(with_values.begin(), with_values.end(),
                                      [](const auto& q) { return q.value.has_value(); });
@@ -80,6 +80,8 @@ PartGenericity decide(const SubManipulator& p, const Chain& chain, const TrigRin
   out.degenerate_if = family.degenerate_if;
   if (!out.design.limits_method.empty())
     out.design.method += "; joint limits: " + out.design.limits_method;
+  // Computed at the witness point as given; for an approximate witness (a rational point
+  // within 1e-40 of it) this rank is not proved (issue 16: certify it or refine the point).
   if (out.design.kind == VerdictKind::non_generic && !out.design.witness_point.empty()) {
     const auto size = static_cast<unsigned>(p.block.size());
     GiNaC::matrix M(size, size);
@@ -100,18 +102,10 @@ GenericityAnalysis analyze_genericity(const Chain& chain, const TrigRing& ring,
   const std::vector<SubManipulator> parts = genericity_parts(kin, det, ring);
   out.corank1 = parts.size() == 1 && parts[0].part == GenericityPart::whole_arm_corank1;
   for (const SubManipulator& p : parts) {
-    Deadline part_deadline = deadline;
-    if (out.corank1) {
-      const auto bound = std::chrono::steady_clock::now() + std::chrono::seconds(kCorank1Seconds);
-      if (!part_deadline || *part_deadline > bound) part_deadline = bound;
-    }
     try {
-      out.parts.push_back(decide(p, chain, ring, part_deadline));
-      if (out.corank1 && out.parts.back().design.kind == VerdictKind::undecided)
-        out.parts.back().design.method +=
-            " (the corank-1 test of an arm that is neither a 3-joint arm with a 3-D task nor a "
-            "spherical-wrist 6R is given " +
-            std::to_string(kCorank1Seconds) + " s)";
+      out.parts.push_back(
+          decide(p, chain, ring, deadline,
+                 out.corank1 ? std::optional<std::size_t>(kCorank1MaxTerms) : std::nullopt));
     } catch (const LimitError& e) {
       PartGenericity g;
       g.sub = p;

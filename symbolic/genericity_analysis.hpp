@@ -5,6 +5,7 @@
 // renderers spell it.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,7 +24,8 @@ struct PartGenericity {
   Verdict design;
   /// The family's (parameters free) conditions for non-genericity and for det J = 0 identically.
   std::vector<std::string> conditions, degenerate_if;
-  /// Exact rank of the sub-manipulator's Jacobian at the witness (non_generic only).
+  /// Rank of the sub-manipulator's Jacobian at Verdict::witness_point (non_generic only):
+  /// exact when the witness is, else the rank at its rational approximation.
   std::optional<int> witness_rank;
   /// A limit (--timeout or an expression-size limit) stopped this part; the verdict is undecided.
   bool limit_reached = false;
@@ -40,9 +42,11 @@ struct GenericityAnalysis {
   bool complete = true;  ///< false when some part hit a limit
 };
 
-/// Clock budget of the corank-1 test on arms Theorem 2 does not cover (the ideal has up to 2n
-/// variables).
-inline constexpr int kCorank1Seconds = 5;
+/// Work limit of the corank-1 test on arms Theorem 2 does not cover (its ideal has up to 2n
+/// variables): the Groebner stage is attempted when det J has at most this many terms (the
+/// catalogue's corank-1 arms have 1 to 10; an unstructured random 6R has about 190, where one
+/// basis runs for minutes). Counted on the input, so the verdict never depends on the clock.
+inline constexpr std::size_t kCorank1MaxTerms = 48;
 
 /// Decides every sub-manipulator of `det` (empty when J is non-square or degenerate).
 GenericityAnalysis analyze_genericity(const Chain& chain, const TrigRing& ring,

@@ -8,11 +8,13 @@
 #include <cmath>
 
 #include "manipulators/catalogue.hpp"
+#include "manipulators/dh_file.hpp"
 #include "symbolic/decoupling.hpp"
 #include "symbolic/genericity_analysis.hpp"
 #include "symbolic/jacobian.hpp"
 #include "symbolic/rank_strata.hpp"
 #include "symbolic/singularity_functions.hpp"
+#include "tests/support/random_arms.hpp"
 #include "vocabulary/outcomes.hpp"
 
 namespace {
@@ -117,4 +119,25 @@ BOOST_AUTO_TEST_CASE(outcome_spellings_read_back) {
     BOOST_TEST((genericity_part_from_string(to_string(p)) == p));
   BOOST_TEST(to_string(VerdictKind::non_generic) == "non-generic");
   BOOST_TEST(!verdict_from_string("maybe").has_value());
+}
+
+// The corank-1 test's limit counts the input, not seconds: an unstructured 6R (about 190 terms in
+// det J) is undecided at once with the reason, the same on any machine, while the structured
+// corank-1 arms of the catalogue (1 to 10 terms) are decided.
+BOOST_AUTO_TEST_CASE(corank1_work_limit_is_a_count_of_terms) {
+  const Chain random = parse_dh(testing::random_6r_yaml(1), "random6r.yaml");
+  symbolic::TrigRing ring(random);
+  symbolic::Kinematics kin(random, ring);
+  const auto det = symbolic::analyze_determinant(
+      kin, symbolic::resolve_task(random, symbolic::geometric_jacobian(kin, 0)));
+  const auto ga = symbolic::analyze_genericity(random, ring, kin, det, {});
+  BOOST_REQUIRE(ga.corank1);
+  BOOST_REQUIRE_EQUAL(ga.parts.size(), 1u);
+  BOOST_TEST(ga.parts[0].design.kind == VerdictKind::undecided);
+  BOOST_TEST(ga.parts[0].design.method.find("terms, more than the 48") != std::string::npos,
+             ga.parts[0].design.method);
+  Arm ur5("ur5");
+  const auto decided = symbolic::analyze_genericity(ur5.chain, ur5.ring, ur5.kin, ur5.det, {});
+  BOOST_REQUIRE(decided.corank1);
+  BOOST_TEST(decided.parts[0].design.kind == VerdictKind::non_generic);
 }
