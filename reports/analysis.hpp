@@ -131,6 +131,28 @@ struct GenericityReport {
   std::vector<RankStratum> strata;
 };
 
+/// One family of the singular set of a non-square Jacobian (CONTRACT 9).
+struct SingularComponentReport {
+  std::vector<std::string> equations;  ///< expression syntax; their common real zero set
+  int dimension = 0, codimension = 0;
+  int expected_codimension = 0;  ///< (rows - r)(columns - r) for r = rank_on_component
+  int rank_on_component = 0;
+  std::optional<bool> real;      ///< nullopt: no real point found and none excluded
+  std::map<std::string, std::string> witness;  ///< variable -> value, expression syntax
+  bool witness_exact = false;
+  FactorClass klass = FactorClass::coupled;
+  std::string meaning;           ///< in words
+  std::vector<std::string> joints;
+};
+
+/// {q : rank J(q) < min(rows, columns)} for a non-square J, as families (CONTRACT 9).
+struct SingularSetReport {
+  int rank = 0;           ///< the full rank min(rows, columns)
+  bool complete = true;   ///< false: a work limit stopped the decomposition (more may exist)
+  std::string method;
+  std::vector<SingularComponentReport> components;
+};
+
 struct HistogramBin {
   double lo = 0, hi = 0;  ///< range of normalised sigma_min (log10 bins)
   long long count = 0;
@@ -213,6 +235,7 @@ struct Analysis {
   std::string task_name;               ///< position, spatial, ... or the rows joined
   DeterminantReport determinant;
   std::vector<GenericityReport> genericity;
+  std::optional<SingularSetReport> singular_set;  ///< required for non-square Jacobians
   std::optional<NumericReport> numeric;
   std::vector<SlicePicture> pictures;
   std::optional<ParallelReport> parallel;  ///< kind: parallel mechanisms (CONTRACT 7)

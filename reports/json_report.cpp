@@ -238,6 +238,27 @@ Json genericity_json(const GenericityReport& g, const std::vector<std::string>& 
   return out;
 }
 
+/// CONTRACT 9: "singular_set": {rank, complete, method, components: [...]}.
+Json singular_set_json(const SingularSetReport& s, const std::vector<std::string>& variables) {
+  Json components = Json::array();
+  for (const auto& c : s.components) {
+    Json out = Json::object();
+    out["equations"] = strings(c.equations);
+    out["dimension"] = c.dimension;
+    out["codimension"] = c.codimension;
+    out["expected_codimension"] = c.expected_codimension;
+    out["rank_on_component"] = c.rank_on_component;
+    out["real"] = c.real ? Json(*c.real) : Json(nullptr);
+    out["witness"] = variable_map(c.witness, variables, [](const std::string& v) { return Json(v); });
+    out["witness_exact"] = c.witness_exact;
+    out["class"] = std::string(to_string(c.klass));
+    out["meaning"] = c.meaning;
+    out["joints"] = strings(c.joints);
+    components.push_back(out);
+  }
+  return Json{{"rank", s.rank}, {"complete", s.complete}, {"method", s.method}, {"components", components}};
+}
+
 Json numeric_json(const NumericReport& n, bool timings) {
   Json out = Json::object();
   out["samples"] = n.samples;
@@ -578,6 +599,32 @@ NumericReport read_numeric(const Node& node) {
   return n;
 }
 
+SingularSetReport read_singular_set(const Node& node) {
+  SingularSetReport s;
+  s.rank = node.at("rank").small_integer();
+  s.complete = node.at("complete").boolean();
+  s.method = node.string_or("method");
+  for (const auto& item : node.at("components").items()) {
+    SingularComponentReport c;
+    c.equations = item.at("equations").strings();
+    c.dimension = item.at("dimension").small_integer();
+    c.codimension = item.at("codimension").small_integer();
+    c.expected_codimension = item.at("expected_codimension").small_integer();
+    c.rank_on_component = item.at("rank_on_component").small_integer();
+    if (item.has("real") && !item.at("real").is_null()) c.real = item.at("real").boolean();
+    for (const auto& [name, value] : item.at("witness").members()) c.witness[name] = value.string();
+    c.witness_exact = item.has("witness_exact") && item.at("witness_exact").boolean();
+    const std::string klass = item.at("class").string();
+    const auto parsed = factor_class_from_string(klass);
+    if (!parsed) item.at("class").fail("expected wrist, elbow, shoulder, coupled, prismatic or none, got \"" + klass + "\"");
+    c.klass = *parsed;
+    c.meaning = item.string_or("meaning");
+    c.joints = item.strings_or("joints");
+    s.components.push_back(std::move(c));
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string render_json(const Analysis& analysis, const RenderOptions& options) {
@@ -593,6 +640,7 @@ std::string render_json(const Analysis& analysis, const RenderOptions& options) 
   Json genericity = Json::array();
   for (const auto& g : analysis.genericity) genericity.push_back(genericity_json(g, variables));
   out["genericity"] = genericity;
+  if (analysis.singular_set) out["singular_set"] = singular_set_json(*analysis.singular_set, variables);
   if (analysis.numeric) out["numeric"] = numeric_json(*analysis.numeric, options.timings);
   if (analysis.parallel) out["parallel"] = parallel_json(*analysis.parallel);
   if (options.timings) out["timings"] = timings_json(analysis.timings);
@@ -622,6 +670,7 @@ Analysis analysis_from_json(const std::string& text) {
   a.task_name = task.string_or("name");
   a.determinant = read_determinant(root.at("determinant"));
   for (const auto& item : root.at("genericity").items()) a.genericity.push_back(read_genericity(item));
+  if (root.has("singular_set")) a.singular_set = read_singular_set(root.at("singular_set"));
   if (root.has("numeric")) a.numeric = read_numeric(root.at("numeric"));
   if (root.has("timings")) {
     const Node t = root.at("timings");

@@ -254,6 +254,26 @@ void genericity_section(std::string& out, const Analysis& a) {
   }
 }
 
+void singular_set_section(std::string& out, const Analysis& a) {
+  if (!a.singular_set) return;
+  const SingularSetReport& s = *a.singular_set;
+  out += "## Singular set\n\n" + prose(detail::singular_set_summary(s)) + "\n\n";
+  out += row({"family", "equations", "dimension", "codimension", "expected", "rank", "real", "class", "witness"}) + rule(9);
+  for (std::size_t i = 0; i < s.components.size(); ++i) {
+    const auto& c = s.components[i];
+    const std::string w = detail::component_witness_text(c, a.manipulator.variables);
+    out += row({"F" + std::to_string(i + 1), join(codes(c.equations), ", "), std::to_string(c.dimension),
+                std::to_string(c.codimension), std::to_string(c.expected_codimension),
+                std::to_string(c.rank_on_component), detail::component_real_text(c),
+                prose(std::string(to_string(c.klass))), w.empty() ? "—" : code(w) + (c.witness_exact ? " (exact)" : "")});
+  }
+  out += "\n";
+  for (std::size_t i = 0; i < s.components.size(); ++i)
+    out += "- F" + std::to_string(i + 1) + ": " + prose(s.components[i].meaning) + "\n";
+  if (!s.method.empty()) out += "- method: " + prose(s.method) + "\n";
+  out += "\n";
+}
+
 void numeric_section(std::string& out, const Analysis& a, const RenderOptions& options) {
   if (!a.numeric) return;
   const auto& n = *a.numeric;
@@ -327,6 +347,7 @@ std::string render_markdown(const Analysis& a, const RenderOptions& options) {
   arm_section(out, a);
   determinant_section(out, a, options);
   parallel_section(out, a);
+  singular_set_section(out, a);
   genericity_section(out, a);
   numeric_section(out, a, options);
   method_section(out, a, options);

@@ -138,6 +138,23 @@ std::string joint_type(const ManipulatorReport& manipulator, const std::string& 
   return "";
 }
 
+std::string component_witness_text(const SingularComponentReport& c, const std::vector<std::string>& variables) {
+  std::vector<std::string> w;
+  for (const auto& [name, value] : ordered_entries(c.witness, variables)) w.push_back(name + " = " + value);
+  return join(w, ", ");
+}
+
+std::string component_real_text(const SingularComponentReport& c) {
+  if (!c.real) return "not found";
+  return *c.real ? "yes" : "no (proved)";
+}
+
+std::string singular_set_summary(const SingularSetReport& s) {
+  return "Where J has rank below " + std::to_string(s.rank) + ": " + std::to_string(s.components.size()) +
+         (s.components.size() == 1 ? " family" : " families") +
+         (s.complete ? ", the complete list." : "; the list may be incomplete (a work limit stopped the decomposition).");
+}
+
 std::string verdict_phrase(VerdictKind verdict) {
   switch (verdict) {
     case VerdictKind::generic: return "generic";

@@ -51,6 +51,16 @@ std::string aligned_table(const std::vector<std::vector<std::string>>& rows, std
 /// The joint type of `variable` ("R", "P") from the table, "" when unknown.
 std::string joint_type(const ManipulatorReport& manipulator, const std::string& variable);
 
+/// A singular-set family's witness as "q1 = 0, q4 = pi/2" in the order of `variables`; "—"-free:
+/// empty when there is none.
+std::string component_witness_text(const SingularComponentReport& c, const std::vector<std::string>& variables);
+
+/// "yes", "no (proved)", "not found" for SingularComponentReport::real.
+std::string component_real_text(const SingularComponentReport& c);
+
+/// One sentence introducing the singular set: its rank condition and whether the list is complete.
+std::string singular_set_summary(const SingularSetReport& s);
+
 /// A short English phrase for a verdict: "generic", "NOT generic", ...
 std::string verdict_phrase(VerdictKind verdict);
 

@@ -215,4 +215,63 @@ inline Analysis scara() {
   return a;
 }
 
+/// A 7-joint S-R-S arm (LBR iiwa-like) with a singular set of two families: the stretched elbow
+/// (codimension 1 where Pai & Leu expect 2: non-generic) and the aligned shoulder axes.
+inline Analysis redundant7() {
+  Analysis a;
+  a.version = "0.1.0";
+  auto& m = a.manipulator;
+  m.name = "S-R-S 7R";
+  m.source = "srs7.yaml";
+  m.convention = "standard";
+  m.variables = {"q1", "q2", "q3", "q4", "q5", "q6", "q7"};
+  a.task_rows = {"vx", "vy", "vz", "wx", "wy", "wz"};
+  a.task_name = "spatial";
+  a.determinant.square = false;
+  a.determinant.constant = {"1", "1"};
+  FactorReport elbow;
+  elbow.expression = {"sin(q4)", "s_{4}"};
+  elbow.variables = {"q4"};
+  elbow.klass = FactorClass::elbow;
+  elbow.meaning = "shoulder centre, elbow and wrist centre are collinear";
+  a.determinant.factors = {elbow};
+  SingularSetReport set;
+  set.rank = 6;
+  set.method = "common factor of the maximal minors, then a factorising Groebner decomposition";
+  SingularComponentReport e;
+  e.equations = {"sin(q4)"};
+  e.dimension = 6;
+  e.codimension = 1;
+  e.expected_codimension = 2;
+  e.rank_on_component = 5;
+  e.real = true;
+  e.witness = {{"q1", "0"}, {"q4", "0"}};
+  e.witness_exact = true;
+  e.klass = FactorClass::elbow;
+  e.meaning = "the arm is stretched: shoulder centre, elbow and wrist centre collinear";
+  e.joints = {"q4"};
+  SingularComponentReport sh;
+  sh.equations = {"sin(q2)", "cos(q3)"};
+  sh.dimension = 5;
+  sh.codimension = 2;
+  sh.expected_codimension = 2;
+  sh.rank_on_component = 5;
+  sh.real = true;
+  sh.witness = {{"q2", "0"}, {"q3", "pi/2"}};
+  sh.witness_exact = true;
+  sh.klass = FactorClass::wrist;
+  sh.meaning = "axes 1 and 3 are collinear";
+  sh.joints = {"q2", "q3"};
+  set.components = {e, sh};
+  a.singular_set = set;
+  GenericityReport whole;
+  whole.joints = m.variables;
+  whole.task = "spatial";
+  whole.verdict = VerdictKind::non_generic;
+  whole.witness = e.witness;
+  whole.method = "the singular-set family sin(q4) = 0 has codimension 1, below the expected 2";
+  a.genericity = {whole};
+  return a;
+}
+
 }  // namespace singscope::test

@@ -46,7 +46,7 @@ BOOST_AUTO_TEST_CASE(validator_is_installed) {
 }
 
 BOOST_AUTO_TEST_CASE(reports_validate_against_the_schema) {
-  for (const Analysis& a : {puma560(), scara()}) {
+  for (const Analysis& a : {puma560(), scara(), redundant7()}) {
     for (bool timings : {false, true}) {
       const auto r = validate(render_json(a, RenderOptions{timings, ""}));
       BOOST_TEST(r.status == 0, a.manipulator.name << ": " << r.output);
@@ -114,7 +114,7 @@ BOOST_AUTO_TEST_CASE(doubles_round_trip_exactly) {
 }
 
 BOOST_AUTO_TEST_CASE(reading_back_gives_the_same_json) {
-  for (const Analysis& a : {puma560(), scara()}) {
+  for (const Analysis& a : {puma560(), scara(), redundant7()}) {
     const std::string json = render_json(a);
     const Analysis back = analysis_from_json(json);
     BOOST_TEST(render_json(back) == json, a.manipulator.name);
@@ -126,6 +126,12 @@ BOOST_AUTO_TEST_CASE(reading_back_gives_the_same_json) {
   BOOST_TEST(*back.genericity[0].witness_rank == 1);
   BOOST_TEST(back.manipulator.joints[2].d.text == "d3");
   BOOST_TEST(back.pictures.empty());
+  const Analysis srs = analysis_from_json(render_json(redundant7()));
+  BOOST_REQUIRE(srs.singular_set.has_value());
+  BOOST_TEST(srs.singular_set->components.size() == 2u);
+  BOOST_TEST(srs.singular_set->components[1].equations[1] == "cos(q3)");
+  BOOST_TEST(srs.singular_set->components[0].klass == FactorClass::elbow);
+  BOOST_TEST(*srs.singular_set->components[0].real);
 }
 
 BOOST_AUTO_TEST_CASE(a_minimal_contract_report_is_readable) {

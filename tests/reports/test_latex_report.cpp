@@ -41,6 +41,13 @@ BOOST_AUTO_TEST_CASE(scara_compiles) {
   BOOST_TEST(r.status == 0, r.output);
 }
 
+BOOST_AUTO_TEST_CASE(singular_set_of_a_redundant_arm_compiles) {
+  const std::string tex = render_latex(redundant7());
+  BOOST_TEST(tex.find("\\section{Singular set}") != std::string::npos);
+  const auto r = compile("redundant7", tex);
+  BOOST_TEST(r.status == 0, r.output);
+}
+
 BOOST_AUTO_TEST_CASE(awkward_text_compiles) {
   // Partial, disagreeing, with TeX specials and Unicode in every free-text field.
   Analysis a = scara();
