@@ -12,6 +12,7 @@ add_library(singscope_symbolic
   trig_factorization.cpp
   compound_angles.cpp
   singularity_functions.cpp
+  singular_set.cpp
   numeric_form.cpp
   expression_text.cpp
   parallel_jacobians.cpp
@@ -20,7 +21,7 @@ add_library(singscope_symbolic
 add_library(singscope::symbolic ALIAS singscope_symbolic)
 target_link_libraries(singscope_symbolic
   PUBLIC singscope::manipulators
-  PRIVATE singscope::warnings singscope::flint)
+  PRIVATE singscope::warnings singscope::flint Eigen3::Eigen)
 # ideal_singular.cpp is the one translation unit that sees libSingular (ideal.hpp); siInit needs
 # the path of libsingular-Singular.so at run time.
 target_link_libraries(singscope_symbolic PRIVATE PkgConfig::SINGULAR)

@@ -1,0 +1,92 @@
+// The singular set of a Jacobian with more columns than rows (a redundant arm) or more rows than
+// columns (fewer joints than task rows): {q : rank J(q) < min(rows, cols)}, the common zero set
+// of the maximal minors, as a list of families with short defining equations, dimension, the
+// rank on the family and a checked real witness (issue 14).
+//
+// Method, in the trig ring (cos/sin pairs with c^2 + s^2 = 1, so q = pi needs no extra chart):
+//  1. the maximal minors (computed by the caller in a frame that keeps them small);
+//  2. their common factors: the codimension-one families;
+//  3. the rest of the set, away from those factors (saturation by their product with a fresh
+//     variable z, z * g = 1), split by a factorising Groebner decomposition: whenever an element
+//     of a reduced basis factors, the set splits into the parts where each factor vanishes;
+//     pieces contained in another piece or in a codimension-one family are dropped;
+//  4. per family: the Krull dimension, equations reduced to an irredundant short set, and a real
+//     witness found by fixing the free joints at random angles with rational cosine and sine and
+//     solving the rest exactly (rational half-angle tangents), else numerically; the rank of J
+//     there is computed exactly (exact witness) or from singular values, and must be below full.
+// The work is bounded by a count of Groebner bases (never by time, so a verdict does not depend
+// on the machine's load): a decomposition stopped by that count gives complete = false with the
+// families found so far. A Deadline may additionally end the run (LimitError).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "symbolic/determinant.hpp"
+#include "symbolic/genericity.hpp"
+#include "symbolic/ideal.hpp"
+#include "symbolic/jacobian.hpp"
+#include "symbolic/trig_ring.hpp"
+
+namespace singscope::symbolic {
+
+/// A real point of a family.
+struct SingularWitness {
+  /// Values of the ring symbols (cos/sin pairs, prismatic variables): exact rationals when
+  /// `exact`, else rational approximations of a numerically found point.
+  GiNaC::exmap point;
+  std::vector<WitnessValue> values;  ///< per joint: "0", "pi/2", "atan2(4/5, 3/5)", or digits
+  std::vector<double> q;             ///< per joint, radians (or lengths)
+  bool exact = false;
+};
+
+struct SingularComponent {
+  /// Ring elements whose common zero set is the family (irredundant, each irreducible over Q).
+  std::vector<GiNaC::ex> equations;
+  int dimension = 0;             ///< in joint space
+  int codimension = 0;           ///< joints - dimension
+  int expected_codimension = 0;  ///< (rows - r)(cols - r), r = rank_on_component
+  int rank_on_component = 0;     ///< rank of J at the witness (< full rank, checked)
+  /// true: the witness is a real point; false: proved to have no real point; nullopt: no real
+  /// point was found and none is excluded.
+  std::optional<bool> real;
+  std::optional<SingularWitness> witness;
+  bool witness_exact = false;
+  std::vector<int> joints;       ///< 0-based joints the equations involve
+  bool codimension_one = false;  ///< a common factor of all maximal minors
+};
+
+struct SingularSet {
+  int rows = 0, cols = 0;
+  int rank = 0;             ///< full rank min(rows, cols)
+  bool degenerate = false;  ///< every maximal minor is identically zero
+  bool complete = true;     ///< false when the work budget stopped the decomposition
+  std::string method;       ///< what was done (and, if incomplete, where it stopped)
+  std::vector<SingularComponent> components;  ///< codimension-one families first
+  int groebner_bases = 0;                     ///< work spent, in Groebner bases
+};
+
+struct SingularSetOptions {
+  /// Substituted into J first (parameter values); afterwards J may contain only joint variables.
+  GiNaC::exmap values;
+  /// Most Groebner bases the decomposition may compute (the work budget).
+  int max_groebner_bases = 3000;
+  Deadline deadline;
+  unsigned seed = 1;  ///< for the random slices of the witness search
+};
+
+/// The singular set of J (rows x cols ring elements of `ring`, rows != cols or square).
+/// Throws std::invalid_argument when J (after `values`) holds symbols other than joint
+/// variables, LimitError when the deadline passes, std::logic_error when a check fails.
+SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
+                         const SingularSetOptions& options = {});
+
+/// The task rows of the chain's Jacobian in the frame that keeps the maximal minors small: the
+/// middle frame when the rows are whole v/w blocks (the minors do not depend on the frame),
+/// else the base frame.
+ExMatrix minors_jacobian(const Kinematics& kin, const std::vector<TaskRow>& rows);
+
+}  // namespace singscope::symbolic
