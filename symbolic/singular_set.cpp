@@ -2,9 +2,14 @@
 // described in singular_set.hpp.
 #include "symbolic/singular_set.hpp"
 
+#include <cln/float.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <random>
 #include <set>
@@ -126,7 +131,8 @@ std::vector<ex> irreducible_factors(const ex& e) {
 /// Factorising Groebner decomposition: leaves are reduced bases none of whose elements (other
 /// than ones in a single joint's variables, kept whole like the circle relations) factors.
 void split(const std::vector<ex>& generators, const std::vector<symbol>& vars, const Variables& v,
-           Work& work, std::set<std::string>& seen, std::vector<std::vector<ex>>& leaves) {
+           Work& work, std::set<std::string>& seen, std::vector<std::vector<ex>>& leaves,
+           bool keep_single_joint) {
   const std::vector<ex> basis = work.basis(generators, vars);
   if (basis.size() == 1 && basis.front().is_equal(1)) return;
   // Reduced bases are canonical: an ideal met before (by another branch) is skipped.
@@ -134,13 +140,13 @@ void split(const std::vector<ex>& generators, const std::vector<symbol>& vars, c
   for (const auto& b : basis) key += to_text(b) + ";";
   if (!seen.insert(key).second) return;
   for (const auto& b : basis) {
-    if (single_joint(b, v)) continue;
+    if (keep_single_joint && single_joint(b, v)) continue;
     const auto factors = irreducible_factors(b);
     if (factors.size() == 1 && GiNaC::is_a<numeric>(GiNaC::normal(b / factors.front()))) continue;
     for (const auto& g : factors) {
       std::vector<ex> next = basis;
       next.push_back(g);
-      split(next, vars, v, work, seen, leaves);
+      split(next, vars, v, work, seen, leaves, keep_single_joint);
     }
     return;
   }
@@ -216,6 +222,29 @@ std::string angle_text(const numeric& c, const numeric& s) {
   return "atan2(" + to_text(s) + ", " + to_text(c) + ")";
 }
 
+/// The double x exactly, as a rational.
+numeric exact_rational(double x) {
+  int exponent = 0;
+  const double mantissa = std::frexp(x, &exponent);
+  const auto digits = static_cast<long>(std::ldexp(mantissa, 53));
+  return numeric(digits) * numeric(2).power(exponent - 53);
+}
+
+/// Floating-point underflow in CLN (GiNaC's numbers) gives zero instead of an exception while
+/// alive: the numeric witness search evaluates far from any solution.
+class UnderflowToZero {
+ public:
+  UnderflowToZero() : saved_(cln::cl_inhibit_floating_point_underflow) {
+    cln::cl_inhibit_floating_point_underflow = true;
+  }
+  ~UnderflowToZero() { cln::cl_inhibit_floating_point_underflow = saved_; }
+  UnderflowToZero(const UnderflowToZero&) = delete;
+  UnderflowToZero& operator=(const UnderflowToZero&) = delete;
+
+ private:
+  bool saved_;
+};
+
 double to_double(const ex& e) { return GiNaC::ex_to<numeric>(GiNaC::evalf(e)).to_double(); }
 
 /// Solves the zero-dimensional system `eqs` in the joints `open` (the others fixed in `fix`)
@@ -274,13 +303,34 @@ bool solve_rational(const std::vector<ex>& eqs, const std::vector<int>& open, co
 }
 
 /// Gauss-Newton in the joint angles on `eqs` with `fixed` joints held: a numeric real point.
-std::optional<std::vector<double>> solve_numeric(const std::vector<ex>& eqs,
+std::optional<std::vector<double>> solve_numeric(const std::vector<ex>& given,
                                                  const std::vector<int>& open, const Variables& v,
                                                  const std::vector<double>& start,
                                                  const TrigRing& ring, std::mt19937_64& rng) {
+  // Each equation square-free (a double root stalls Newton) and scaled to largest coefficient 1.
+  exmap ones;
+  for (const auto& x : v.all) ones[x] = 1;
+  std::vector<ex> eqs;
+  for (const auto& e : given) {
+    ex expanded = 1;
+    for (const auto& f : irreducible_factors(e)) expanded *= f;
+    expanded = expanded.expand();
+    numeric largest = 0;
+    const auto absorb = [&](const ex& term) {
+      const numeric c = GiNaC::abs(GiNaC::ex_to<numeric>(term.subs(ones)));
+      if (largest < c) largest = c;
+    };
+    if (GiNaC::is_a<GiNaC::add>(expanded)) {
+      for (const auto& term : expanded) absorb(term);
+    } else {
+      absorb(expanded);
+    }
+    if (!largest.is_zero()) eqs.push_back((expanded / largest).expand());
+  }
+  const UnderflowToZero underflow;
   std::vector<std::vector<ex>> derivative(eqs.size());
   for (std::size_t i = 0; i < eqs.size(); ++i) {
-    for (int j : open) derivative[i].push_back(ring.d_dq(eqs[i], j));
+    for (int j : open) derivative[i].push_back(ring.d_dq(eqs[i], j).expand());
   }
   const auto point_of = [&](const std::vector<double>& q) {
     exmap m;
@@ -310,7 +360,15 @@ std::optional<std::vector<double>> solve_numeric(const std::vector<ex>& eqs,
               to_double(derivative[i][k].subs(m));
         }
       }
-      if (f.norm() < 1e-14) return q;
+      if (f.norm() < 1e-14) {
+        for (int j : open) {  // angles into (-pi, pi]
+          if (v.pair[static_cast<std::size_t>(j)]) {
+            double& x = q[static_cast<std::size_t>(j)];
+            x = std::remainder(x, 2 * M_PI);
+          }
+        }
+        return q;
+      }
       const Eigen::VectorXd step = d.completeOrthogonalDecomposition().solve(-f);
       for (std::size_t k = 0; k < open.size(); ++k)
         q[static_cast<std::size_t>(open[k])] += step(static_cast<Eigen::Index>(k));
@@ -320,6 +378,7 @@ std::optional<std::vector<double>> solve_numeric(const std::vector<ex>& eqs,
 }
 
 int numeric_rank(const ExMatrix& M, const exmap& point) {
+  const UnderflowToZero underflow;
   Eigen::MatrixXd m(static_cast<Eigen::Index>(M.size()),
                     static_cast<Eigen::Index>(M.front().size()));
   for (std::size_t r = 0; r < M.size(); ++r) {
@@ -336,6 +395,30 @@ int numeric_rank(const ExMatrix& M, const exmap& point) {
   return rank;
 }
 
+/// True when some polynomial of `polys` in one joint's variables has no real zero: a revolute
+/// joint's by a Sturm count of its half-angle form (t = tan(q/2)) plus the value at q = pi, a
+/// prismatic joint's by a Sturm count. Then V(polys) has no real point.
+bool proved_no_real_point(const std::vector<ex>& polys, const Variables& v) {
+  const symbol t("t");
+  for (const auto& p : polys) {
+    if (GiNaC::is_a<numeric>(p) || !single_joint(p, v)) continue;
+    for (std::size_t j = 0; j < v.pair.size(); ++j) {
+      if (v.pair[j] && (p.has(v.pair[j]->first) || p.has(v.pair[j]->second))) {
+        const auto& [c, s] = *v.pair[j];
+        const ex at_pi = p.subs(exmap{{c, -1}, {s, 0}}).expand();
+        const ex half = GiNaC::numer(
+            GiNaC::normal(p.subs(exmap{{c, (1 - t * t) / (1 + t * t)}, {s, 2 * t / (1 + t * t)}})));
+        if (!at_pi.is_zero() &&
+            (GiNaC::is_a<numeric>(half) || count_real_roots(half.expand(), t) == 0))
+          return true;
+      } else if (v.plain[j] && p.has(*v.plain[j])) {
+        if (count_real_roots(p.subs(*v.plain[j] == t).expand(), t) == 0) return true;
+      }
+    }
+  }
+  return false;
+}
+
 struct WitnessSearch {
   const ExMatrix& M;
   const TrigRing& ring;
@@ -344,145 +427,209 @@ struct WitnessSearch {
   std::mt19937_64& rng;
   const std::vector<std::string>& names;
 
-  /// A real point of V(eqs): free joints at random rational angles, then joints of the
-  /// equations fixed the same way until the rest is zero-dimensional, solved exactly.
-  std::optional<SingularWitness> find(const std::vector<ex>& eqs,
-                                      const std::vector<int>& involved) {
+  /// A slice of V(eqs): values for the fixed joints, the joints left open, its dimension.
+  struct Slice {
+    exmap fix;
+    std::vector<int> open;
+  };
+
+  void fix_joint(int j, exmap& into) {
+    if (v.pair[static_cast<std::size_t>(j)]) {
+      const auto [c, s] = rational_angle(random_rational(rng));
+      into[v.pair[static_cast<std::size_t>(j)]->first] = c;
+      into[v.pair[static_cast<std::size_t>(j)]->second] = s;
+    } else {
+      into[*v.plain[static_cast<std::size_t>(j)]] = random_rational(rng);
+    }
+  }
+
+  /// Krull dimension of V(eqs) with `at` substituted, in the joints `still_open`.
+  int slice_dimension(const std::vector<ex>& eqs, const exmap& at,
+                      const std::vector<int>& still_open) {
+    std::vector<ex> g;
+    std::vector<symbol> vars;
+    for (int j : still_open) {
+      if (v.pair[static_cast<std::size_t>(j)]) {
+        const auto& [c, s] = *v.pair[static_cast<std::size_t>(j)];
+        vars.push_back(c);
+        vars.push_back(s);
+        g.push_back(c * c + s * s - 1);
+      } else {
+        vars.push_back(*v.plain[static_cast<std::size_t>(j)]);
+      }
+    }
+    for (const auto& e : eqs) g.push_back(e.subs(at).expand());
+    if (vars.empty()) {
+      return std::all_of(g.begin(), g.end(), [](const ex& e) { return e.is_zero(); }) ? 0 : -1;
+    }
+    return work.summary(g, vars).dimension;
+  }
+
+  /// Free joints at random rational angles, then joints of the equations fixed the same way
+  /// (in a random order after the first try) while the dimension drops, down to zero.
+  std::optional<Slice> slice(const std::vector<ex>& eqs, const std::vector<int>& involved,
+                             bool shuffle) {
+    Slice sl;
+    for (int j = 0; j < ring.joints(); ++j) {
+      if (std::find(involved.begin(), involved.end(), j) == involved.end()) fix_joint(j, sl.fix);
+    }
+    sl.open = involved;
+    if (shuffle) std::shuffle(sl.open.begin(), sl.open.end(), rng);
+    int dim = slice_dimension(eqs, sl.fix, sl.open);
+    if (dim < 0) return std::nullopt;
+    for (std::size_t k = 0; dim > 0 && k < sl.open.size();) {
+      bool fixed = false;
+      for (int tries = 0; tries < 3 && !fixed; ++tries) {
+        exmap trial = sl.fix;
+        fix_joint(sl.open[k], trial);
+        std::vector<int> rest = sl.open;
+        rest.erase(rest.begin() + static_cast<long>(k));
+        const int d = slice_dimension(eqs, trial, rest);
+        if (d == dim - 1) {
+          sl.fix = trial;
+          sl.open = rest;
+          dim = d;
+          fixed = true;
+        }
+      }
+      if (!fixed) ++k;
+    }
+    if (dim != 0) return std::nullopt;
+    return sl;
+  }
+
+  SingularWitness exact_witness(const exmap& solved) const {
+    SingularWitness w;
+    w.exact = true;
+    w.point = solved;
+    for (int j = 0; j < ring.joints(); ++j) {
+      if (v.pair[static_cast<std::size_t>(j)]) {
+        const auto& [c, s] = *v.pair[static_cast<std::size_t>(j)];
+        const numeric cn = GiNaC::ex_to<numeric>(solved.at(c)),
+                      sn = GiNaC::ex_to<numeric>(solved.at(s));
+        w.values.push_back({names[static_cast<std::size_t>(j)], angle_text(cn, sn), true});
+        w.q.push_back(std::atan2(sn.to_double(), cn.to_double()));
+      } else {
+        const numeric x = GiNaC::ex_to<numeric>(solved.at(*v.plain[static_cast<std::size_t>(j)]));
+        w.values.push_back({names[static_cast<std::size_t>(j)], to_text(x), true});
+        w.q.push_back(x.to_double());
+      }
+    }
+    return w;
+  }
+
+  /// Gauss-Newton on a slice: the open joints numerically, the fixed ones exact.
+  std::optional<SingularWitness> numeric_witness(const std::vector<ex>& eqs, const Slice& sl) {
     const int n = ring.joints();
+    std::vector<double> start(static_cast<std::size_t>(n), 0.0);
+    auto is_open = [&](int j) {
+      return std::find(sl.open.begin(), sl.open.end(), j) != sl.open.end();
+    };
+    for (int j = 0; j < n; ++j) {
+      if (is_open(j)) continue;
+      const auto idx = static_cast<std::size_t>(j);
+      start[idx] = v.pair[idx] ? std::atan2(to_double(sl.fix.at(v.pair[idx]->second)),
+                                            to_double(sl.fix.at(v.pair[idx]->first)))
+                               : to_double(sl.fix.at(*v.plain[idx]));
+    }
+    const auto found = solve_numeric(eqs, sl.open, v, start, ring, rng);
+    if (!found) return std::nullopt;
+    return snap(eqs, sl, *found);
+  }
+
+  /// The numeric point q of a slice with every open angle within 1e-7 of a multiple of pi/2 made
+  /// exact; exact throughout when the rest then has a rational solution.
+  std::optional<SingularWitness> snap(const std::vector<ex>& eqs, const Slice& given,
+                                      const std::vector<double>& q) {
+    const int n = ring.joints();
+    Slice sl = given;
+    for (std::size_t k = 0; k < sl.open.size();) {
+      const auto idx = static_cast<std::size_t>(sl.open[k]);
+      const double quarter = std::round(q[idx] / (M_PI / 2));
+      if (!v.pair[idx] || std::abs(q[idx] - quarter * M_PI / 2) > 1e-7) {
+        ++k;
+        continue;
+      }
+      static const int cosines[4] = {1, 0, -1, 0}, sines[4] = {0, 1, 0, -1};
+      const int r = ((static_cast<int>(quarter) % 4) + 4) % 4;
+      sl.fix[v.pair[idx]->first] = cosines[r];
+      sl.fix[v.pair[idx]->second] = sines[r];
+      sl.open.erase(sl.open.begin() + static_cast<long>(k));
+    }
+    if (sl.open.size() < given.open.size()) {
+      exmap solved = sl.fix;
+      if (sl.open.empty()) {
+        if (std::all_of(eqs.begin(), eqs.end(),
+                        [&](const ex& e) { return e.subs(solved).expand().is_zero(); })) {
+          return exact_witness(solved);
+        }
+      } else if (solve_rational(eqs, sl.open, v, solved, work, rng)) {
+        return exact_witness(solved);
+      }
+    }
+    auto is_open = [&](int j) {
+      return std::find(sl.open.begin(), sl.open.end(), j) != sl.open.end();
+    };
+    SingularWitness w;
+    w.q = q;
+    for (int j = 0; j < n; ++j) {
+      const auto idx = static_cast<std::size_t>(j);
+      const double x = q[idx] + 0.0;
+      if (v.pair[idx]) {
+        const auto& [c, s] = *v.pair[idx];
+        if (!is_open(j)) {
+          w.point[c] = sl.fix.at(c);
+          w.point[s] = sl.fix.at(s);
+          w.values.push_back(
+              {names[idx],
+               angle_text(GiNaC::ex_to<numeric>(sl.fix.at(c)), GiNaC::ex_to<numeric>(sl.fix.at(s))),
+               true});
+        } else {
+          w.point[c] = exact_rational(std::cos(x));
+          w.point[s] = exact_rational(std::sin(x));
+          w.values.push_back({names[idx], to_decimal(exact_rational(x), 17), false});
+        }
+      } else if (!is_open(j)) {
+        w.point[*v.plain[idx]] = sl.fix.at(*v.plain[idx]);
+        w.values.push_back({names[idx], to_text(sl.fix.at(*v.plain[idx])), true});
+      } else {
+        w.point[*v.plain[idx]] = exact_rational(x);
+        w.values.push_back({names[idx], to_decimal(exact_rational(x), 17), false});
+      }
+    }
+    return w;
+  }
+
+  /// A real point of V(eqs): exact (rational cos/sin) when some slice has a rational solution,
+  /// else numeric on one of the slices tried.
+  std::optional<SingularWitness> find(const std::vector<ex>& eqs, const std::vector<int>& involved,
+                                      const std::vector<ex>& numeric_eqs) {
+    std::vector<Slice> tried;
     for (int attempt = 0; attempt < 6; ++attempt) {
-      exmap fix;
-      auto fix_joint = [&](int j, exmap& into) {
-        if (v.pair[static_cast<std::size_t>(j)]) {
-          const auto [c, s] = rational_angle(random_rational(rng));
-          into[v.pair[static_cast<std::size_t>(j)]->first] = c;
-          into[v.pair[static_cast<std::size_t>(j)]->second] = s;
-        } else {
-          into[*v.plain[static_cast<std::size_t>(j)]] = random_rational(rng);
-        }
-      };
-      for (int j = 0; j < n; ++j) {
-        if (std::find(involved.begin(), involved.end(), j) == involved.end()) fix_joint(j, fix);
-      }
-      std::vector<int> open = involved;
-      auto dimension_now = [&](const exmap& at, const std::vector<int>& still_open) {
-        std::vector<ex> g;
-        std::vector<symbol> vars;
-        for (int j : still_open) {
-          if (v.pair[static_cast<std::size_t>(j)]) {
-            const auto& [c, s] = *v.pair[static_cast<std::size_t>(j)];
-            vars.push_back(c);
-            vars.push_back(s);
-            g.push_back(c * c + s * s - 1);
-          } else {
-            vars.push_back(*v.plain[static_cast<std::size_t>(j)]);
-          }
-        }
-        for (const auto& e : eqs) g.push_back(e.subs(at).expand());
-        if (vars.empty()) {
-          for (const auto& e : g) {
-            if (!e.is_zero()) return -1;
-          }
-          return 0;
-        }
-        return work.summary(g, vars).dimension;
-      };
-      int dim = dimension_now(fix, open);
-      if (dim < 0) continue;
-      // Fix open joints one at a time while the slice stays non-empty and its dimension drops.
-      for (std::size_t k = 0; dim > 0 && k < open.size();) {
-        bool fixed = false;
-        for (int tries = 0; tries < 3 && !fixed; ++tries) {
-          exmap trial = fix;
-          fix_joint(open[k], trial);
-          std::vector<int> rest = open;
-          rest.erase(rest.begin() + static_cast<long>(k));
-          const int d = dimension_now(trial, rest);
-          if (d == dim - 1) {
-            fix = trial;
-            open = rest;
-            dim = d;
-            fixed = true;
-          }
-        }
-        if (!fixed) ++k;
-      }
-      if (dim != 0) continue;
-      exmap solved = fix;
-      if (!open.empty() && !solve_rational(eqs, open, v, solved, work, rng)) {
-        // Numeric fallback: Gauss-Newton from random starts with the fixed joints held.
-        std::vector<double> start(static_cast<std::size_t>(n), 0.0);
-        for (int j = 0; j < n; ++j) {
-          if (std::find(open.begin(), open.end(), j) != open.end()) continue;
-          if (v.pair[static_cast<std::size_t>(j)]) {
-            start[static_cast<std::size_t>(j)] =
-                std::atan2(to_double(fix.at(v.pair[static_cast<std::size_t>(j)]->second)),
-                           to_double(fix.at(v.pair[static_cast<std::size_t>(j)]->first)));
-          } else {
-            start[static_cast<std::size_t>(j)] =
-                to_double(fix.at(*v.plain[static_cast<std::size_t>(j)]));
-          }
-        }
-        const auto q = solve_numeric(eqs, open, v, start, ring, rng);
-        if (!q) continue;
-        SingularWitness w;
-        w.exact = false;
-        w.q = *q;
-        for (int j = 0; j < n; ++j) {
-          const double x = (*q)[static_cast<std::size_t>(j)];
-          const bool was_fixed = std::find(open.begin(), open.end(), j) == open.end();
-          if (v.pair[static_cast<std::size_t>(j)]) {
-            const auto& [c, s] = *v.pair[static_cast<std::size_t>(j)];
-            if (was_fixed) {
-              w.point[c] = fix.at(c);
-              w.point[s] = fix.at(s);
-              const numeric cn = GiNaC::ex_to<numeric>(fix.at(c)),
-                            sn = GiNaC::ex_to<numeric>(fix.at(s));
-              w.values.push_back({names[static_cast<std::size_t>(j)], angle_text(cn, sn), true});
-            } else {
-              w.point[c] = numeric(std::cos(x));
-              w.point[s] = numeric(std::sin(x));
-              w.values.push_back(
-                  {names[static_cast<std::size_t>(j)], to_decimal(numeric(x), 17), false});
-            }
-          } else {
-            w.point[*v.plain[static_cast<std::size_t>(j)]] =
-                was_fixed ? fix.at(*v.plain[static_cast<std::size_t>(j)]) : ex(numeric(x));
-            w.values.push_back({names[static_cast<std::size_t>(j)],
-                                was_fixed ? to_text(fix.at(*v.plain[static_cast<std::size_t>(j)]))
-                                          : to_decimal(numeric(x), 17),
-                                was_fixed});
-          }
-        }
-        return w;
-      }
-      SingularWitness w;
-      w.exact = true;
-      w.point = solved;
-      for (int j = 0; j < n; ++j) {
-        if (v.pair[static_cast<std::size_t>(j)]) {
-          const auto& [c, s] = *v.pair[static_cast<std::size_t>(j)];
-          const numeric cn = GiNaC::ex_to<numeric>(solved.at(c)),
-                        sn = GiNaC::ex_to<numeric>(solved.at(s));
-          w.values.push_back({names[static_cast<std::size_t>(j)], angle_text(cn, sn), true});
-          w.q.push_back(std::atan2(sn.to_double(), cn.to_double()));
-        } else {
-          const numeric x = GiNaC::ex_to<numeric>(solved.at(*v.plain[static_cast<std::size_t>(j)]));
-          w.values.push_back({names[static_cast<std::size_t>(j)], to_text(x), true});
-          w.q.push_back(x.to_double());
-        }
-      }
-      return w;
+      auto sl = slice(eqs, involved, attempt > 0);
+      if (!sl) continue;
+      exmap solved = sl->fix;
+      if (sl->open.empty() || solve_rational(eqs, sl->open, v, solved, work, rng))
+        return exact_witness(solved);
+      tried.push_back(std::move(*sl));
+    }
+    for (const auto& sl : tried) {
+      if (auto w = numeric_witness(numeric_eqs, sl)) return w;
     }
     return std::nullopt;
   }
 
   /// Fills dimension-independent fields: witness, real, rank (checked below full).
   void settle(SingularComponent& c, int full) {
-    c.witness = find(c.equations, c.joints);
-    if (!c.witness) {
-      c.rank_on_component = -1;
+    c.rank_on_component = -1;
+    std::vector<ex> polys = work.basis(with_circles(c.equations, v), v.all);
+    polys.insert(polys.end(), c.equations.begin(), c.equations.end());
+    if (proved_no_real_point(polys, v)) {
+      c.real = false;
       return;
     }
+    c.witness = find(c.equations, c.joints, polys);
+    if (!c.witness) return;
     c.real = true;
     c.witness_exact = c.witness->exact;
     if (c.witness_exact) {
@@ -498,8 +645,12 @@ struct WitnessSearch {
       c.rank_on_component = numeric_rank(M, c.witness->point);
     }
     if (c.rank_on_component >= full) {
-      throw std::logic_error(
-          "singular set: J has full rank at the witness of a family (a failed check)");
+      std::string text;
+      for (const auto& e : c.equations) text += (text.empty() ? "" : ", ") + to_text(e);
+      for (const auto& w : c.witness->values) text += " " + w.joint + "=" + w.text;
+      throw std::logic_error(std::string("singular set: J has full rank at the ") +
+                             (c.witness_exact ? "exact" : "numeric") + " witness of the family {" +
+                             text + "} (a failed check)");
     }
   }
 };
@@ -605,7 +756,7 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
     }
     std::set<std::string> seen;
     std::vector<std::vector<ex>> leaves;
-    split(generators, vars, v, work, seen, leaves);
+    split(generators, vars, v, work, seen, leaves, true);
     raw_pieces = leaves.size();
     std::vector<std::vector<ex>> pieces;
     for (const auto& leaf : leaves) {
@@ -616,21 +767,79 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
         pieces.push_back(std::move(free_of_z));
       }
     }
-    std::vector<bool> drop(pieces.size(), false);
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-      for (std::size_t k = 0; k < pieces.size() && !drop[i]; ++k) {
-        if (k == i || drop[k]) continue;
-        if (contained(pieces[i], pieces[k], v, work)) drop[i] = true;  // (equal ideals were merged)
-      }
-    }
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-      if (drop[i]) {
+    // Eagon-Northcott: every component of the set where a p x q matrix drops rank has codimension
+    // at most |p - q| + 1, so a piece of larger codimension lies in the union of the others.
+    const int bound = std::abs(out.rows - out.cols) + 1;
+    // Each piece split further, now also along single-joint factors (sin q = 0 is q = 0 or
+    // q = pi): the finer pieces are what the containment tests compare, since a union can lie in
+    // two other pieces without lying in either.
+    struct Fine {
+      std::vector<ex> basis;
+      std::set<std::size_t> owners;
+      int dimension = -1;
+      bool drop = false, reported = false;
+      SingularComponent settled;
+    };
+    std::vector<Fine> fine;
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      if (n - work.summary(with_circles(pieces[k], v), v.all).dimension > bound) {
         ++dropped;
         continue;
       }
-      SingularComponent c;
-      c.equations = short_equations(pieces[i], ring, v, work);
-      c.dimension = work.summary(with_circles(c.equations, v), v.all).dimension;
+      std::set<std::string> seen_here;
+      std::vector<std::vector<ex>> kids;
+      split(pieces[k], v.all, v, work, seen_here, kids, false);
+      for (auto& kid : kids) {
+        const auto same = std::find_if(fine.begin(), fine.end(),
+                                       [&](const Fine& f) { return same_list(f.basis, kid); });
+        if (same != fine.end()) {
+          same->owners.insert(k);
+        } else {
+          Fine f;
+          f.basis = std::move(kid);
+          f.owners = {k};
+          fine.push_back(std::move(f));
+        }
+      }
+    }
+    for (Fine& f : fine) {
+      f.dimension = work.summary(with_circles(f.basis, v), v.all).dimension;
+      f.drop = n - f.dimension > bound;
+      if (f.drop) continue;
+      f.settled.equations.clear();
+      for (const auto& b : f.basis) {
+        const ex e = ring.normal_form(b);
+        if (!e.is_zero()) f.settled.equations.push_back(e);
+      }
+      std::set<int> joints;
+      for (const auto& e : f.settled.equations) {
+        for (int j : ring.joints_in(e)) joints.insert(j);
+      }
+      f.settled.joints.assign(joints.begin(), joints.end());
+      search.settle(f.settled, out.rank);
+    }
+    // V(a) ⊆ V(b)? Cheap refusal first: b must vanish at a's witness (exactly at an exact one).
+    const auto inside = [&](const Fine& a, const Fine& b) {
+      if (a.dimension > b.dimension) return false;
+      if (a.settled.witness) {
+        for (const auto& e : b.basis) {
+          const ex value = e.subs(a.settled.witness->point).expand();
+          if (a.settled.witness->exact ? !value.is_zero() : std::abs(to_double(value)) > 1e-8)
+            return false;
+        }
+      }
+      return contained(a.basis, b.basis, v, work);
+    };
+    for (std::size_t i = 0; i < fine.size(); ++i) {
+      for (std::size_t k = 0; k < fine.size() && !fine[i].drop; ++k) {
+        if (k == i || fine[k].drop) continue;
+        if (inside(fine[i], fine[k])) fine[i].drop = true;  // (equal ideals were merged)
+      }
+    }
+    auto add_family = [&](const std::vector<ex>& basis, const Fine& like) {
+      SingularComponent c = like.settled;
+      c.equations = short_equations(basis, ring, v, work);
+      c.dimension = like.dimension;
       c.codimension = n - c.dimension;
       std::set<int> joints;
       for (const auto& e : c.equations) {
@@ -638,17 +847,45 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
       }
       c.joints.assign(joints.begin(), joints.end());
       out.components.push_back(std::move(c));
+    };
+    // A piece all of whose finer pieces remain, with one dimension and one rank, is reported
+    // whole (the published form, e.g. sin q2 = cos q3 = 0); the others' finer pieces alone.
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      std::vector<std::size_t> kids;
+      for (std::size_t i = 0; i < fine.size(); ++i) {
+        if (fine[i].owners.count(k)) kids.push_back(i);
+      }
+      const bool whole = !kids.empty() && std::all_of(kids.begin(), kids.end(), [&](std::size_t i) {
+        const Fine& f = fine[i];
+        const Fine& first = fine[kids.front()];
+        return !f.drop && !f.reported && f.dimension == first.dimension &&
+               f.settled.rank_on_component == first.settled.rank_on_component &&
+               f.settled.real == first.settled.real;
+      });
+      if (!whole) continue;
+      // The witness of an exact finer piece, if any.
+      std::size_t best = kids.front();
+      for (std::size_t i : kids) {
+        if (fine[i].settled.witness_exact && !fine[best].settled.witness_exact) best = i;
+      }
+      add_family(pieces[k], fine[best]);
+      for (std::size_t i : kids) fine[i].reported = true;
+    }
+    for (Fine& f : fine) {
+      if (f.drop) ++dropped;
+      if (f.drop || f.reported) continue;
+      add_family(f.basis, f);
     }
   } catch (const BudgetSpent&) {
     out.complete = false;
-    stopped.push_back("the decomposition away from the common factors");
+    stopped.push_back("the decomposition away from the common factors or its witnesses");
   }
 
   // Witnesses and ranks.
   std::size_t settled = 0;
   for (auto& c : out.components) {
     try {
-      search.settle(c, out.rank);
+      if (c.codimension_one) search.settle(c, out.rank);
       ++settled;
     } catch (const BudgetSpent&) {
       out.complete = false;
@@ -670,7 +907,8 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
       "), the rest by a factorising Groebner decomposition in the trig ring saturated by those "
       "factors (" +
       count_text(raw_pieces, "piece", "pieces") + ", " + std::to_string(dropped) +
-      " inside others dropped); witnesses at random angles with rational cosine and sine, ranks "
+      " pieces of codimension above the Eagon-Northcott bound or inside others dropped); witnesses "
+      "at random angles with rational cosine and sine, ranks "
       "exact at "
       "exact witnesses; " +
       std::to_string(work.used()) + " Groebner bases";

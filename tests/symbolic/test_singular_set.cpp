@@ -2,10 +2,13 @@
 // S-R-S arms (LBR iiwa), hand facts of a planar 3R with a 2-D task, and singular values of an
 // independently computed numeric Jacobian at points of each family found numerically.
 #define BOOST_TEST_MODULE singular_set
+#include <Eigen/Dense>
+#include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <chrono>
 #include <iostream>
 
+#include "manipulators/catalogue.hpp"
 #include "manipulators/dh_file.hpp"
 #include "symbolic/expression_text.hpp"
 #include "symbolic/singular_set.hpp"
@@ -25,9 +28,10 @@ struct Arm {
   double seconds = 0;
 };
 
-Arm run(const std::string& yaml) {
+Arm run_chain(Chain chain, std::optional<std::vector<TaskRow>> task = std::nullopt) {
   Arm a;
-  a.chain = std::make_unique<Chain>(parse_dh(yaml, "test.yaml"));
+  if (task) chain.task = *task;
+  a.chain = std::make_unique<Chain>(std::move(chain));
   a.ring = std::make_unique<symbolic::TrigRing>(*a.chain);
   a.kin = std::make_unique<symbolic::Kinematics>(*a.chain, *a.ring);
   a.rows = symbolic::resolve_task(*a.chain, symbolic::geometric_jacobian(*a.kin, 0));
@@ -38,6 +42,8 @@ Arm run(const std::string& yaml) {
   a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return a;
 }
+
+Arm run(const std::string& yaml) { return run_chain(parse_dh(yaml, "test.yaml")); }
 
 void print(const Arm& a) {
   std::cout << a.chain->name << ": rank " << a.set.rank << " complete " << a.set.complete << " "
@@ -50,7 +56,7 @@ void print(const Arm& a) {
               << c.witness_exact << " witness";
     if (c.witness)
       for (const auto& w : c.witness->values) std::cout << " " << w.joint << "=" << w.text;
-    std::cout << "\n";
+    std::cout << std::endl;
   }
 }
 
@@ -78,9 +84,275 @@ joints:
 task: [vx, vy]
 )";
 
+// Kinova Gen3 7-DoF, classic DH of the user guide (base rotation omitted: it does not change J's
+// rank).
+const char* gen3 = R"(name: Kinova Gen3
+convention: standard
+parameters: {d1: -0.2848, d2: -0.0118, d3: -0.4208, d4: -0.0128, d5: -0.3143, d7: -0.1674}
+joints:
+  - {type: R, d: d1, alpha: pi/2}
+  - {type: R, d: d2, alpha: pi/2, theta: pi}
+  - {type: R, d: d3, alpha: pi/2, theta: pi}
+  - {type: R, d: d4, alpha: pi/2, theta: pi}
+  - {type: R, d: d5, alpha: pi/2, theta: pi}
+  - {type: R, alpha: pi/2, theta: pi}
+  - {type: R, d: d7, alpha: pi, theta: pi}
+task: spatial
+)";
+
+// KUKA youBot arm (5R), standard DH of the published kinematic model.
+const char* youbot = R"(name: youBot arm
+convention: standard
+parameters: {a1: 0.033, d1: 0.147, a2: 0.155, a3: 0.135, d5: 0.2175}
+joints:
+  - {type: R, a: a1, d: d1, alpha: pi/2}
+  - {type: R, a: a2}
+  - {type: R, a: a3}
+  - {type: R, alpha: pi/2}
+  - {type: R, d: d5}
+task: spatial
+)";
+
+/// Independent numeric task Jacobian (DH product in doubles) at q.
+Eigen::MatrixXd numeric_jacobian(const Arm& a, const std::vector<double>& q) {
+  const auto rows = numbers_of(*a.chain);
+  std::optional<DhNumbers> tool;
+  if (a.chain->tool)
+    tool = DhNumbers{
+        false, to_double(a.chain->tool->a, *a.chain), to_double(a.chain->tool->alpha, *a.chain),
+        to_double(a.chain->tool->d, *a.chain), to_double(a.chain->tool->theta, *a.chain)};
+  const Eigen::MatrixXd J =
+      dh_jacobian(rows, a.chain->convention == Convention::modified, q, tool ? &*tool : nullptr);
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(a.rows.size()), J.cols());
+  for (std::size_t r = 0; r < a.rows.size(); ++r)
+    out.row(static_cast<Eigen::Index>(r)) = J.row(row_index(a.rows[r]));
+  return out;
+}
+
+/// sigma_min / sigma_max of the numeric Jacobian (its smallest of min(rows, cols) values).
+double relative_sigma_min(const Eigen::MatrixXd& J) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  const auto& s = svd.singularValues();
+  return s(s.size() - 1) / s(0);
+}
+
+/// Numeric rank with a relative threshold.
+int numeric_rank(const Eigen::MatrixXd& J, double tolerance = 1e-9) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  const auto& s = svd.singularValues();
+  int r = 0;
+  for (Eigen::Index i = 0; i < s.size(); ++i) r += s(i) > tolerance * s(0) ? 1 : 0;
+  return r;
+}
+
+GiNaC::exmap point_of(const Arm& a, const std::vector<double>& q) {
+  GiNaC::exmap m;
+  for (const symbolic::TrigVariable& t : a.ring->trig_variables()) {
+    if (t.joint < 0) continue;
+    m[t.cos] = std::cos(q[static_cast<std::size_t>(t.joint)]);
+    m[t.sin] = std::sin(q[static_cast<std::size_t>(t.joint)]);
+  }
+  return m;
+}
+
+double value(const GiNaC::ex& e, const GiNaC::exmap& m) {
+  return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e.subs(m))).to_double();
+}
+
+/// A random point of V(equations) found by Gauss-Newton with finite differences from a random
+/// start (the test's own projection, independent of the witness search); nullopt if none.
+std::optional<std::vector<double>> random_point_on(const Arm& a,
+                                                   const std::vector<GiNaC::ex>& equations,
+                                                   std::mt19937_64& rng) {
+  const std::size_t n = a.chain->size();
+  std::uniform_real_distribution<double> angle(-3.1, 3.1);
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    std::vector<double> q(n);
+    for (auto& x : q) x = angle(rng);
+    for (int it = 0; it < 100; ++it) {
+      Eigen::VectorXd f(static_cast<Eigen::Index>(equations.size()));
+      Eigen::MatrixXd d(static_cast<Eigen::Index>(equations.size()), static_cast<Eigen::Index>(n));
+      for (std::size_t i = 0; i < equations.size(); ++i) {
+        f(static_cast<Eigen::Index>(i)) = value(equations[i], point_of(a, q));
+        for (std::size_t j = 0; j < n; ++j) {
+          std::vector<double> h = q;
+          h[j] += 1e-7;
+          d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+              (value(equations[i], point_of(a, h)) - f(static_cast<Eigen::Index>(i))) / 1e-7;
+        }
+      }
+      if (f.norm() < 1e-11) return q;
+      const Eigen::VectorXd step = d.completeOrthogonalDecomposition().solve(-f);
+      for (std::size_t j = 0; j < n; ++j) q[j] += step(static_cast<Eigen::Index>(j));
+    }
+  }
+  return std::nullopt;
+}
+
+/// Independent checks of every component: the witness and random points of it found
+/// numerically are rank drops of the numeric Jacobian; random joint-space points are not.
+void check_numerically(const Arm& a, int points_per_component = 2) {
+  std::mt19937_64 rng(11);
+  const int full = a.set.rank;
+  for (const auto& c : a.set.components) {
+    BOOST_TEST(c.codimension == static_cast<int>(a.chain->size()) - c.dimension);
+    if (c.real != std::optional<bool>(true)) continue;
+    BOOST_REQUIRE(c.witness.has_value());
+    const Eigen::MatrixXd Jw = numeric_jacobian(a, c.witness->q);
+    BOOST_TEST(numeric_rank(Jw, 1e-7) == c.rank_on_component,
+               a.chain->name << ": rank at the witness");
+    BOOST_TEST(c.rank_on_component < full);
+    BOOST_TEST(c.expected_codimension ==
+               (a.set.rows - c.rank_on_component) * (a.set.cols - c.rank_on_component));
+    for (int k = 0; k < points_per_component; ++k) {
+      const auto q = random_point_on(a, c.equations, rng);
+      BOOST_REQUIRE_MESSAGE(q.has_value(),
+                            a.chain->name << ": no numeric point on a real component");
+      BOOST_TEST(relative_sigma_min(numeric_jacobian(a, *q)) < 1e-8,
+                 a.chain->name << ": J is singular on the component");
+    }
+  }
+  std::uniform_real_distribution<double> angle(-3.1, 3.1);
+  for (int k = 0; k < 5; ++k) {
+    std::vector<double> q(a.chain->size());
+    for (auto& x : q) x = angle(rng);
+    BOOST_TEST(relative_sigma_min(numeric_jacobian(a, q)) > 1e-6,
+               a.chain->name << ": generic point is regular");
+  }
+}
+
+/// The component whose equations are, up to order and rational multiples, `texts`.
+const symbolic::SingularComponent* find_component(Arm& a, const std::vector<std::string>& texts) {
+  GiNaC::symtab table;
+  for (const Joint& j : a.chain->joints) table[j.variable] = symbol_named(j.variable);
+  GiNaC::parser reader(table, true);
+  std::vector<GiNaC::ex> wanted;
+  for (const auto& t : texts) wanted.push_back(a.ring->from_functions(reader(t)));
+  for (const auto& c : a.set.components) {
+    if (c.equations.size() != wanted.size()) continue;
+    const bool all = std::all_of(wanted.begin(), wanted.end(), [&](const GiNaC::ex& w) {
+      return std::any_of(c.equations.begin(), c.equations.end(), [&](const GiNaC::ex& e) {
+        const GiNaC::ex ratio = GiNaC::normal(e / w);
+        return GiNaC::is_a<GiNaC::numeric>(ratio);
+      });
+    });
+    if (all) return &c;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(explore) {
+BOOST_AUTO_TEST_CASE(planar_3r_point_task) {
+  // Hand facts: a planar 3R positioning a point (2 x 3 J) loses rank exactly when all links are
+  // collinear (q2, q3 in {0, pi}); that set has dimension 1, codimension 2 = (2 - 1)(3 - 1).
+  Arm a = run(planar3r);
+  BOOST_TEST(a.set.rank == 2);
+  BOOST_TEST(a.set.complete);
+  BOOST_REQUIRE(a.set.components.size() == 1u);
+  const auto* c = find_component(a, {"sin(q2)", "sin(q3)"});
+  BOOST_REQUIRE(c != nullptr);
+  BOOST_TEST(c->dimension == 1);
+  BOOST_TEST(c->codimension == 2);
+  BOOST_TEST(c->rank_on_component == 1);
+  BOOST_TEST(c->expected_codimension == 2);
+  BOOST_TEST(c->witness_exact);
+  BOOST_TEST((c->joints == std::vector<int>{1, 2}));
+  check_numerically(a);
+}
+
+BOOST_AUTO_TEST_CASE(iiwa_srs_families) {
+  // Published S-R-S facts: elbow sin q4 = 0 (codimension 1, expected 2: non-generic), shoulder
+  // sin q2 = cos q3 = 0, wrist sin q6 = cos q5 = 0, double sin q2 = sin q6 = 0; q1, q7 free.
+  Arm a = run(iiwa);
+  BOOST_TEST(a.set.rank == 6);
+  BOOST_TEST(a.set.complete);
+  BOOST_TEST(a.set.components.size() == 4u);
+  const auto* elbow = find_component(a, {"sin(q4)"});
+  const auto* shoulder = find_component(a, {"sin(q2)", "cos(q3)"});
+  const auto* wrist = find_component(a, {"sin(q6)", "cos(q5)"});
+  const auto* both = find_component(a, {"sin(q2)", "sin(q6)"});
+  BOOST_REQUIRE(elbow != nullptr);
+  BOOST_REQUIRE(shoulder != nullptr);
+  BOOST_REQUIRE(wrist != nullptr);
+  BOOST_REQUIRE(both != nullptr);
+  BOOST_TEST(elbow->codimension == 1);
+  BOOST_TEST(elbow->expected_codimension == 2);
+  BOOST_TEST(elbow->codimension_one);
+  for (const auto* c : {shoulder, wrist, both}) {
+    BOOST_TEST(c->codimension == 2);
+    BOOST_TEST(c->expected_codimension == 2);
+  }
+  for (const auto& c : a.set.components) {
+    BOOST_TEST(c.rank_on_component == 5);
+    BOOST_TEST(c.witness_exact);
+    BOOST_TEST((c.real == std::optional<bool>(true)));
+  }
+  // Rank 4 at q2 = q4 = q6 = 0 (numeric, independent Jacobian).
+  BOOST_TEST(numeric_rank(numeric_jacobian(a, {0.3, 0, -0.7, 0, 1.1, 0, 0.2})) == 4);
+  check_numerically(a);
+  BOOST_TEST(a.seconds < 10.0);  // about 0.05 s on one core; loose for sanitizer runs
+}
+
+BOOST_AUTO_TEST_CASE(youbot_more_rows_than_joints) {
+  // 6 x 5: the rank-4 set. The elbow (sin q3 = 0: links 2 and 3 in line) has codimension 1,
+  // below the expected (6 - 4)(5 - 4) = 2.
+  Arm a = run(youbot);
+  BOOST_TEST(a.set.rank == 5);
+  BOOST_TEST(a.set.complete);
+  const auto* elbow = find_component(a, {"sin(q3)"});
+  BOOST_REQUIRE(elbow != nullptr);
+  BOOST_TEST(elbow->codimension == 1);
+  BOOST_TEST(elbow->rank_on_component == 4);
+  BOOST_TEST(elbow->expected_codimension == 2);
+  BOOST_TEST(a.set.components.size() >= 2u);
+  check_numerically(a);
+}
+
+BOOST_AUTO_TEST_CASE(scara_spatial_task) {
+  // 6 x 4 with all axes vertical: wx, wy rows vanish; rank 4 generically, 3 at sin q2 = 0.
+  Arm a = run_chain(builtin("scara-rrpr"),
+                    std::vector<TaskRow>(all_task_rows.begin(), all_task_rows.end()));
+  BOOST_TEST(a.set.rank == 4);
+  BOOST_REQUIRE(a.set.components.size() == 1u);
+  const auto* c = find_component(a, {"sin(q2)"});
+  BOOST_REQUIRE(c != nullptr);
+  BOOST_TEST(c->rank_on_component == 3);
+  BOOST_TEST(c->expected_codimension == 3);
+  BOOST_TEST(c->witness_exact);
+}
+
+BOOST_AUTO_TEST_CASE(budget_gives_incomplete) {
+  // A budget of a few Groebner bases stops the decomposition: complete = false, said in method.
+  Chain chain = parse_dh(iiwa, "iiwa.yaml");
+  symbolic::TrigRing ring(chain);
+  symbolic::Kinematics kin(chain, ring);
+  const auto rows = symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0));
+  symbolic::SingularSetOptions options;
+  options.values = chain.parameter_values();
+  options.max_groebner_bases = 5;
+  const auto set = symbolic::singular_set(symbolic::minors_jacobian(kin, rows), ring, options);
+  BOOST_TEST(!set.complete);
+  BOOST_TEST(set.method.find("budget") != std::string::npos);
+  BOOST_TEST(set.groebner_bases <= 5);
+}
+
+BOOST_AUTO_TEST_CASE(free_parameter_is_refused) {
+  Chain chain = parse_dh(planar3r, "p.yaml");
+  symbolic::TrigRing ring(chain);
+  symbolic::Kinematics kin(chain, ring);
+  const auto rows = symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0));
+  BOOST_CHECK_THROW(symbolic::singular_set(symbolic::minors_jacobian(kin, rows), ring),
+                    std::invalid_argument);
+}
+
+// Seven-joint arms with offsets (seconds each): run with --run_test=explore to print them.
+BOOST_AUTO_TEST_CASE(explore, *boost::unit_test::disabled()) {
   print(run(planar3r));
   print(run(iiwa));
+  print(run(youbot));
+  print(run_chain(builtin("scara-rrpr"),
+                  std::vector<TaskRow>(all_task_rows.begin(), all_task_rows.end())));
+  print(run(gen3));
+  print(run_chain(builtin("panda")));
 }
