@@ -203,11 +203,16 @@ std::vector<ex> short_equations(std::vector<ex> basis, const TrigRing& ring, con
 // Witnesses
 
 /// A random rational in [-range, range] with a small denominator.
+/// A random rational in [-range, range], never 0 or +-1 (as a half-angle tangent those are the
+/// special angles 0 and +-pi/2, where families of arms meet).
 numeric random_rational(std::mt19937_64& rng, int range = 2) {
-  std::uniform_int_distribution<int> den(2, 9);
+  std::uniform_int_distribution<int> den(3, 11);
   const int d = den(rng);
   std::uniform_int_distribution<int> num(-range * d, range * d);
-  return numeric(num(rng), d);
+  for (;;) {
+    const numeric t(num(rng), d);
+    if (!t.is_zero() && t != 1 && t != -1) return t;
+  }
 }
 
 /// The angle with half-angle tangent t: cos = (1 - t^2)/(1 + t^2), sin = 2t/(1 + t^2).
@@ -619,6 +624,19 @@ struct WitnessSearch {
     return std::nullopt;
   }
 
+  /// The rank of J at w: exact at an exact witness, else from singular values.
+  int rank_at(const SingularWitness& w) const {
+    if (!w.exact) return numeric_rank(M, w.point);
+    GiNaC::matrix m(static_cast<unsigned>(M.size()), static_cast<unsigned>(M.front().size()));
+    for (std::size_t r = 0; r < M.size(); ++r) {
+      for (std::size_t k = 0; k < M[r].size(); ++k)
+        m(static_cast<unsigned>(r), static_cast<unsigned>(k)) = M[r][k];
+    }
+    const auto rank = exact_rank_at(m, w.point);
+    if (!rank) throw std::logic_error("singular set: J is not rational at an exact witness");
+    return *rank;
+  }
+
   /// Fills dimension-independent fields: witness, real, rank (checked below full).
   void settle(SingularComponent& c, int full) {
     c.rank_on_component = -1;
@@ -628,22 +646,21 @@ struct WitnessSearch {
       c.real = false;
       return;
     }
-    c.witness = find(c.equations, c.joints, polys);
+    // The rank on the family is the largest rank at its points: of two witnesses (random
+    // slices), the one with the larger rank is kept.
+    for (int round = 0; round < 2; ++round) {
+      auto w = find(c.equations, c.joints, polys);
+      if (!w) break;
+      const int rank = rank_at(*w);
+      if (!c.witness || rank > c.rank_on_component ||
+          (rank == c.rank_on_component && w->exact && !c.witness->exact)) {
+        c.witness = std::move(w);
+        c.rank_on_component = rank;
+      }
+    }
     if (!c.witness) return;
     c.real = true;
     c.witness_exact = c.witness->exact;
-    if (c.witness_exact) {
-      GiNaC::matrix m(static_cast<unsigned>(M.size()), static_cast<unsigned>(M.front().size()));
-      for (std::size_t r = 0; r < M.size(); ++r) {
-        for (std::size_t k = 0; k < M[r].size(); ++k)
-          m(static_cast<unsigned>(r), static_cast<unsigned>(k)) = M[r][k];
-      }
-      const auto rank = exact_rank_at(m, c.witness->point);
-      if (!rank) throw std::logic_error("singular set: J is not rational at an exact witness");
-      c.rank_on_component = *rank;
-    } else {
-      c.rank_on_component = numeric_rank(M, c.witness->point);
-    }
     if (c.rank_on_component >= full) {
       std::string text;
       for (const auto& e : c.equations) text += (text.empty() ? "" : ", ") + to_text(e);

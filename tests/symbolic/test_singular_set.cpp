@@ -2,10 +2,15 @@
 // S-R-S arms (LBR iiwa), hand facts of a planar 3R with a 2-D task, and singular values of an
 // independently computed numeric Jacobian at points of each family found numerically.
 #define BOOST_TEST_MODULE singular_set
+#include <unistd.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
 
 #include "manipulators/catalogue.hpp"
@@ -241,6 +246,102 @@ const symbolic::SingularComponent* find_component(Arm& a, const std::vector<std:
   return nullptr;
 }
 
+/// The first four joints of the iiwa with the wrist centre as end point: a 3 x 4 positioning J.
+const char* iiwa_arm = R"(name: iiwa positioning arm
+convention: standard
+parameters: {d1: 0.36, d3: 0.42, d5: 0.4}
+joints:
+  - {type: R, d: d1, alpha: -pi/2}
+  - {type: R, alpha: pi/2}
+  - {type: R, d: d3, alpha: pi/2}
+  - {type: R, alpha: -pi/2}
+tool: {d: d5}
+task: [vx, vy, vz]
+)";
+
+/// Singular's text of a ring element: pairs cos(qj), sin(qj) as cj, sj.
+std::string singular_text(const GiNaC::ex& e, const Arm& a) {
+  GiNaC::exmap rename;
+  for (const symbolic::TrigVariable& t : a.ring->trig_variables()) {
+    rename[t.cos] = symbol_named("c" + std::to_string(t.joint + 1));
+    rename[t.sin] = symbol_named("s" + std::to_string(t.joint + 1));
+  }
+  return symbolic::to_text(a.ring->normal_form(e.subs(a.chain->parameter_values())).subs(rename));
+}
+
+/// The oracle: the Singular program's minimal associated primes (minAssGTZ) of the maximal
+/// minors with the circle relations. For each prime: its dimension and the first of our families
+/// whose equations all lie in it (-1 if none). Empty when the program cannot be run.
+std::vector<std::pair<int, int>> singular_primes(const Arm& a, const symbolic::ExMatrix& J) {
+  const int n = static_cast<int>(a.chain->size());
+  std::string vars, circles;
+  for (int j = 1; j <= n; ++j) {
+    vars += (j > 1 ? "," : "") + std::string("c") + std::to_string(j) + ",s" + std::to_string(j);
+    circles += ", c" + std::to_string(j) + "^2+s" + std::to_string(j) + "^2-1";
+  }
+  std::string script = "LIB \"primdec.lib\";\nring r = 0, (" + vars + "), dp;\n";
+  script += "matrix J[" + std::to_string(J.size()) + "][" + std::to_string(n) + "] = ";
+  for (std::size_t r = 0; r < J.size(); ++r)
+    for (int c = 0; c < n; ++c)
+      script += (r || c ? ", " : "") + singular_text(J[r][static_cast<std::size_t>(c)], a);
+  script += ";\nideal I = minor(J, " + std::to_string(a.set.rank) + ")" + circles + ";\n";
+  script += "list P = minAssGTZ(I);\n";
+  for (std::size_t k = 0; k < a.set.components.size(); ++k) {
+    script += "ideal F" + std::to_string(k) + " = ";
+    const auto& eqs = a.set.components[k].equations;
+    for (std::size_t i = 0; i < eqs.size(); ++i)
+      script += (i ? ", " : "") + singular_text(eqs[i], a);
+    script += ";\n";
+  }
+  script +=
+      "int i; int k; int found;\nfor (i = 1; i <= size(P); i++) {\n  ideal G = std(P[i]); found = "
+      "-1;\n";
+  for (std::size_t k = 0; k < a.set.components.size(); ++k)
+    script += "  if (found == -1) { if (size(reduce(F" + std::to_string(k) +
+              ", G)) == 0) { found = " + std::to_string(k) + "; } }\n";
+  script += "  print(\"prime \" + string(dim(G)) + \" \" + string(found));\n}\nquit;\n";
+  const std::string file =
+      "/tmp/singscope_test_singular_set_" + std::to_string(::getpid()) + ".sing";
+  { std::ofstream(file) << script; }
+  std::vector<std::pair<int, int>> out;
+  FILE* pipe = ::popen(("Singular -q --no-warn " + file + " 2>/dev/null").c_str(), "r");
+  if (!pipe) return out;
+  char line[256];
+  while (std::fgets(line, sizeof line, pipe)) {
+    int dim = 0, family = 0;
+    if (std::sscanf(line, "prime %d %d", &dim, &family) == 2) out.emplace_back(dim, family);
+  }
+  ::pclose(pipe);
+  if (out.empty())
+    BOOST_TEST_MESSAGE("Singular script kept: " << file);
+  else
+    std::remove(file.c_str());
+  return out;
+}
+
+/// Every prime of the oracle lies in one of our families, every family holds a prime of its
+/// own dimension, and no prime is larger than the family it lies in.
+void compare_with_singular(const Arm& a) {
+  if (std::system("Singular --version > /dev/null 2>&1") != 0) {
+    BOOST_TEST_MESSAGE("the Singular program is not installed: oracle skipped");
+    return;
+  }
+  const auto primes = singular_primes(a, symbolic::minors_jacobian(*a.kin, a.rows));
+  BOOST_REQUIRE(!primes.empty());
+  BOOST_TEST_MESSAGE(a.chain->name << ": " << primes.size() << " primes from the Singular program, "
+                                   << a.set.components.size() << " families");
+  std::vector<int> top(a.set.components.size(), -1);
+  for (const auto& [dim, family] : primes) {
+    BOOST_TEST(family >= 0,
+               a.chain->name << ": a prime of dimension " << dim << " outside every family");
+    if (family < 0) continue;
+    BOOST_TEST(dim <= a.set.components[static_cast<std::size_t>(family)].dimension);
+    top[static_cast<std::size_t>(family)] = std::max(top[static_cast<std::size_t>(family)], dim);
+  }
+  for (std::size_t k = 0; k < top.size(); ++k)
+    BOOST_TEST(top[k] == a.set.components[k].dimension,
+               a.chain->name << ": family " << k << " has no prime of its dimension");
+}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(planar_3r_point_task) {
@@ -259,12 +360,24 @@ BOOST_AUTO_TEST_CASE(planar_3r_point_task) {
   BOOST_TEST(c->witness_exact);
   BOOST_TEST((c->joints == std::vector<int>{1, 2}));
   check_numerically(a);
+  compare_with_singular(a);
+}
+
+BOOST_AUTO_TEST_CASE(spatial_4r_positioning) {
+  // 3 x 4 (a redundant positioning arm): against the Singular program's decomposition.
+  Arm a = run(iiwa_arm);
+  BOOST_TEST(a.set.rank == 3);
+  BOOST_TEST(a.set.complete);
+  BOOST_TEST(find_component(a, {"sin(q4)"}) != nullptr);  // stretched elbow
+  check_numerically(a);
+  compare_with_singular(a);
 }
 
 BOOST_AUTO_TEST_CASE(iiwa_srs_families) {
   // Published S-R-S facts: elbow sin q4 = 0 (codimension 1, expected 2: non-generic), shoulder
   // sin q2 = cos q3 = 0, wrist sin q6 = cos q5 = 0, double sin q2 = sin q6 = 0; q1, q7 free.
   Arm a = run(iiwa);
+  if (a.set.components.size() != 4u) print(a);
   BOOST_TEST(a.set.rank == 6);
   BOOST_TEST(a.set.complete);
   BOOST_TEST(a.set.components.size() == 4u);
