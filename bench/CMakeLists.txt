@@ -24,3 +24,9 @@ target_include_directories(bench_genericity PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(bench_symbolic symbolic_bench.cpp)
 target_link_libraries(bench_symbolic PRIVATE singscope::symbolic benchmark::benchmark singscope::warnings)
 target_include_directories(bench_symbolic PRIVATE ${PROJECT_SOURCE_DIR})
+
+# bench_singular_set: singular set of non-square J (LBR iiwa <= 1 s, 5-joint arm <= 1 s, Panda
+# and Gen3 <= 10 s or complete = false).
+add_executable(bench_singular_set singular_set_bench.cpp)
+target_link_libraries(bench_singular_set PRIVATE singscope::symbolic benchmark::benchmark singscope::warnings)
+target_include_directories(bench_singular_set PRIVATE ${PROJECT_SOURCE_DIR})

@@ -15,6 +15,7 @@
 
 #include "manipulators/catalogue.hpp"
 #include "manipulators/dh_file.hpp"
+#include "manipulators/errors.hpp"
 #include "symbolic/expression_text.hpp"
 #include "symbolic/singular_set.hpp"
 #include "tests/symbolic/analysed_arm.hpp"
@@ -448,6 +449,17 @@ BOOST_AUTO_TEST_CASE(budget_gives_incomplete) {
   BOOST_TEST(!set.complete);
   BOOST_TEST(set.method.find("budget") != std::string::npos);
   BOOST_TEST(set.groebner_bases <= 5);
+}
+
+BOOST_AUTO_TEST_CASE(deadline_is_a_limit_error) {
+  Chain chain = parse_dh(iiwa, "iiwa.yaml");
+  symbolic::TrigRing ring(chain);
+  symbolic::Kinematics kin(chain, ring);
+  const auto rows = symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0));
+  symbolic::SingularSetOptions options;
+  options.values = chain.parameter_values();
+  options.deadline = std::chrono::steady_clock::now();
+  BOOST_CHECK_THROW(symbolic::singular_set(symbolic::minors_jacobian(kin, rows), ring, options), LimitError);
 }
 
 BOOST_AUTO_TEST_CASE(free_parameter_is_refused) {
