@@ -13,6 +13,7 @@ add_library(singscope_symbolic
   compound_angles.cpp
   singularity_functions.cpp
   singular_set.cpp
+  polynomial_factors.cpp
   numeric_form.cpp
   expression_text.cpp
   parallel_jacobians.cpp

@@ -17,6 +17,7 @@
 
 #include "manipulators/errors.hpp"
 #include "symbolic/expression_text.hpp"
+#include "symbolic/polynomial_factors.hpp"
 #include "symbolic/real_roots.hpp"
 #include "symbolic/trig_factorization.hpp"
 
@@ -111,21 +112,17 @@ bool single_joint(const ex& e, const Variables& v) {
 }
 
 /// The distinct non-constant irreducible factors of e over Q.
-std::vector<ex> irreducible_factors(const ex& e) {
-  const ex f = GiNaC::factor(e.expand());
-  std::vector<ex> ops;
-  if (GiNaC::is_a<GiNaC::mul>(f)) {
-    for (const auto& op : f) ops.push_back(op);
-  } else {
-    ops.push_back(f);
-  }
-  std::vector<ex> out;
-  for (ex op : ops) {
-    if (GiNaC::is_a<GiNaC::power>(op)) op = op.op(0);
-    if (GiNaC::is_a<numeric>(op)) continue;
-    out.push_back(op.expand());
-  }
-  return out;
+std::vector<ex> irreducible_factors(const ex& e) { return polynomial_factors(e).factors; }
+
+std::vector<ex> by_text(std::vector<ex> list) {
+  std::vector<std::pair<std::string, ex>> keyed;
+  for (auto& e : list) keyed.emplace_back(to_text(e), e);
+  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+    return a.first.size() != b.first.size() ? a.first.size() < b.first.size() : a.first < b.first;
+  });
+  list.clear();
+  for (auto& [text, e] : keyed) list.push_back(e);
+  return list;
 }
 
 /// Factorising Groebner decomposition: leaves are reduced bases none of whose elements (other
@@ -139,10 +136,13 @@ void split(const std::vector<ex>& generators, const std::vector<symbol>& vars, c
   std::string key;
   for (const auto& b : basis) key += to_text(b) + ";";
   if (!seen.insert(key).second) return;
-  for (const auto& b : basis) {
+  // Elements and factors in the order of their text, so that the pieces do not depend on
+  // GiNaC's run-dependent term order.
+  for (const auto& b : by_text(basis)) {
     if (keep_single_joint && single_joint(b, v)) continue;
-    const auto factors = irreducible_factors(b);
-    if (factors.size() == 1 && GiNaC::is_a<numeric>(GiNaC::normal(b / factors.front()))) continue;
+    const PolynomialFactors found = polynomial_factors(b);
+    if (found.irreducible || found.factors.empty()) continue;
+    const auto factors = by_text(found.factors);
     for (const auto& g : factors) {
       std::vector<ex> next = basis;
       next.push_back(g);
@@ -748,7 +748,12 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
   const TrigFactorization common = common_factors(minors, ring);
   ex product = 1;
   std::vector<std::string> stopped;
-  for (const TrigFactor& f : common.factors) {
+  std::vector<TrigFactor> common_sorted = common.factors;
+  std::stable_sort(common_sorted.begin(), common_sorted.end(),
+                   [](const TrigFactor& a, const TrigFactor& b) {
+                     return to_text(a.expression) < to_text(b.expression);
+                   });
+  for (const TrigFactor& f : common_sorted) {
     SingularComponent c;
     c.codimension_one = true;
     c.equations = {f.expression};

@@ -6,14 +6,25 @@
 // Method, in the trig ring (cos/sin pairs with c^2 + s^2 = 1, so q = pi needs no extra chart):
 //  1. the maximal minors (computed by the caller in a frame that keeps them small);
 //  2. their common factors: the codimension-one families;
-//  3. the rest of the set, away from those factors (saturation by their product with a fresh
+//  3. the rest of the set, away from those factors (saturation by their product g with a fresh
 //     variable z, z * g = 1), split by a factorising Groebner decomposition: whenever an element
-//     of a reduced basis factors, the set splits into the parts where each factor vanishes;
-//     pieces contained in another piece or in a codimension-one family are dropped;
-//  4. per family: the Krull dimension, equations reduced to an irredundant short set, and a real
+//     of a reduced basis factors, the set splits into the parts where each factor vanishes.
+//     Elements in one joint's pair (sin q2 = 0 gives c2^2 = 1) are kept whole at first, so that
+//     pieces read like the published families (sin q2 = cos q3 = 0);
+//  4. pieces of codimension above |rows - cols| + 1 are dropped (Eagon-Northcott: no component
+//     of a rank-drop set is that small, so they lie in the others); each remaining piece is split
+//     once more, now along single-joint factors too (q2 = 0 or q2 = pi), and those finer pieces
+//     are compared: one inside another is dropped (tested exactly, V(A) in V(B) iff B lies in
+//     the radical of A, after a cheap refusal at A's witness). A piece all of whose finer pieces
+//     survive with one dimension and one rank is a family; otherwise its finer pieces are;
+//  5. per family: the Krull dimension, equations reduced to an irredundant short set, and a real
 //     witness found by fixing the free joints at random angles with rational cosine and sine and
-//     solving the rest exactly (rational half-angle tangents), else numerically; the rank of J
-//     there is computed exactly (exact witness) or from singular values, and must be below full.
+//     solving the rest exactly (rational half-angle tangents), else numerically (Gauss-Newton,
+//     angles near multiples of pi/2 snapped to exact); the rank of J there is computed exactly
+//     (exact witness) or from singular values, and must be below full (else std::logic_error).
+//     A family with a one-joint equation without real root (Sturm count) is real = false.
+// A family is the zero set of its equations: a union of irreducible components of one dimension
+// (sin q4 = 0 is q4 = 0 and q4 = pi), not proven prime.
 // The work is bounded by a count of Groebner bases (never by time, so a verdict does not depend
 // on the machine's load): a decomposition stopped by that count gives complete = false with the
 // families found so far. A Deadline may additionally end the run (LimitError).
@@ -44,12 +55,16 @@ struct SingularWitness {
 };
 
 struct SingularComponent {
-  /// Ring elements whose common zero set is the family (irredundant, each irreducible over Q).
+  /// Ring elements whose common zero set is the family (irredundant; normal forms).
   std::vector<GiNaC::ex> equations;
   int dimension = 0;             ///< in joint space
   int codimension = 0;           ///< joints - dimension
-  int expected_codimension = 0;  ///< (rows - r)(cols - r), r = rank_on_component
-  int rank_on_component = 0;     ///< rank of J at the witness (< full rank, checked)
+  /// (rows - r)(cols - r), r = rank_on_component (Pai & Leu's count; 0 without a witness); a
+  /// codimension below it makes the arm non-generic.
+  int expected_codimension = 0;
+  /// Rank of J at the witness (< full rank, checked): the larger of two random witnesses' ranks,
+  /// so the family's generic rank unless both fell on a special subset. -1 without a witness.
+  int rank_on_component = 0;
   /// true: the witness is a real point; false: proved to have no real point; nullopt: no real
   /// point was found and none is excluded.
   std::optional<bool> real;
