@@ -50,6 +50,18 @@ class Work {
     spend();
     return eliminate(g, {z}, keep, deadline_);
   }
+  /// f in <g>: adding f leaves the reduced basis unchanged (reduced bases are canonical).
+  bool ideal_member(const ex& f, const std::vector<ex>& g, const std::vector<symbol>& v) {
+    const auto without = basis(g, v);
+    std::vector<ex> more = g;
+    more.push_back(f);
+    const auto with = basis(more, v);
+    if (with.size() != without.size()) return false;
+    for (std::size_t i = 0; i < with.size(); ++i) {
+      if (!(with[i] - without[i]).expand().is_zero()) return false;
+    }
+    return true;
+  }
   bool radical_member(const ex& f, const std::vector<ex>& g, const std::vector<symbol>& v) {
     spend();
     return in_radical(f, g, v, deadline_);
@@ -170,7 +182,9 @@ bool contained(const std::vector<ex>& a, const std::vector<ex>& b, const Variabl
   return true;
 }
 
-/// A short irredundant set of equations with the same zero set as `basis` (on the torus).
+/// A short irredundant set of equations generating the same ideal as `basis` with the circle
+/// relations (ideal membership, not radical membership: 1 - cos q4 alone has the zero set of
+/// {sin q4, 1 - cos q4} but a double root, which would make projections onto it ill-conditioned).
 std::vector<ex> short_equations(std::vector<ex> basis, const TrigRing& ring, const Variables& v,
                                 Work& work) {
   for (auto& b : basis) b = ring.normal_form(b);
@@ -182,13 +196,13 @@ std::vector<ex> short_equations(std::vector<ex> basis, const TrigRing& ring, con
   });
   std::vector<ex> kept;
   for (const auto& b : basis) {
-    if (kept.empty() || !work.radical_member(b, with_circles(kept, v), v.all)) kept.push_back(b);
+    if (kept.empty() || !work.ideal_member(b, with_circles(kept, v), v.all)) kept.push_back(b);
   }
   // A later equation may make an earlier one redundant.
   for (std::size_t i = kept.size(); i-- > 0 && kept.size() > 1;) {
     std::vector<ex> others = kept;
     others.erase(others.begin() + static_cast<long>(i));
-    if (work.radical_member(kept[i], with_circles(others, v), v.all)) kept = others;
+    if (work.ideal_member(kept[i], with_circles(others, v), v.all)) kept = others;
   }
   // Canonical sign and integer content, as factor_trig prints factors.
   for (auto& k : kept) {

@@ -31,3 +31,6 @@ if(TARGET singscope::symbolic)
   singscope_add_test(singular_set SOURCES test_singular_set.cpp
                      LIBS singscope::symbolic singscope::manipulators Eigen3::Eigen)
 endif()
+if(TARGET test_singular_set)
+  add_test(NAME singular_set_offset_arms COMMAND test_singular_set --run_test=panda_and_gen3_offset_arms)
+endif()

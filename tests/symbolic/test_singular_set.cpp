@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "manipulators/catalogue.hpp"
 #include "manipulators/dh_file.hpp"
@@ -167,9 +168,13 @@ double value(const GiNaC::ex& e, const GiNaC::exmap& m) {
 
 /// A random point of V(equations) found by Gauss-Newton with finite differences from a random
 /// start (the test's own projection, independent of the witness search); nullopt if none.
+double coefficient_scale(const Arm& a, const GiNaC::ex& e);
+
 std::optional<std::vector<double>> random_point_on(const Arm& a,
-                                                   const std::vector<GiNaC::ex>& equations,
+                                                   const std::vector<GiNaC::ex>& given,
                                                    std::mt19937_64& rng) {
+  std::vector<GiNaC::ex> equations;  // scaled to largest coefficient 1
+  for (const auto& e : given) equations.push_back(e / coefficient_scale(a, e));
   const std::size_t n = a.chain->size();
   std::uniform_real_distribution<double> angle(-3.1, 3.1);
   for (int attempt = 0; attempt < 20; ++attempt) {
@@ -212,10 +217,13 @@ void check_numerically(const Arm& a, int points_per_component = 2) {
                (a.set.rows - c.rank_on_component) * (a.set.cols - c.rank_on_component));
     for (int k = 0; k < points_per_component; ++k) {
       const auto q = random_point_on(a, c.equations, rng);
+      std::string family;
+      for (const auto& e : c.equations) family += symbolic::to_text(e) + "; ";
       BOOST_REQUIRE_MESSAGE(q.has_value(),
-                            a.chain->name << ": no numeric point on a real component");
+                            a.chain->name << ": no numeric point on the real family " << family);
       BOOST_TEST(relative_sigma_min(numeric_jacobian(a, *q)) < 1e-8,
-                 a.chain->name << ": J is singular on the component");
+                 a.chain->name << ": J is singular on the family " << family << " sigma ratio "
+                               << relative_sigma_min(numeric_jacobian(a, *q)));
     }
   }
   std::uniform_real_distribution<double> angle(-3.1, 3.1);
@@ -225,6 +233,109 @@ void check_numerically(const Arm& a, int points_per_component = 2) {
     BOOST_TEST(relative_sigma_min(numeric_jacobian(a, q)) > 1e-6,
                a.chain->name << ": generic point is regular");
   }
+}
+
+/// All maximal minors of a numeric matrix (subsets of the longer side).
+std::vector<double> numeric_minors(const Eigen::MatrixXd& J) {
+  const bool wide = J.cols() >= J.rows();
+  const Eigen::MatrixXd M = wide ? J : Eigen::MatrixXd(J.transpose());
+  const Eigen::Index k = M.rows(), n = M.cols();
+  std::vector<double> out;
+  std::vector<Eigen::Index> pick(static_cast<std::size_t>(k));
+  for (Eigen::Index i = 0; i < k; ++i) pick[static_cast<std::size_t>(i)] = i;
+  for (;;) {
+    Eigen::MatrixXd sub(k, k);
+    for (Eigen::Index c = 0; c < k; ++c) sub.col(c) = M.col(pick[static_cast<std::size_t>(c)]);
+    out.push_back(sub.determinant());
+    Eigen::Index i = k;
+    while (i > 0 && pick[static_cast<std::size_t>(i - 1)] == n - k + i - 1) --i;
+    if (i == 0) break;
+    ++pick[static_cast<std::size_t>(i - 1)];
+    for (Eigen::Index j = i; j < k; ++j)
+      pick[static_cast<std::size_t>(j)] = pick[static_cast<std::size_t>(j - 1)] + 1;
+  }
+  return out;
+}
+
+/// Largest absolute coefficient of a polynomial (to compare its values across equations).
+double coefficient_scale(const Arm& a, const GiNaC::ex& e) {
+  GiNaC::exmap ones;
+  for (const symbolic::TrigVariable& t : a.ring->trig_variables()) {
+    ones[t.cos] = 1;
+    ones[t.sin] = 1;
+  }
+  double largest = 0;
+  const GiNaC::ex x = e.expand();
+  auto absorb = [&](const GiNaC::ex& term) {
+    largest = std::max(
+        largest, std::abs(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(term.subs(ones))).to_double()));
+  };
+  if (GiNaC::is_a<GiNaC::add>(x))
+    for (const auto& t : x) absorb(t);
+  else
+    absorb(x);
+  return largest;
+}
+
+/// Completeness, numerically: on two-joint slices (every pair of joints free, the others at
+/// random angles) Gauss-Newton on the numeric maximal minors from a grid of starts finds the
+/// slice's singular points; each must satisfy the equations of some listed real family.
+/// Returns the number of singular points found.
+int check_complete_on_slices(const Arm& a, int grid = 4) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> angle(-3.1, 3.1);
+  const std::size_t n = a.chain->size();
+  int found = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = i + 1; k < n; ++k) {
+      std::vector<double> base(n);
+      for (auto& x : base) x = angle(rng);
+      for (int gi = 0; gi < grid; ++gi) {
+        for (int gk = 0; gk < grid; ++gk) {
+          std::vector<double> q = base;
+          q[i] = -3.0 + 6.0 * (gi + 0.5) / grid;
+          q[k] = -3.0 + 6.0 * (gk + 0.5) / grid;
+          bool converged = false;
+          for (int it = 0; it < 40 && !converged; ++it) {
+            const auto f0 = numeric_minors(numeric_jacobian(a, q));
+            Eigen::VectorXd f =
+                Eigen::Map<const Eigen::VectorXd>(f0.data(), static_cast<Eigen::Index>(f0.size()));
+            if (f.norm() < 1e-13) {
+              converged = true;
+              break;
+            }
+            Eigen::MatrixXd d(f.size(), 2);
+            for (int c = 0; c < 2; ++c) {
+              std::vector<double> h = q;
+              h[c == 0 ? i : k] += 1e-7;
+              const auto f1 = numeric_minors(numeric_jacobian(a, h));
+              for (Eigen::Index r = 0; r < f.size(); ++r)
+                d(r, c) = (f1[static_cast<std::size_t>(r)] - f(r)) / 1e-7;
+            }
+            const Eigen::VectorXd step = d.completeOrthogonalDecomposition().solve(-f);
+            q[i] += step(0);
+            q[k] += step(1);
+          }
+          if (!converged) continue;
+          ++found;
+          const GiNaC::exmap m = point_of(a, q);
+          const bool explained =
+              std::any_of(a.set.components.begin(), a.set.components.end(), [&](const auto& c) {
+                return std::all_of(c.equations.begin(), c.equations.end(), [&](const GiNaC::ex& e) {
+                  return std::abs(value(e, m)) <= 1e-4 * coefficient_scale(a, e);
+                });
+              });
+          std::ostringstream where;
+          for (double x : q) where << " " << x;
+          BOOST_TEST(explained, a.chain->name << ": a singular point on the slice of joints "
+                                              << i + 1 << ", " << k + 1 << " lies on no family: q ="
+                                              << where.str() << ", sigma_min/sigma_max "
+                                              << relative_sigma_min(numeric_jacobian(a, q)));
+        }
+      }
+    }
+  }
+  return found;
 }
 
 /// The component whose equations are, up to order and rational multiples, `texts`.
@@ -405,6 +516,7 @@ BOOST_AUTO_TEST_CASE(iiwa_srs_families) {
   // Rank 4 at q2 = q4 = q6 = 0 (numeric, independent Jacobian).
   BOOST_TEST(numeric_rank(numeric_jacobian(a, {0.3, 0, -0.7, 0, 1.1, 0, 0.2})) == 4);
   check_numerically(a);
+  BOOST_TEST(check_complete_on_slices(a) > 0);
   BOOST_TEST(a.seconds < 10.0);  // about 0.05 s on one core; loose for sanitizer runs
 }
 
@@ -421,6 +533,22 @@ BOOST_AUTO_TEST_CASE(youbot_more_rows_than_joints) {
   BOOST_TEST(elbow->expected_codimension == 2);
   BOOST_TEST(a.set.components.size() >= 2u);
   check_numerically(a);
+  BOOST_TEST(check_complete_on_slices(a) > 0);
+}
+
+// Its own ctest entry (singular_set_offset_arms), so that each stays short under sanitizers.
+BOOST_AUTO_TEST_CASE(panda_and_gen3_offset_arms, *boost::unit_test::disabled()) {
+  // No published families to compare with: every family is checked numerically (witness rank,
+  // random points singular), and singular points found on two-joint slices lie on families.
+  for (const char* yaml : {static_cast<const char*>(nullptr), gen3}) {
+    Arm a = yaml ? run(yaml) : run_chain(builtin("panda"));
+    BOOST_TEST(a.set.rank == 6);
+    BOOST_TEST(a.set.complete);
+    BOOST_TEST(!a.set.components.empty());
+    for (const auto& c : a.set.components) BOOST_TEST(c.codimension <= 2);  // Eagon-Northcott
+    check_numerically(a, 1);
+    BOOST_TEST(check_complete_on_slices(a, 2) > 0);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(scara_spatial_task) {
@@ -459,7 +587,8 @@ BOOST_AUTO_TEST_CASE(deadline_is_a_limit_error) {
   symbolic::SingularSetOptions options;
   options.values = chain.parameter_values();
   options.deadline = std::chrono::steady_clock::now();
-  BOOST_CHECK_THROW(symbolic::singular_set(symbolic::minors_jacobian(kin, rows), ring, options), LimitError);
+  BOOST_CHECK_THROW(symbolic::singular_set(symbolic::minors_jacobian(kin, rows), ring, options),
+                    LimitError);
 }
 
 BOOST_AUTO_TEST_CASE(free_parameter_is_refused) {
