@@ -321,6 +321,23 @@ bool solve_rational(const std::vector<ex>& eqs, const std::vector<int>& open, co
   return true;
 }
 
+/// The largest absolute coefficient of the polynomial e (1 for 0), to make tolerances relative.
+double coefficient_scale(const ex& e, const Variables& v) {
+  exmap ones;
+  for (const auto& x : v.all) ones[x] = 1;
+  double largest = 0;
+  const ex expanded = e.expand();
+  const auto absorb = [&](const ex& term) {
+    largest = std::max(largest, std::abs(to_double(term.subs(ones))));
+  };
+  if (GiNaC::is_a<GiNaC::add>(expanded)) {
+    for (const auto& term : expanded) absorb(term);
+  } else {
+    absorb(expanded);
+  }
+  return largest > 0 ? largest : 1;
+}
+
 /// Gauss-Newton in the joint angles on `eqs` with `fixed` joints held: a numeric real point.
 std::optional<std::vector<double>> solve_numeric(const std::vector<ex>& given,
                                                  const std::vector<int>& open, const Variables& v,
@@ -711,7 +728,6 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
   const int n = out.cols;
   const Variables v = variables_of(ring);
   ExMatrix M = J;
-  const GiNaC::lst ring_symbols = ring.ring_symbols();
   for (auto& row : M) {
     for (auto& e : row) {
       e = ring.normal_form(e.subs(options.values));
@@ -860,7 +876,9 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
       if (a.settled.witness) {
         for (const auto& e : b.basis) {
           const ex value = e.subs(a.settled.witness->point).expand();
-          if (a.settled.witness->exact ? !value.is_zero() : std::abs(to_double(value)) > 1e-8)
+          if (a.settled.witness->exact
+                  ? !value.is_zero()
+                  : std::abs(to_double(value)) > 1e-8 * coefficient_scale(e, v))
             return false;
         }
       }
@@ -918,11 +936,9 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
   }
 
   // Witnesses and ranks.
-  std::size_t settled = 0;
   for (auto& c : out.components) {
     try {
       if (c.codimension_one) search.settle(c, out.rank);
-      ++settled;
     } catch (const BudgetSpent&) {
       out.complete = false;
       stopped.push_back("the witness search");
@@ -954,8 +970,6 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
                   ", so more families may exist";
   }
   out.groebner_bases = work.used();
-  (void)settled;
-  (void)ring_symbols;
   return out;
 }
 
