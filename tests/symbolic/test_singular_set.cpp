@@ -1,0 +1,612 @@
+// The singular set of non-square Jacobians against independent oracles: published facts of
+// S-R-S arms (LBR iiwa), hand facts of a planar 3R with a 2-D task, and singular values of an
+// independently computed numeric Jacobian at points of each family found numerically.
+#define BOOST_TEST_MODULE singular_set
+#include <unistd.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <boost/test/unit_test.hpp>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "manipulators/catalogue.hpp"
+#include "manipulators/dh_file.hpp"
+#include "manipulators/errors.hpp"
+#include "symbolic/expression_text.hpp"
+#include "symbolic/singular_set.hpp"
+#include "tests/symbolic/analysed_arm.hpp"
+
+using namespace singscope;
+using namespace singscope::testing;
+
+namespace {
+
+struct Arm {
+  std::unique_ptr<Chain> chain;
+  std::unique_ptr<symbolic::TrigRing> ring;
+  std::unique_ptr<symbolic::Kinematics> kin;
+  std::vector<TaskRow> rows;
+  symbolic::SingularSet set;
+  double seconds = 0;
+};
+
+Arm run_chain(Chain chain, std::optional<std::vector<TaskRow>> task = std::nullopt) {
+  Arm a;
+  if (task) chain.task = *task;
+  a.chain = std::make_unique<Chain>(std::move(chain));
+  a.ring = std::make_unique<symbolic::TrigRing>(*a.chain);
+  a.kin = std::make_unique<symbolic::Kinematics>(*a.chain, *a.ring);
+  a.rows = symbolic::resolve_task(*a.chain, symbolic::geometric_jacobian(*a.kin, 0));
+  const auto t0 = std::chrono::steady_clock::now();
+  symbolic::SingularSetOptions options;
+  options.values = a.chain->parameter_values();
+  a.set = symbolic::singular_set(symbolic::minors_jacobian(*a.kin, a.rows), *a.ring, options);
+  a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return a;
+}
+
+Arm run(const std::string& yaml) { return run_chain(parse_dh(yaml, "test.yaml")); }
+
+void print(const Arm& a) {
+  std::cout << a.chain->name << ": rank " << a.set.rank << " complete " << a.set.complete << " "
+            << a.seconds << " s, " << a.set.groebner_bases << " GB\n  " << a.set.method << "\n";
+  for (const auto& c : a.set.components) {
+    std::cout << "  {";
+    for (const auto& e : c.equations) std::cout << symbolic::to_text(e) << "; ";
+    std::cout << "} dim " << c.dimension << " codim " << c.codimension << " expected "
+              << c.expected_codimension << " rank " << c.rank_on_component << " exact "
+              << c.witness_exact << " witness";
+    if (c.witness)
+      for (const auto& w : c.witness->values) std::cout << " " << w.joint << "=" << w.text;
+    std::cout << std::endl;
+  }
+}
+
+const char* iiwa = R"(name: LBR iiwa 14 R820
+convention: standard
+parameters: {d1: 0.36, d3: 0.42, d5: 0.4, d7: 0.126}
+joints:
+  - {type: R, d: d1, alpha: -pi/2}
+  - {type: R, alpha: pi/2}
+  - {type: R, d: d3, alpha: pi/2}
+  - {type: R, alpha: -pi/2}
+  - {type: R, d: d5, alpha: -pi/2}
+  - {type: R, alpha: pi/2}
+  - {type: R, d: d7}
+task: spatial
+)";
+
+const char* planar3r = R"(name: planar 3R point
+convention: standard
+parameters: {a1: 1, a2: 4/5, a3: 1/2}
+joints:
+  - {type: R, a: a1}
+  - {type: R, a: a2}
+  - {type: R, a: a3}
+task: [vx, vy]
+)";
+
+// Kinova Gen3 7-DoF, classic DH of the user guide (base rotation omitted: it does not change J's
+// rank).
+const char* gen3 = R"(name: Kinova Gen3
+convention: standard
+parameters: {d1: -0.2848, d2: -0.0118, d3: -0.4208, d4: -0.0128, d5: -0.3143, d7: -0.1674}
+joints:
+  - {type: R, d: d1, alpha: pi/2}
+  - {type: R, d: d2, alpha: pi/2, theta: pi}
+  - {type: R, d: d3, alpha: pi/2, theta: pi}
+  - {type: R, d: d4, alpha: pi/2, theta: pi}
+  - {type: R, d: d5, alpha: pi/2, theta: pi}
+  - {type: R, alpha: pi/2, theta: pi}
+  - {type: R, d: d7, alpha: pi, theta: pi}
+task: spatial
+)";
+
+// KUKA youBot arm (5R), standard DH of the published kinematic model.
+const char* youbot = R"(name: youBot arm
+convention: standard
+parameters: {a1: 0.033, d1: 0.147, a2: 0.155, a3: 0.135, d5: 0.2175}
+joints:
+  - {type: R, a: a1, d: d1, alpha: pi/2}
+  - {type: R, a: a2}
+  - {type: R, a: a3}
+  - {type: R, alpha: pi/2}
+  - {type: R, d: d5}
+task: spatial
+)";
+
+/// Independent numeric task Jacobian (DH product in doubles) at q.
+Eigen::MatrixXd numeric_jacobian(const Arm& a, const std::vector<double>& q) {
+  const auto rows = numbers_of(*a.chain);
+  std::optional<DhNumbers> tool;
+  if (a.chain->tool)
+    tool = DhNumbers{
+        false, to_double(a.chain->tool->a, *a.chain), to_double(a.chain->tool->alpha, *a.chain),
+        to_double(a.chain->tool->d, *a.chain), to_double(a.chain->tool->theta, *a.chain)};
+  const Eigen::MatrixXd J =
+      dh_jacobian(rows, a.chain->convention == Convention::modified, q, tool ? &*tool : nullptr);
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(a.rows.size()), J.cols());
+  for (std::size_t r = 0; r < a.rows.size(); ++r)
+    out.row(static_cast<Eigen::Index>(r)) = J.row(row_index(a.rows[r]));
+  return out;
+}
+
+/// sigma_min / sigma_max of the numeric Jacobian (its smallest of min(rows, cols) values).
+double relative_sigma_min(const Eigen::MatrixXd& J) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  const auto& s = svd.singularValues();
+  return s(s.size() - 1) / s(0);
+}
+
+/// Numeric rank with a relative threshold.
+int numeric_rank(const Eigen::MatrixXd& J, double tolerance = 1e-9) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  const auto& s = svd.singularValues();
+  int r = 0;
+  for (Eigen::Index i = 0; i < s.size(); ++i) r += s(i) > tolerance * s(0) ? 1 : 0;
+  return r;
+}
+
+GiNaC::exmap point_of(const Arm& a, const std::vector<double>& q) {
+  GiNaC::exmap m;
+  for (const symbolic::TrigVariable& t : a.ring->trig_variables()) {
+    if (t.joint < 0) continue;
+    m[t.cos] = std::cos(q[static_cast<std::size_t>(t.joint)]);
+    m[t.sin] = std::sin(q[static_cast<std::size_t>(t.joint)]);
+  }
+  return m;
+}
+
+double value(const GiNaC::ex& e, const GiNaC::exmap& m) {
+  return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e.subs(m))).to_double();
+}
+
+/// A random point of V(equations) found by Gauss-Newton with finite differences from a random
+/// start (the test's own projection, independent of the witness search); nullopt if none.
+double coefficient_scale(const Arm& a, const GiNaC::ex& e);
+
+std::optional<std::vector<double>> random_point_on(const Arm& a,
+                                                   const std::vector<GiNaC::ex>& given,
+                                                   std::mt19937_64& rng) {
+  std::vector<GiNaC::ex> equations;  // scaled to largest coefficient 1
+  for (const auto& e : given) equations.push_back(e / coefficient_scale(a, e));
+  const std::size_t n = a.chain->size();
+  std::uniform_real_distribution<double> angle(-3.1, 3.1);
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    std::vector<double> q(n);
+    for (auto& x : q) x = angle(rng);
+    for (int it = 0; it < 100; ++it) {
+      Eigen::VectorXd f(static_cast<Eigen::Index>(equations.size()));
+      Eigen::MatrixXd d(static_cast<Eigen::Index>(equations.size()), static_cast<Eigen::Index>(n));
+      for (std::size_t i = 0; i < equations.size(); ++i) {
+        f(static_cast<Eigen::Index>(i)) = value(equations[i], point_of(a, q));
+        for (std::size_t j = 0; j < n; ++j) {
+          std::vector<double> h = q;
+          h[j] += 1e-7;
+          d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+              (value(equations[i], point_of(a, h)) - f(static_cast<Eigen::Index>(i))) / 1e-7;
+        }
+      }
+      if (f.norm() < 1e-11) return q;
+      const Eigen::VectorXd step = d.completeOrthogonalDecomposition().solve(-f);
+      for (std::size_t j = 0; j < n; ++j) q[j] += step(static_cast<Eigen::Index>(j));
+    }
+  }
+  return std::nullopt;
+}
+
+/// Independent checks of every component: the witness and random points of it found
+/// numerically are rank drops of the numeric Jacobian; random joint-space points are not.
+void check_numerically(const Arm& a, int points_per_component = 2) {
+  std::mt19937_64 rng(11);
+  const int full = a.set.rank;
+  for (const auto& c : a.set.components) {
+    BOOST_TEST(c.codimension == static_cast<int>(a.chain->size()) - c.dimension);
+    if (c.real != std::optional<bool>(true)) continue;
+    BOOST_REQUIRE(c.witness.has_value());
+    const Eigen::MatrixXd Jw = numeric_jacobian(a, c.witness->q);
+    BOOST_TEST(numeric_rank(Jw, 1e-7) == c.rank_on_component,
+               a.chain->name << ": rank at the witness");
+    BOOST_TEST(c.rank_on_component < full);
+    BOOST_TEST(c.expected_codimension ==
+               (a.set.rows - c.rank_on_component) * (a.set.cols - c.rank_on_component));
+    for (int k = 0; k < points_per_component; ++k) {
+      const auto q = random_point_on(a, c.equations, rng);
+      std::string family;
+      for (const auto& e : c.equations) family += symbolic::to_text(e) + "; ";
+      BOOST_REQUIRE_MESSAGE(q.has_value(),
+                            a.chain->name << ": no numeric point on the real family " << family);
+      BOOST_TEST(relative_sigma_min(numeric_jacobian(a, *q)) < 1e-8,
+                 a.chain->name << ": J is singular on the family " << family << " sigma ratio "
+                               << relative_sigma_min(numeric_jacobian(a, *q)));
+    }
+  }
+  std::uniform_real_distribution<double> angle(-3.1, 3.1);
+  for (int k = 0; k < 5; ++k) {
+    std::vector<double> q(a.chain->size());
+    for (auto& x : q) x = angle(rng);
+    BOOST_TEST(relative_sigma_min(numeric_jacobian(a, q)) > 1e-6,
+               a.chain->name << ": generic point is regular");
+  }
+}
+
+/// All maximal minors of a numeric matrix (subsets of the longer side).
+std::vector<double> numeric_minors(const Eigen::MatrixXd& J) {
+  const bool wide = J.cols() >= J.rows();
+  const Eigen::MatrixXd M = wide ? J : Eigen::MatrixXd(J.transpose());
+  const Eigen::Index k = M.rows(), n = M.cols();
+  std::vector<double> out;
+  std::vector<Eigen::Index> pick(static_cast<std::size_t>(k));
+  for (Eigen::Index i = 0; i < k; ++i) pick[static_cast<std::size_t>(i)] = i;
+  for (;;) {
+    Eigen::MatrixXd sub(k, k);
+    for (Eigen::Index c = 0; c < k; ++c) sub.col(c) = M.col(pick[static_cast<std::size_t>(c)]);
+    out.push_back(sub.determinant());
+    Eigen::Index i = k;
+    while (i > 0 && pick[static_cast<std::size_t>(i - 1)] == n - k + i - 1) --i;
+    if (i == 0) break;
+    ++pick[static_cast<std::size_t>(i - 1)];
+    for (Eigen::Index j = i; j < k; ++j)
+      pick[static_cast<std::size_t>(j)] = pick[static_cast<std::size_t>(j - 1)] + 1;
+  }
+  return out;
+}
+
+/// Largest absolute coefficient of a polynomial (to compare its values across equations).
+double coefficient_scale(const Arm& a, const GiNaC::ex& e) {
+  GiNaC::exmap ones;
+  for (const symbolic::TrigVariable& t : a.ring->trig_variables()) {
+    ones[t.cos] = 1;
+    ones[t.sin] = 1;
+  }
+  double largest = 0;
+  const GiNaC::ex x = e.expand();
+  auto absorb = [&](const GiNaC::ex& term) {
+    largest = std::max(
+        largest, std::abs(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(term.subs(ones))).to_double()));
+  };
+  if (GiNaC::is_a<GiNaC::add>(x))
+    for (const auto& t : x) absorb(t);
+  else
+    absorb(x);
+  return largest;
+}
+
+/// Completeness, numerically: on two-joint slices (every pair of joints free, the others at
+/// random angles) Gauss-Newton on the numeric maximal minors from a grid of starts finds the
+/// slice's singular points; each must satisfy the equations of some listed real family.
+/// Returns the number of singular points found.
+int check_complete_on_slices(const Arm& a, int grid = 4) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> angle(-3.1, 3.1);
+  const std::size_t n = a.chain->size();
+  int found = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = i + 1; k < n; ++k) {
+      std::vector<double> base(n);
+      for (auto& x : base) x = angle(rng);
+      for (int gi = 0; gi < grid; ++gi) {
+        for (int gk = 0; gk < grid; ++gk) {
+          std::vector<double> q = base;
+          q[i] = -3.0 + 6.0 * (gi + 0.5) / grid;
+          q[k] = -3.0 + 6.0 * (gk + 0.5) / grid;
+          bool converged = false;
+          for (int it = 0; it < 40 && !converged; ++it) {
+            const auto f0 = numeric_minors(numeric_jacobian(a, q));
+            Eigen::VectorXd f =
+                Eigen::Map<const Eigen::VectorXd>(f0.data(), static_cast<Eigen::Index>(f0.size()));
+            if (f.norm() < 1e-13) {
+              converged = true;
+              break;
+            }
+            Eigen::MatrixXd d(f.size(), 2);
+            for (int c = 0; c < 2; ++c) {
+              std::vector<double> h = q;
+              h[c == 0 ? i : k] += 1e-7;
+              const auto f1 = numeric_minors(numeric_jacobian(a, h));
+              for (Eigen::Index r = 0; r < f.size(); ++r)
+                d(r, c) = (f1[static_cast<std::size_t>(r)] - f(r)) / 1e-7;
+            }
+            const Eigen::VectorXd step = d.completeOrthogonalDecomposition().solve(-f);
+            q[i] += step(0);
+            q[k] += step(1);
+          }
+          if (!converged) continue;
+          ++found;
+          const GiNaC::exmap m = point_of(a, q);
+          const bool explained =
+              std::any_of(a.set.components.begin(), a.set.components.end(), [&](const auto& c) {
+                return std::all_of(c.equations.begin(), c.equations.end(), [&](const GiNaC::ex& e) {
+                  return std::abs(value(e, m)) <= 1e-4 * coefficient_scale(a, e);
+                });
+              });
+          std::ostringstream where;
+          for (double x : q) where << " " << x;
+          BOOST_TEST(explained, a.chain->name << ": a singular point on the slice of joints "
+                                              << i + 1 << ", " << k + 1 << " lies on no family: q ="
+                                              << where.str() << ", sigma_min/sigma_max "
+                                              << relative_sigma_min(numeric_jacobian(a, q)));
+        }
+      }
+    }
+  }
+  return found;
+}
+
+/// The component whose equations are, up to order and rational multiples, `texts`.
+const symbolic::SingularComponent* find_component(Arm& a, const std::vector<std::string>& texts) {
+  GiNaC::symtab table;
+  for (const Joint& j : a.chain->joints) table[j.variable] = symbol_named(j.variable);
+  GiNaC::parser reader(table, true);
+  std::vector<GiNaC::ex> wanted;
+  for (const auto& t : texts) wanted.push_back(a.ring->from_functions(reader(t)));
+  for (const auto& c : a.set.components) {
+    if (c.equations.size() != wanted.size()) continue;
+    const bool all = std::all_of(wanted.begin(), wanted.end(), [&](const GiNaC::ex& w) {
+      return std::any_of(c.equations.begin(), c.equations.end(), [&](const GiNaC::ex& e) {
+        const GiNaC::ex ratio = GiNaC::normal(e / w);
+        return GiNaC::is_a<GiNaC::numeric>(ratio);
+      });
+    });
+    if (all) return &c;
+  }
+  return nullptr;
+}
+
+/// The first four joints of the iiwa with the wrist centre as end point: a 3 x 4 positioning J.
+const char* iiwa_arm = R"(name: iiwa positioning arm
+convention: standard
+parameters: {d1: 0.36, d3: 0.42, d5: 0.4}
+joints:
+  - {type: R, d: d1, alpha: -pi/2}
+  - {type: R, alpha: pi/2}
+  - {type: R, d: d3, alpha: pi/2}
+  - {type: R, alpha: -pi/2}
+tool: {d: d5}
+task: [vx, vy, vz]
+)";
+
+/// Singular's text of a ring element: pairs cos(qj), sin(qj) as cj, sj.
+std::string singular_text(const GiNaC::ex& e, const Arm& a) {
+  GiNaC::exmap rename;
+  for (const symbolic::TrigVariable& t : a.ring->trig_variables()) {
+    rename[t.cos] = symbol_named("c" + std::to_string(t.joint + 1));
+    rename[t.sin] = symbol_named("s" + std::to_string(t.joint + 1));
+  }
+  return symbolic::to_text(a.ring->normal_form(e.subs(a.chain->parameter_values())).subs(rename));
+}
+
+/// The oracle: the Singular program's minimal associated primes (minAssGTZ) of the maximal
+/// minors with the circle relations. For each prime: its dimension and the first of our families
+/// whose equations all lie in it (-1 if none). Empty when the program cannot be run.
+std::vector<std::pair<int, int>> singular_primes(const Arm& a, const symbolic::ExMatrix& J) {
+  const int n = static_cast<int>(a.chain->size());
+  std::string vars, circles;
+  for (int j = 1; j <= n; ++j) {
+    vars += (j > 1 ? "," : "") + std::string("c") + std::to_string(j) + ",s" + std::to_string(j);
+    circles += ", c" + std::to_string(j) + "^2+s" + std::to_string(j) + "^2-1";
+  }
+  std::string script = "LIB \"primdec.lib\";\nring r = 0, (" + vars + "), dp;\n";
+  script += "matrix J[" + std::to_string(J.size()) + "][" + std::to_string(n) + "] = ";
+  for (std::size_t r = 0; r < J.size(); ++r)
+    for (int c = 0; c < n; ++c)
+      script += (r || c ? ", " : "") + singular_text(J[r][static_cast<std::size_t>(c)], a);
+  script += ";\nideal I = minor(J, " + std::to_string(a.set.rank) + ")" + circles + ";\n";
+  script += "list P = minAssGTZ(I);\n";
+  for (std::size_t k = 0; k < a.set.components.size(); ++k) {
+    script += "ideal F" + std::to_string(k) + " = ";
+    const auto& eqs = a.set.components[k].equations;
+    for (std::size_t i = 0; i < eqs.size(); ++i)
+      script += (i ? ", " : "") + singular_text(eqs[i], a);
+    script += ";\n";
+  }
+  script +=
+      "int i; int k; int found;\nfor (i = 1; i <= size(P); i++) {\n  ideal G = std(P[i]); found = "
+      "-1;\n";
+  for (std::size_t k = 0; k < a.set.components.size(); ++k)
+    script += "  if (found == -1) { if (size(reduce(F" + std::to_string(k) +
+              ", G)) == 0) { found = " + std::to_string(k) + "; } }\n";
+  script += "  print(\"prime \" + string(dim(G)) + \" \" + string(found));\n}\nquit;\n";
+  const std::string file =
+      "/tmp/singscope_test_singular_set_" + std::to_string(::getpid()) + ".sing";
+  { std::ofstream(file) << script; }
+  std::vector<std::pair<int, int>> out;
+  FILE* pipe = ::popen(("Singular -q --no-warn " + file + " 2>/dev/null").c_str(), "r");
+  if (!pipe) return out;
+  char line[256];
+  while (std::fgets(line, sizeof line, pipe)) {
+    int dim = 0, family = 0;
+    if (std::sscanf(line, "prime %d %d", &dim, &family) == 2) out.emplace_back(dim, family);
+  }
+  ::pclose(pipe);
+  if (out.empty())
+    BOOST_TEST_MESSAGE("Singular script kept: " << file);
+  else
+    std::remove(file.c_str());
+  return out;
+}
+
+/// Every prime of the oracle lies in one of our families, every family holds a prime of its
+/// own dimension, and no prime is larger than the family it lies in.
+void compare_with_singular(const Arm& a) {
+  if (std::system("Singular --version > /dev/null 2>&1") != 0) {
+    BOOST_TEST_MESSAGE("the Singular program is not installed: oracle skipped");
+    return;
+  }
+  const auto primes = singular_primes(a, symbolic::minors_jacobian(*a.kin, a.rows));
+  BOOST_REQUIRE(!primes.empty());
+  BOOST_TEST_MESSAGE(a.chain->name << ": " << primes.size() << " primes from the Singular program, "
+                                   << a.set.components.size() << " families");
+  std::vector<int> top(a.set.components.size(), -1);
+  for (const auto& [dim, family] : primes) {
+    BOOST_TEST(family >= 0,
+               a.chain->name << ": a prime of dimension " << dim << " outside every family");
+    if (family < 0) continue;
+    BOOST_TEST(dim <= a.set.components[static_cast<std::size_t>(family)].dimension);
+    top[static_cast<std::size_t>(family)] = std::max(top[static_cast<std::size_t>(family)], dim);
+  }
+  for (std::size_t k = 0; k < top.size(); ++k)
+    BOOST_TEST(top[k] == a.set.components[k].dimension,
+               a.chain->name << ": family " << k << " has no prime of its dimension");
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(planar_3r_point_task) {
+  // Hand facts: a planar 3R positioning a point (2 x 3 J) loses rank exactly when all links are
+  // collinear (q2, q3 in {0, pi}); that set has dimension 1, codimension 2 = (2 - 1)(3 - 1).
+  Arm a = run(planar3r);
+  BOOST_TEST(a.set.rank == 2);
+  BOOST_TEST(a.set.complete);
+  BOOST_REQUIRE(a.set.components.size() == 1u);
+  const auto* c = find_component(a, {"sin(q2)", "sin(q3)"});
+  BOOST_REQUIRE(c != nullptr);
+  BOOST_TEST(c->dimension == 1);
+  BOOST_TEST(c->codimension == 2);
+  BOOST_TEST(c->rank_on_component == 1);
+  BOOST_TEST(c->expected_codimension == 2);
+  BOOST_TEST(c->witness_exact);
+  BOOST_TEST((c->joints == std::vector<int>{1, 2}));
+  check_numerically(a);
+  compare_with_singular(a);
+}
+
+BOOST_AUTO_TEST_CASE(spatial_4r_positioning) {
+  // 3 x 4 (a redundant positioning arm): against the Singular program's decomposition.
+  Arm a = run(iiwa_arm);
+  BOOST_TEST(a.set.rank == 3);
+  BOOST_TEST(a.set.complete);
+  BOOST_TEST(find_component(a, {"sin(q4)"}) != nullptr);  // stretched elbow
+  check_numerically(a);
+  compare_with_singular(a);
+}
+
+BOOST_AUTO_TEST_CASE(iiwa_srs_families) {
+  // Published S-R-S facts: elbow sin q4 = 0 (codimension 1, expected 2: non-generic), shoulder
+  // sin q2 = cos q3 = 0, wrist sin q6 = cos q5 = 0, double sin q2 = sin q6 = 0; q1, q7 free.
+  Arm a = run(iiwa);
+  if (a.set.components.size() != 4u) print(a);
+  BOOST_TEST(a.set.rank == 6);
+  BOOST_TEST(a.set.complete);
+  BOOST_TEST(a.set.components.size() == 4u);
+  const auto* elbow = find_component(a, {"sin(q4)"});
+  const auto* shoulder = find_component(a, {"sin(q2)", "cos(q3)"});
+  const auto* wrist = find_component(a, {"sin(q6)", "cos(q5)"});
+  const auto* both = find_component(a, {"sin(q2)", "sin(q6)"});
+  BOOST_REQUIRE(elbow != nullptr);
+  BOOST_REQUIRE(shoulder != nullptr);
+  BOOST_REQUIRE(wrist != nullptr);
+  BOOST_REQUIRE(both != nullptr);
+  BOOST_TEST(elbow->codimension == 1);
+  BOOST_TEST(elbow->expected_codimension == 2);
+  BOOST_TEST(elbow->codimension_one);
+  for (const auto* c : {shoulder, wrist, both}) {
+    BOOST_TEST(c->codimension == 2);
+    BOOST_TEST(c->expected_codimension == 2);
+  }
+  for (const auto& c : a.set.components) {
+    BOOST_TEST(c.rank_on_component == 5);
+    BOOST_TEST(c.witness_exact);
+    BOOST_TEST((c.real == std::optional<bool>(true)));
+  }
+  // Rank 4 at q2 = q4 = q6 = 0 (numeric, independent Jacobian).
+  BOOST_TEST(numeric_rank(numeric_jacobian(a, {0.3, 0, -0.7, 0, 1.1, 0, 0.2})) == 4);
+  check_numerically(a);
+  BOOST_TEST(check_complete_on_slices(a) > 0);
+  BOOST_TEST(a.seconds < 10.0);  // about 0.05 s on one core; loose for sanitizer runs
+}
+
+BOOST_AUTO_TEST_CASE(youbot_more_rows_than_joints) {
+  // 6 x 5: the rank-4 set. The elbow (sin q3 = 0: links 2 and 3 in line) has codimension 1,
+  // below the expected (6 - 4)(5 - 4) = 2.
+  Arm a = run(youbot);
+  BOOST_TEST(a.set.rank == 5);
+  BOOST_TEST(a.set.complete);
+  const auto* elbow = find_component(a, {"sin(q3)"});
+  BOOST_REQUIRE(elbow != nullptr);
+  BOOST_TEST(elbow->codimension == 1);
+  BOOST_TEST(elbow->rank_on_component == 4);
+  BOOST_TEST(elbow->expected_codimension == 2);
+  BOOST_TEST(a.set.components.size() >= 2u);
+  check_numerically(a);
+  BOOST_TEST(check_complete_on_slices(a) > 0);
+}
+
+// Its own ctest entry (singular_set_offset_arms), so that each stays short under sanitizers.
+BOOST_AUTO_TEST_CASE(panda_and_gen3_offset_arms, *boost::unit_test::disabled()) {
+  // No published families to compare with: every family is checked numerically (witness rank,
+  // random points singular), and singular points found on two-joint slices lie on families.
+  for (const char* yaml : {static_cast<const char*>(nullptr), gen3}) {
+    Arm a = yaml ? run(yaml) : run_chain(builtin("panda"));
+    BOOST_TEST(a.set.rank == 6);
+    BOOST_TEST(a.set.complete);
+    BOOST_TEST(!a.set.components.empty());
+    for (const auto& c : a.set.components) BOOST_TEST(c.codimension <= 2);  // Eagon-Northcott
+    check_numerically(a, 1);
+    BOOST_TEST(check_complete_on_slices(a, 2) > 0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(scara_spatial_task) {
+  // 6 x 4 with all axes vertical: wx, wy rows vanish; rank 4 generically, 3 at sin q2 = 0.
+  Arm a = run_chain(builtin("scara-rrpr"),
+                    std::vector<TaskRow>(all_task_rows.begin(), all_task_rows.end()));
+  BOOST_TEST(a.set.rank == 4);
+  BOOST_REQUIRE(a.set.components.size() == 1u);
+  const auto* c = find_component(a, {"sin(q2)"});
+  BOOST_REQUIRE(c != nullptr);
+  BOOST_TEST(c->rank_on_component == 3);
+  BOOST_TEST(c->expected_codimension == 3);
+  BOOST_TEST(c->witness_exact);
+}
+
+BOOST_AUTO_TEST_CASE(budget_gives_incomplete) {
+  // A budget of a few Groebner bases stops the decomposition: complete = false, said in method.
+  Chain chain = parse_dh(iiwa, "iiwa.yaml");
+  symbolic::TrigRing ring(chain);
+  symbolic::Kinematics kin(chain, ring);
+  const auto rows = symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0));
+  symbolic::SingularSetOptions options;
+  options.values = chain.parameter_values();
+  options.max_groebner_bases = 5;
+  const auto set = symbolic::singular_set(symbolic::minors_jacobian(kin, rows), ring, options);
+  BOOST_TEST(!set.complete);
+  BOOST_TEST(set.method.find("budget") != std::string::npos);
+  BOOST_TEST(set.groebner_bases <= 5);
+}
+
+BOOST_AUTO_TEST_CASE(deadline_is_a_limit_error) {
+  Chain chain = parse_dh(iiwa, "iiwa.yaml");
+  symbolic::TrigRing ring(chain);
+  symbolic::Kinematics kin(chain, ring);
+  const auto rows = symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0));
+  symbolic::SingularSetOptions options;
+  options.values = chain.parameter_values();
+  options.deadline = std::chrono::steady_clock::now();
+  BOOST_CHECK_THROW(symbolic::singular_set(symbolic::minors_jacobian(kin, rows), ring, options),
+                    LimitError);
+}
+
+BOOST_AUTO_TEST_CASE(free_parameter_is_refused) {
+  Chain chain = parse_dh(planar3r, "p.yaml");
+  symbolic::TrigRing ring(chain);
+  symbolic::Kinematics kin(chain, ring);
+  const auto rows = symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0));
+  BOOST_CHECK_THROW(symbolic::singular_set(symbolic::minors_jacobian(kin, rows), ring),
+                    std::invalid_argument);
+}
+
+// Seven-joint arms with offsets (seconds each): run with --run_test=explore to print them.
+BOOST_AUTO_TEST_CASE(explore, *boost::unit_test::disabled()) {
+  print(run(planar3r));
+  print(run(iiwa));
+  print(run(youbot));
+  print(run_chain(builtin("scara-rrpr"),
+                  std::vector<TaskRow>(all_task_rows.begin(), all_task_rows.end())));
+  print(run(gen3));
+  print(run_chain(builtin("panda")));
+}
