@@ -4,6 +4,7 @@
 add_library(singscope_pipeline
   pipeline.cpp
   pipeline_genericity.cpp
+  pipeline_singular_set.cpp
   pipeline_numeric.cpp
   pipeline_parallel.cpp
   pipeline_dh_equivalent.cpp

@@ -126,6 +126,8 @@ Analysis analyze(const Chain& input, const AnalyzeOptions& options) {
     deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                         std::chrono::duration<double>(options.timeout_seconds));
   const symbolic::GenericityAnalysis genericity = detail::add_genericity(a, chain, ring, kin, det, deadline);
+  symbolic::set_stage("the singular set");
+  detail::add_singular_set(a, chain, ring, kin, det, deadline);
   a.timings.genericity_seconds = seconds_since(tg);
 
   if (options.numeric && !det.degenerate && deadline && std::chrono::steady_clock::now() >= *deadline) {

@@ -20,6 +20,12 @@ symbolic::GenericityAnalysis add_genericity(Analysis& a, const Chain& chain, con
                                             const symbolic::DeterminantAnalysis& det,
                                             const symbolic::Deadline& deadline);
 
+/// The singular set of a non-square Jacobian (CONTRACT 9) and the whole arm's genericity entry
+/// from its families' codimensions.
+void add_singular_set(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
+                      const symbolic::Kinematics& kin, const symbolic::DeterminantAnalysis& det,
+                      const symbolic::Deadline& deadline);
+
 /// SVD sampling, two-way agreement, degenerate directions and (optionally) the slice pictures.
 void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
                  const symbolic::DeterminantAnalysis& det, const symbolic::GenericityAnalysis& genericity,

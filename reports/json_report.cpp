@@ -550,7 +550,7 @@ GenericityReport read_genericity(const Node& node) {
     const std::string part = node.at("part").string();
     const auto parsed_part = genericity_part_from_string(part);
     if (!parsed_part)
-      node.at("part").fail("expected whole arm, positioning part, orienting part or whole arm (corank-1 test), got \"" +
+      node.at("part").fail("expected whole arm, positioning part, orienting part, whole arm (corank-1 test) or whole arm (codimension count), got \"" +
                            part + "\"");
     g.part = *parsed_part;
   }

@@ -168,17 +168,17 @@ void singular_set_section(std::string& out, const Analysis& a) {
   if (!a.singular_set) return;
   const SingularSetReport& s = *a.singular_set;
   out += "\nSingular set\n  " + detail::singular_set_summary(s) + "\n";
-  std::vector<std::vector<std::string>> rows{{"", "equations", "dim", "codim", "expected", "rank", "real", "class"}};
+  std::vector<std::vector<std::string>> rows{{"", "dim", "codim", "expected", "rank", "real", "class"}};
   for (std::size_t i = 0; i < s.components.size(); ++i) {
     const auto& c = s.components[i];
-    rows.push_back({"F" + std::to_string(i + 1), join(c.equations, ", "), std::to_string(c.dimension),
-                    std::to_string(c.codimension), std::to_string(c.expected_codimension),
-                    std::to_string(c.rank_on_component), detail::component_real_text(c), std::string(to_string(c.klass))});
+    rows.push_back({"F" + std::to_string(i + 1), std::to_string(c.dimension), std::to_string(c.codimension),
+                    std::to_string(c.expected_codimension), std::to_string(c.rank_on_component),
+                    detail::component_real_text(c), std::string(to_string(c.klass))});
   }
   out += detail::aligned_table(rows, "  ");
   for (std::size_t i = 0; i < s.components.size(); ++i) {
     const auto& c = s.components[i];
-    out += "  F" + std::to_string(i + 1) + ": " + c.meaning + "\n";
+    out += "  F" + std::to_string(i + 1) + ": " + join(c.equations, " = 0, ") + " = 0\n      " + c.meaning + "\n";
     const std::string w = detail::component_witness_text(c, a.manipulator.variables);
     if (!w.empty()) out += "      witness" + std::string(c.witness_exact ? " (exact)" : "") + ": " + w + "\n";
   }

@@ -7,6 +7,7 @@ add_library(singscope_symbolic
   rank_strata.cpp
   decoupling.cpp
   genericity_analysis.cpp
+  component_geometry.cpp
   trig_ring.cpp
   ring_arithmetic.cpp
   kinematics.cpp

@@ -43,11 +43,12 @@ constexpr std::array<std::pair<FactorClass, std::string_view>, 9> kClasses{{
     {FactorClass::combined, "combined"},
 }};
 
-constexpr std::array<std::pair<GenericityPart, std::string_view>, 4> kParts{{
+constexpr std::array<std::pair<GenericityPart, std::string_view>, 5> kParts{{
     {GenericityPart::whole_arm, "whole arm"},
     {GenericityPart::positioning, "positioning part"},
     {GenericityPart::orienting, "orienting part"},
     {GenericityPart::whole_arm_corank1, "whole arm (corank-1 test)"},
+    {GenericityPart::whole_arm_codimension, "whole arm (codimension count)"},
 }};
 
 }  // namespace

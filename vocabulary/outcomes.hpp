@@ -43,10 +43,11 @@ std::optional<FactorClass> factor_class_from_string(std::string_view text);
 
 /// Which sub-manipulator a genericity entry is about (Pai & Leu: the whole 3-joint arm, or the
 /// two halves of a 6R arm with a spherical wrist, Appendix B; the corank-1 test on any other
-/// square arm).
-enum class GenericityPart { whole_arm, positioning, orienting, whole_arm_corank1 };
+/// square arm; the codimension count of the singular set's families on a non-square one).
+enum class GenericityPart { whole_arm, positioning, orienting, whole_arm_corank1, whole_arm_codimension };
 
-/// "whole arm", "positioning part", "orienting part", "whole arm (corank-1 test)".
+/// "whole arm", "positioning part", "orienting part", "whole arm (corank-1 test)",
+/// "whole arm (codimension count)".
 std::string_view to_string(GenericityPart part);
 std::optional<GenericityPart> genericity_part_from_string(std::string_view text);
 

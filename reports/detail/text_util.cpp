@@ -172,6 +172,10 @@ std::string genericity_explanation(const GenericityReport& g) {
       return who + " is generic: wherever det J = 0 its gradient is non-zero, so the singular set is a smooth " +
              (g.joints.size() == 3 ? "surface." : "hypersurface of the joint space.");
     case VerdictKind::non_generic:
+      if (g.part == GenericityPart::whole_arm_codimension)
+        return who + " is non-generic: J loses rank on a family of configurations of lower codimension than " +
+               "Pai & Leu's count allows a generic arm" +
+               (g.witness_rank ? " (rank " + std::to_string(*g.witness_rank) + " at the witness)" : std::string()) + ".";
       return who + " is non-generic: at the witness det J and its gradient vanish together" +
              (g.witness_rank ? ", and the rank of J drops to " + std::to_string(*g.witness_rank) : std::string()) +
              (g.witness_inside_limits ? (*g.witness_inside_limits ? "; this happens inside the joint limits"

@@ -32,6 +32,13 @@ BOOST_AUTO_TEST_CASE(every_catalogue_arm_reports_valid_json_with_numeric_agreeme
       const auto j = nlohmann::json::parse(r.out);
       BOOST_TEST(j["schema"] == "singscope.report/1");
       BOOST_TEST(j["manipulator"]["joints"].get<int>() == e.joints);
+      // A non-square Jacobian carries its singular set (CONTRACT 9), each real family with a witness.
+      if (!j["determinant"]["square"].get<bool>()) {
+        BOOST_TEST_REQUIRE(j.contains("singular_set"));
+        BOOST_TEST(!j["singular_set"]["components"].empty());
+        for (const auto& c : j["singular_set"]["components"])
+          if (c["real"] == true) BOOST_TEST(!c["witness"].empty());
+      }
       // Non-square arms (panda) too: their samples are explained by the maximal minors' zero set.
       if (j.contains("numeric")) {
         BOOST_TEST(j["numeric"]["unexplained_near_singular"].get<long>() == 0);
@@ -74,6 +81,8 @@ BOOST_AUTO_TEST_CASE(arms_with_fewer_joints_than_task_rows_are_analysed_and_chec
       BOOST_TEST(j["numeric"]["near_singular"].get<long>() > 0);
       BOOST_TEST(j["numeric"]["unexplained_near_singular"].get<long>() == 0);
       BOOST_TEST(j["numeric"]["spurious_factors"].get<long>() == 0);
+      BOOST_TEST_REQUIRE(j.contains("singular_set"));
+      BOOST_TEST(j["singular_set"]["rank"].get<int>() == std::min(6, j["manipulator"]["joints"].get<int>()));
     }
     const SplitResult c = run_singscope("check " + robot + " --require not-degenerate --require agreement --samples 3000", dir);
     BOOST_TEST(c.status == 0, robot << ": " << c.out << c.err);
@@ -84,6 +93,32 @@ BOOST_AUTO_TEST_CASE(arms_with_fewer_joints_than_task_rows_are_analysed_and_chec
 // processes printed the same report differently (orthogonal3r's certificate polynomial,
 // planar2r's degenerate conditions, the delta's det Jx) about one run in two. Four processes
 // per arm must agree byte for byte.
+// The youBot-class 5R arm's stretched elbow sin(q3) = 0 has codimension 1 where a generic 6 x 5
+// Jacobian loses rank on a set of codimension (6 - 4)(5 - 4) = 2: non-generic by the count, and
+// `check --require generic` says so; the witness has rank 4 (exact rank at an exact witness).
+BOOST_AUTO_TEST_CASE(five_joint_arm_is_non_generic_by_its_singular_set) {
+  ScratchDir dir("singscope-e2e-5r");
+  const std::string youbot = quoted(source_dir() / "tests/cli/arms/youbot-arm.yaml");
+  const SplitResult r = run_singscope("analyze " + youbot + " --format json --no-numeric", dir);
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& f1 = j["singular_set"]["components"][0];
+  BOOST_TEST(f1["equations"][0] == "sin(q3)");
+  BOOST_TEST(f1["codimension"] == 1);
+  BOOST_TEST(f1["expected_codimension"] == 2);
+  BOOST_TEST(f1["class"] == "elbow");
+  bool whole = false;
+  for (const auto& g : j["genericity"])
+    if (g["part"] == "whole arm (codimension count)") {
+      whole = true;
+      BOOST_TEST(g["verdict"] == "non-generic");
+      BOOST_TEST(g["witness_rank"] == 4);
+    }
+  BOOST_TEST(whole);
+  const SplitResult c = run_singscope("check " + youbot + " --require generic --no-numeric", dir);
+  BOOST_TEST(c.status == 1, c.out << c.err);
+}
+
 BOOST_AUTO_TEST_CASE(reports_are_identical_from_one_process_to_the_next) {
   ScratchDir dir("singscope-e2e-repeat");
   for (const std::string robot : {"orthogonal3r", "planar2r", "elbow", "delta"}) {

@@ -265,6 +265,7 @@ inline Analysis redundant7() {
   set.components = {e, sh};
   a.singular_set = set;
   GenericityReport whole;
+  whole.part = GenericityPart::whole_arm_codimension;
   whole.joints = m.variables;
   whole.task = "spatial";
   whole.verdict = VerdictKind::non_generic;

@@ -54,7 +54,7 @@ BOOST_AUTO_TEST_CASE(markdown_snapshots) {
 BOOST_AUTO_TEST_CASE(singular_set_section_in_text_and_markdown) {
   const std::string text = render_text(redundant7());
   BOOST_TEST(text.find("Singular set\n  Where J has rank below 6: 2 families, the complete list.") != std::string::npos, text);
-  BOOST_TEST(text.find("sin(q2), cos(q3)") != std::string::npos);
+  BOOST_TEST(text.find("F2: sin(q2) = 0, cos(q3) = 0") != std::string::npos, text);
   BOOST_TEST(text.find("witness (exact): q1 = 0, q4 = 0") != std::string::npos);
   const std::string md = render_markdown(redundant7());
   BOOST_TEST(md.find("## Singular set") != std::string::npos);

@@ -115,7 +115,8 @@ BOOST_AUTO_TEST_CASE(outcome_spellings_read_back) {
                         FactorClass::inverse, FactorClass::direct, FactorClass::combined})
     BOOST_TEST((factor_class_from_string(to_string(c)) == c));
   for (GenericityPart p : {GenericityPart::whole_arm, GenericityPart::positioning,
-                           GenericityPart::orienting, GenericityPart::whole_arm_corank1})
+                           GenericityPart::orienting, GenericityPart::whole_arm_corank1,
+                           GenericityPart::whole_arm_codimension})
     BOOST_TEST((genericity_part_from_string(to_string(p)) == p));
   BOOST_TEST(to_string(VerdictKind::non_generic) == "non-generic");
   BOOST_TEST(!verdict_from_string("maybe").has_value());

@@ -330,6 +330,14 @@ BOOST_AUTO_TEST_CASE(catalogue_is_decided_everywhere) {
     const Analysis a = run(builtin(name));
     for (const auto& g : a.genericity) {
       BOOST_TEST_MESSAGE(name << ": " << describe(g));
+      // A redundant arm whose families all have their expected codimension stays undecided until
+      // transversality to the rank strata is tested (the Panda); it must say exactly that.
+      if (g.part == GenericityPart::whole_arm_codimension && g.verdict == VerdictKind::undecided) {
+        BOOST_TEST(g.method.find("transversality to the rank strata is not tested") != std::string::npos, describe(g));
+        BOOST_TEST_REQUIRE(a.singular_set.has_value());
+        BOOST_TEST(a.singular_set->complete);
+        continue;
+      }
       BOOST_TEST(g.verdict != VerdictKind::undecided, name << ": " << describe(g));
     }
     for (const auto& n : a.notes) BOOST_TEST_MESSAGE(name << " note: " << n);

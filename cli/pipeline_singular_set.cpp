@@ -1,0 +1,153 @@
+// Singular-set section of a non-square arm's report: symbolic::singular_set decomposes
+// {rank J < full}, this file copies the families into the report with their meaning (the
+// factor's class for a codimension-one family, collinear axes at the witness for the others)
+// and adds the whole arm's genericity entry from Pai & Leu's codimension count.
+#include <algorithm>
+
+#include "cli/pipeline_detail.hpp"
+#include "manipulators/errors.hpp"
+#include "symbolic/component_geometry.hpp"
+#include "symbolic/compound_angles.hpp"
+#include "symbolic/rank_strata.hpp"
+#include "symbolic/singular_set.hpp"
+
+namespace singscope::pipeline::detail {
+
+namespace {
+
+/// Class and meaning of one family.
+void describe(SingularComponentReport& out, const symbolic::SingularComponent& c,
+              const Chain& chain, const symbolic::TrigRing& ring, const symbolic::Kinematics& kin,
+              const symbolic::DeterminantAnalysis& det) {
+  if (c.codimension_one && c.equations.size() == 1) {
+    for (const auto& f : det.factors)
+      if (ring.normal_form(f.expression - c.equations[0]).is_zero() ||
+          ring.normal_form(f.expression + c.equations[0]).is_zero()) {
+        out.klass = f.klass;
+        out.meaning = f.meaning;
+        return;
+      }
+  }
+  if (c.witness) {
+    if (const auto pair =
+            symbolic::collinear_revolute_axes(kin, c.witness->point, c.witness->exact)) {
+      out.klass = FactorClass::wrist;
+      out.meaning = "the axes of " + chain.joints[static_cast<std::size_t>(pair->first)].variable +
+                    " and " + chain.joints[static_cast<std::size_t>(pair->second)].variable +
+                    " are collinear at the witness" + (c.witness->exact ? "" : " (to 20 digits)") +
+                    ", so the two joints turn the tool about the same line";
+      return;
+    }
+  }
+  out.klass = FactorClass::coupled;
+  out.meaning =
+      c.witness
+          ? "J drops to rank " + std::to_string(c.rank_on_component) +
+                " without two collinear revolute axes at the witness (a coupled loss of mobility)"
+          : "no real point of this family was found";
+}
+
+SingularComponentReport report_of(const symbolic::SingularComponent& c, const Chain& chain,
+                                  const symbolic::TrigRing& ring, const symbolic::Kinematics& kin,
+                                  const symbolic::DeterminantAnalysis& det) {
+  SingularComponentReport r;
+  for (const GiNaC::ex& e : c.equations)
+    r.equations.push_back(text_of(symbolic::compact_angles(e, ring)).text);
+  r.dimension = c.dimension;
+  r.codimension = c.codimension;
+  r.expected_codimension = c.expected_codimension;
+  r.rank_on_component = c.rank_on_component;
+  r.real = c.real;
+  if (c.witness)
+    for (const auto& w : c.witness->values) r.witness[w.joint] = w.text;
+  r.witness_exact = c.witness_exact;
+  for (int j : c.joints) r.joints.push_back(chain.joints[static_cast<std::size_t>(j)].variable);
+  describe(r, c, chain, ring, kin, det);
+  return r;
+}
+
+/// Pai & Leu's count on the whole arm: a real family of codimension below (rows - r)(cols - r)
+/// makes it non-generic; otherwise transversality is not tested, so no `generic` is claimed.
+GenericityReport whole_arm_entry(const symbolic::SingularSet& set, const SingularSetReport& report,
+                                 const Chain& chain, const std::string& task) {
+  GenericityReport g;
+  g.part = GenericityPart::whole_arm_codimension;
+  g.task = task;
+  for (const Joint& j : chain.joints) g.joints.push_back(j.variable);
+  for (std::size_t i = 0; i < set.components.size(); ++i) {
+    const auto& c = set.components[i];
+    if (c.real.value_or(false) && c.witness && c.codimension < c.expected_codimension) {
+      g.verdict = VerdictKind::non_generic;
+      g.witness = report.components[i].witness;
+      g.witness_rank = c.rank_on_component;
+      g.method = "the singular-set family " +
+                 [&] {
+                   std::string eq;
+                   for (const auto& e : report.components[i].equations)
+                     eq += (eq.empty() ? "" : ", ") + e + " = 0";
+                   return eq;
+                 }() +
+                 " has codimension " + std::to_string(c.codimension) + ", below the " +
+                 std::to_string(c.expected_codimension) + " Pai & Leu's count gives a generic " +
+                 std::to_string(set.rows) + " x " + std::to_string(set.cols) +
+                 " Jacobian at rank " + std::to_string(c.rank_on_component) +
+                 " (dimension by Groebner basis, witness checked)";
+      break;
+    }
+  }
+  if (g.verdict != VerdictKind::non_generic) {
+    g.verdict = VerdictKind::undecided;
+    g.method =
+        set.complete
+            ? "every family of the singular set has at least its expected codimension; "
+              "transversality to the rank strata is not tested yet, so genericity is not claimed"
+            : "the singular-set decomposition is incomplete (work limit), so no family count "
+              "decides genericity";
+  }
+  for (const auto& s : symbolic::rank_strata(set.cols, set.rows))
+    g.strata.push_back({s.rank, s.codimension, s.dimension, s.must_be_empty,
+                        g.witness_rank && *g.witness_rank == s.rank});
+  return g;
+}
+
+}  // namespace
+
+void add_singular_set(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
+                      const symbolic::Kinematics& kin, const symbolic::DeterminantAnalysis& det,
+                      const symbolic::Deadline& deadline) {
+  if (det.square || det.degenerate) return;
+  std::vector<std::string> missing;
+  for (const Parameter& p : chain.parameters)
+    if (!p.value) missing.push_back(p.name);
+  if (!missing.empty()) {
+    std::string names;
+    for (const auto& n : missing) names += (names.empty() ? "" : ", ") + n;
+    a.notes.push_back("singular set not computed: parameter(s) " + names +
+                      " have no value (the decomposition needs every length and angle)");
+    return;
+  }
+  symbolic::SingularSetOptions options;
+  options.values = chain.parameter_values();
+  options.deadline = deadline;
+  symbolic::SingularSet set;
+  try {
+    set = symbolic::singular_set(symbolic::minors_jacobian(kin, det.rows), ring, options);
+  } catch (const LimitError& e) {
+    a.notes.push_back(std::string("singular set not computed: limit reached: ") + e.what());
+    a.complete = false;
+    return;
+  } catch (const std::invalid_argument& e) {
+    a.notes.push_back(std::string("singular set not computed: ") + e.what());
+    return;
+  }
+  SingularSetReport report;
+  report.rank = set.rank;
+  report.complete = set.complete;
+  report.method = set.method;
+  for (const auto& c : set.components)
+    report.components.push_back(report_of(c, chain, ring, kin, det));
+  a.genericity.push_back(whole_arm_entry(set, report, chain, task_name(det.rows)));
+  a.singular_set = std::move(report);
+}
+
+}  // namespace singscope::pipeline::detail
