@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "manipulators/catalogue.hpp"
@@ -166,6 +167,63 @@ double value(const GiNaC::ex& e, const GiNaC::exmap& m) {
   return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e.subs(m))).to_double();
 }
 
+/// A polynomial in the joints' cos/sin evaluated in doubles (GiNaC's subs is slow in loops).
+class FastPolynomial {
+ public:
+  FastPolynomial(const Arm& a, const GiNaC::ex& e) {
+    std::map<GiNaC::ex, int, GiNaC::ex_is_less> index;
+    for (const symbolic::TrigVariable& t : a.ring->trig_variables()) {
+      if (t.joint < 0) continue;
+      index[t.cos] = 2 * t.joint;
+      index[t.sin] = 2 * t.joint + 1;
+    }
+    const GiNaC::ex x = e.expand();
+    auto add_term = [&](const GiNaC::ex& term) {
+      Term out;
+      auto absorb = [&](const GiNaC::ex& f) {
+        if (GiNaC::is_a<GiNaC::numeric>(f)) {
+          out.coefficient *= GiNaC::ex_to<GiNaC::numeric>(f).to_double();
+        } else if (GiNaC::is_a<GiNaC::power>(f)) {
+          out.powers.emplace_back(index.at(f.op(0)),
+                                  GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_int());
+        } else {
+          out.powers.emplace_back(index.at(f), 1);
+        }
+      };
+      if (GiNaC::is_a<GiNaC::mul>(term))
+        for (const auto& f : term) absorb(f);
+      else
+        absorb(term);
+      terms_.push_back(std::move(out));
+    };
+    if (GiNaC::is_a<GiNaC::add>(x))
+      for (const auto& t : x) add_term(t);
+    else if (!x.is_zero())
+      add_term(x);
+  }
+  double operator()(const std::vector<double>& q) const {
+    std::vector<double> cs(2 * q.size());
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      cs[2 * j] = std::cos(q[j]);
+      cs[2 * j + 1] = std::sin(q[j]);
+    }
+    double sum = 0;
+    for (const auto& t : terms_) {
+      double p = t.coefficient;
+      for (const auto& [i, k] : t.powers) p *= std::pow(cs[static_cast<std::size_t>(i)], k);
+      sum += p;
+    }
+    return sum;
+  }
+
+ private:
+  struct Term {
+    double coefficient = 1;
+    std::vector<std::pair<int, int>> powers;
+  };
+  std::vector<Term> terms_;
+};
+
 /// A random point of V(equations) found by Gauss-Newton with finite differences from a random
 /// start (the test's own projection, independent of the witness search); nullopt if none.
 double coefficient_scale(const Arm& a, const GiNaC::ex& e);
@@ -173,8 +231,8 @@ double coefficient_scale(const Arm& a, const GiNaC::ex& e);
 std::optional<std::vector<double>> random_point_on(const Arm& a,
                                                    const std::vector<GiNaC::ex>& given,
                                                    std::mt19937_64& rng) {
-  std::vector<GiNaC::ex> equations;  // scaled to largest coefficient 1
-  for (const auto& e : given) equations.push_back(e / coefficient_scale(a, e));
+  std::vector<FastPolynomial> equations;  // scaled to largest coefficient 1
+  for (const auto& e : given) equations.emplace_back(a, e / coefficient_scale(a, e));
   const std::size_t n = a.chain->size();
   std::uniform_real_distribution<double> angle(-3.1, 3.1);
   for (int attempt = 0; attempt < 20; ++attempt) {
@@ -184,12 +242,12 @@ std::optional<std::vector<double>> random_point_on(const Arm& a,
       Eigen::VectorXd f(static_cast<Eigen::Index>(equations.size()));
       Eigen::MatrixXd d(static_cast<Eigen::Index>(equations.size()), static_cast<Eigen::Index>(n));
       for (std::size_t i = 0; i < equations.size(); ++i) {
-        f(static_cast<Eigen::Index>(i)) = value(equations[i], point_of(a, q));
+        f(static_cast<Eigen::Index>(i)) = equations[i](q);
         for (std::size_t j = 0; j < n; ++j) {
           std::vector<double> h = q;
           h[j] += 1e-7;
           d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-              (value(equations[i], point_of(a, h)) - f(static_cast<Eigen::Index>(i))) / 1e-7;
+              (equations[i](h) - f(static_cast<Eigen::Index>(i))) / 1e-7;
         }
       }
       if (f.norm() < 1e-11) return q;
@@ -285,6 +343,11 @@ int check_complete_on_slices(const Arm& a, int grid = 4) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> angle(-3.1, 3.1);
   const std::size_t n = a.chain->size();
+  std::vector<std::vector<FastPolynomial>> families;  // equations scaled to largest coefficient 1
+  for (const auto& c : a.set.components) {
+    families.emplace_back();
+    for (const auto& e : c.equations) families.back().emplace_back(a, e / coefficient_scale(a, e));
+  }
   int found = 0;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t k = i + 1; k < n; ++k) {
@@ -315,16 +378,14 @@ int check_complete_on_slices(const Arm& a, int grid = 4) {
             const Eigen::VectorXd step = d.completeOrthogonalDecomposition().solve(-f);
             q[i] += step(0);
             q[k] += step(1);
+            if (it == 12 && f.norm() > 1e-4) break;  // not approaching a singular point
           }
           if (!converged) continue;
           ++found;
-          const GiNaC::exmap m = point_of(a, q);
-          const bool explained =
-              std::any_of(a.set.components.begin(), a.set.components.end(), [&](const auto& c) {
-                return std::all_of(c.equations.begin(), c.equations.end(), [&](const GiNaC::ex& e) {
-                  return std::abs(value(e, m)) <= 1e-4 * coefficient_scale(a, e);
-                });
-              });
+          const bool explained = std::any_of(families.begin(), families.end(), [&](const auto& f) {
+            return std::all_of(f.begin(), f.end(),
+                               [&](const FastPolynomial& e) { return std::abs(e(q)) <= 1e-4; });
+          });
           std::ostringstream where;
           for (double x : q) where << " " << x;
           BOOST_TEST(explained, a.chain->name << ": a singular point on the slice of joints "
@@ -536,20 +597,24 @@ BOOST_AUTO_TEST_CASE(youbot_more_rows_than_joints) {
   BOOST_TEST(check_complete_on_slices(a) > 0);
 }
 
-// Its own ctest entry (singular_set_offset_arms), so that each stays short under sanitizers.
-BOOST_AUTO_TEST_CASE(panda_and_gen3_offset_arms, *boost::unit_test::disabled()) {
-  // No published families to compare with: every family is checked numerically (witness rank,
-  // random points singular), and singular points found on two-joint slices lie on families.
-  for (const char* yaml : {static_cast<const char*>(nullptr), gen3}) {
-    Arm a = yaml ? run(yaml) : run_chain(builtin("panda"));
-    BOOST_TEST(a.set.rank == 6);
-    BOOST_TEST(a.set.complete);
-    BOOST_TEST(!a.set.components.empty());
-    for (const auto& c : a.set.components) BOOST_TEST(c.codimension <= 2);  // Eagon-Northcott
-    check_numerically(a, 1);
-    BOOST_TEST(check_complete_on_slices(a, 2) > 0);
-  }
+/// Arms with offsets, without published families to compare with: every family is checked
+/// numerically (witness rank, random points singular), and singular points found on two-joint
+/// slices must lie on families.
+void check_offset_arm(Arm a) {
+  BOOST_TEST(a.set.rank == 6);
+  BOOST_TEST(a.set.complete);
+  BOOST_TEST(!a.set.components.empty());
+  for (const auto& c : a.set.components) BOOST_TEST(c.codimension <= 2);  // Eagon-Northcott
+  check_numerically(a, 1);
+  BOOST_TEST(check_complete_on_slices(a, 2) > 0);
 }
+
+// Each its own ctest entry (singular_set_panda, singular_set_gen3), so that every entry stays
+// short under sanitizers.
+BOOST_AUTO_TEST_CASE(panda, *boost::unit_test::disabled()) {
+  check_offset_arm(run_chain(builtin("panda")));
+}
+BOOST_AUTO_TEST_CASE(kinova_gen3, *boost::unit_test::disabled()) { check_offset_arm(run(gen3)); }
 
 BOOST_AUTO_TEST_CASE(scara_spatial_task) {
   // 6 x 4 with all axes vertical: wx, wy rows vanish; rank 4 generically, 3 at sin q2 = 0.
