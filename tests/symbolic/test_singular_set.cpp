@@ -629,6 +629,19 @@ BOOST_AUTO_TEST_CASE(scara_spatial_task) {
   BOOST_TEST(c->witness_exact);
 }
 
+BOOST_AUTO_TEST_CASE(degenerate_task) {
+  // A planar arm asked for vz and wx: J is zero, every minor vanishes, the whole joint space is
+  // singular with rank 0 (checked at an exact witness).
+  Chain chain = parse_dh(planar3r, "p.yaml");
+  chain.task = std::vector<TaskRow>{TaskRow::vz, TaskRow::wx};
+  Arm a = run_chain(std::move(chain));
+  BOOST_TEST(a.set.degenerate);
+  BOOST_REQUIRE(a.set.components.size() == 1u);
+  BOOST_TEST(a.set.components.front().dimension == 3);
+  BOOST_TEST(a.set.components.front().rank_on_component == 0);
+  BOOST_TEST(a.set.components.front().witness_exact);
+}
+
 BOOST_AUTO_TEST_CASE(budget_gives_incomplete) {
   // A budget of a few Groebner bases stops the decomposition: complete = false, said in method.
   Chain chain = parse_dh(iiwa, "iiwa.yaml");
