@@ -26,6 +26,7 @@ add_executable(singscope
   jacobian_verb.cpp
   list_verb.cpp
   sample_verb.cpp
+  path_verb.cpp
   watchdog.cpp
 )
 set_target_properties(singscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -53,6 +53,7 @@ add_library(singscope_manipulators
   dh_equivalent.cpp
   decimal_text.cpp
   urdf_writer.cpp
+  trajectory_file.cpp
   catalogue.cpp
   ${catalogue_cpp}
   parallel.cpp

@@ -6,6 +6,7 @@ add_library(singscope_numeric
   svd_sampling.cpp
   trig_polynomial_eval.cpp
   agreement.cpp
+  path_sampling.cpp
 )
 add_library(singscope::numeric ALIAS singscope_numeric)
 target_link_libraries(singscope_numeric

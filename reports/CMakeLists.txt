@@ -9,6 +9,7 @@ add_library(singscope_reports
   render.cpp
   svg_picture.cpp
   atomic_write.cpp
+  path_report.cpp
 )
 add_library(singscope::reports ALIAS singscope_reports)
 target_include_directories(singscope_reports PUBLIC

@@ -16,6 +16,8 @@ add_library(singscope_symbolic
   expression_text.cpp
   parallel_jacobians.cpp
   limits.cpp
+  enclosures.cpp
+  path_crossings.cpp
 )
 add_library(singscope::symbolic ALIAS singscope_symbolic)
 target_link_libraries(singscope_symbolic

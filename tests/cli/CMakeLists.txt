@@ -16,3 +16,7 @@ set_tests_properties(robustness PROPERTIES TIMEOUT 900)
 singscope_add_test(urdf_cli SOURCES test_urdf_cli.cpp LIBS singscope::reports nlohmann_json::nlohmann_json)
 target_compile_definitions(test_urdf_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
 add_dependencies(test_urdf_cli singscope)
+
+singscope_add_test(path_cli SOURCES test_path_cli.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_path_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+add_dependencies(test_path_cli singscope)

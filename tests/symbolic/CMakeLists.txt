@@ -27,3 +27,7 @@ if(TARGET singscope::pipeline)
   singscope_add_test(dh_equivalent SOURCES test_dh_equivalent.cpp
                      LIBS singscope::pipeline singscope::manipulators singscope::numeric Eigen3::Eigen)
 endif()
+if(TARGET singscope::symbolic)
+  singscope_add_test(path_crossings SOURCES test_path_crossings.cpp
+                     LIBS singscope::symbolic singscope::manipulators singscope::numeric Eigen3::Eigen)
+endif()
