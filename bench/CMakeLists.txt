@@ -24,3 +24,20 @@ target_include_directories(bench_genericity PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(bench_symbolic symbolic_bench.cpp)
 target_link_libraries(bench_symbolic PRIVATE singscope::symbolic benchmark::benchmark singscope::warnings)
 target_include_directories(bench_symbolic PRIVATE ${PROJECT_SOURCE_DIR})
+
+# bench_codegen: the header `singscope codegen puma560` writes (J + s_i + gradients + distances,
+# target <= 200 ns per call) next to KDL's Jacobian and Eigen's SVD, the per-cycle cost it replaces.
+set(puma_generated ${CMAKE_CURRENT_BINARY_DIR}/generated/puma560_generated.hpp)
+add_custom_command(OUTPUT ${puma_generated}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND $<TARGET_FILE:singscope> codegen puma560 --lang cpp --namespace puma560_generated -o ${puma_generated}
+  DEPENDS singscope
+  COMMENT "Generating the PUMA 560 header (singscope codegen)"
+  VERBATIM)
+add_executable(bench_codegen codegen_bench.cpp ${puma_generated})
+target_include_directories(bench_codegen PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(bench_codegen PRIVATE benchmark::benchmark Eigen3::Eigen singscope::warnings)
+if(OROCOS_KDL_FOUND)
+  target_link_libraries(bench_codegen PRIVATE PkgConfig::OROCOS_KDL)
+  target_compile_definitions(bench_codegen PRIVATE SINGSCOPE_BENCH_KDL EIGEN_MAX_ALIGN_BYTES=16)
+endif()

@@ -27,6 +27,7 @@ add_executable(singscope
   list_verb.cpp
   sample_verb.cpp
   path_verb.cpp
+  codegen_verb.cpp
   watchdog.cpp
 )
 set_target_properties(singscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -28,5 +28,7 @@ Verb add_sample_verb(CLI::App& app);
 Verb add_jacobian_verb(CLI::App& app);
 /// `singscope path ROBOT TRAJECTORY.csv`: a trajectory checked against the singular set.
 Verb add_path_verb(CLI::App& app);
+/// `singscope codegen ROBOT --lang cpp|c -o FILE`: a self-contained header of J and the s_i.
+Verb add_codegen_verb(CLI::App& app);
 
 }  // namespace singscope::cli

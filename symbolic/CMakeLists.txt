@@ -18,13 +18,17 @@ add_library(singscope_symbolic
   limits.cpp
   enclosures.cpp
   path_crossings.cpp
+  code_generation.cpp
 )
 add_library(singscope::symbolic ALIAS singscope_symbolic)
 target_link_libraries(singscope_symbolic
   PUBLIC singscope::manipulators
-  PRIVATE singscope::warnings singscope::flint)
+  PRIVATE singscope::warnings singscope::flint fmt::fmt)
 # ideal_singular.cpp is the one translation unit that sees libSingular (ideal.hpp); siInit needs
 # the path of libsingular-Singular.so at run time.
 target_link_libraries(singscope_symbolic PRIVATE PkgConfig::SINGULAR)
 set_source_files_properties(ideal_singular.cpp PROPERTIES
   COMPILE_DEFINITIONS "SINGSCOPE_SINGULAR_LIBRARY=\"${SINGULAR_MAIN_LIBRARY}\"")
+# GCC 12 warns -Wrestrict on std::string concatenation (a false positive fixed in GCC 13).
+set_source_files_properties(code_generation.cpp PROPERTIES COMPILE_OPTIONS
+  "$<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>")

@@ -20,3 +20,13 @@ add_dependencies(test_urdf_cli singscope)
 singscope_add_test(path_cli SOURCES test_path_cli.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_path_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
 add_dependencies(test_path_cli singscope)
+
+# Compiles the generated headers with the project's own compilers.
+enable_language(C)
+singscope_add_test(codegen SOURCES test_codegen.cpp
+                   LIBS singscope::symbolic singscope::numeric singscope::manipulators Eigen3::Eigen)
+target_compile_definitions(test_codegen PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>"
+                           SINGSCOPE_CXX="${CMAKE_CXX_COMPILER}" SINGSCOPE_CC="${CMAKE_C_COMPILER}")
+add_dependencies(test_codegen singscope)
+set_source_files_properties(test_codegen.cpp PROPERTIES COMPILE_OPTIONS
+  "$<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>")
