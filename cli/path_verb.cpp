@@ -133,7 +133,10 @@ int run_path(const RobotOptions& robot, const PathOptions& o) {
   report.manipulator = chain.name;
   report.trajectory = o.trajectory;
   report.waypoints = trajectory.waypoints.size();
-  for (const Joint& j : chain.joints) report.variables.push_back(j.variable);
+  for (const Joint& j : chain.joints) {
+    report.variables.push_back(j.variable);
+    report.joint_names.push_back(j.origin_axis ? j.origin_axis->name : "");
+  }
   for (const auto& f : det.factors) {
     functions.push_back(symbolic::prepare_crossing_function(f.expression, ring, chain));
     numeric_functions.push_back(symbolic::to_numeric_polynomial(f.expression, ring, chain));

@@ -74,6 +74,12 @@ std::string requirement_lines(const PathReport& r) {
 std::string render_path_text(const PathReport& r) {
   std::string out = fmt::format("singscope path: {} along {} ({} waypoints, {} segments)\n",
                                 r.manipulator, r.trajectory, r.waypoints, r.segments.size());
+  std::string names;
+  for (std::size_t j = 0; j < r.variables.size() && j < r.joint_names.size(); ++j)
+    if (!r.joint_names[j].empty())
+      names +=
+          fmt::format("{}{} = {}", names.empty() ? "" : ", ", r.variables[j], r.joint_names[j]);
+  if (!names.empty()) out += "joints: " + names + "\n";
   out += "singularity functions:\n";
   for (std::size_t i = 0; i < r.factors.size(); ++i)
     out += fmt::format("  s{} = {}\n", i + 1, r.factors[i]);
@@ -109,6 +115,12 @@ std::string render_path_markdown(const PathReport& r) {
   std::string out =
       fmt::format("# Trajectory check: {}\n\nTrajectory `{}`: {} waypoints, {} segments.\n\n",
                   r.manipulator, r.trajectory, r.waypoints, r.segments.size());
+  std::string names;
+  for (std::size_t j = 0; j < r.variables.size() && j < r.joint_names.size(); ++j)
+    if (!r.joint_names[j].empty())
+      names +=
+          fmt::format("{}`{}` = `{}`", names.empty() ? "" : ", ", r.variables[j], r.joint_names[j]);
+  if (!names.empty()) out += "Joints: " + names + ".\n\n";
   out += "## Singularity functions\n\n| | function |\n| --- | --- |\n";
   for (std::size_t i = 0; i < r.factors.size(); ++i)
     out += fmt::format("| s{} | `{}` |\n", i + 1, r.factors[i]);
@@ -155,6 +167,9 @@ std::string render_path_json(const PathReport& r) {
   j["trajectory"] = r.trajectory;
   j["waypoints"] = r.waypoints;
   j["variables"] = r.variables;
+  if (std::any_of(r.joint_names.begin(), r.joint_names.end(),
+                  [](const std::string& s) { return !s.empty(); }))
+    j["joint_names"] = r.joint_names;
   j["factors"] = r.factors;
   auto finite = [](double v) {
     return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);

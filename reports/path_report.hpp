@@ -57,7 +57,8 @@ struct PathReport {
   std::string manipulator, trajectory;
   std::size_t waypoints = 0;
   std::vector<std::string> variables;
-  std::vector<std::string> factors;  ///< the singularity functions, expression syntax
+  std::vector<std::string> joint_names;  ///< URDF joint names per variable (empty entries: none)
+  std::vector<std::string> factors;      ///< the singularity functions, expression syntax
   std::vector<PathSegmentReport> segments;
   std::vector<PathSample> samples;  ///< for the picture
   std::vector<PathRequirementResult> requirements;

@@ -18,7 +18,8 @@ target_compile_definitions(test_urdf_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:si
 add_dependencies(test_urdf_cli singscope)
 
 singscope_add_test(path_cli SOURCES test_path_cli.cpp LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(test_path_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+target_compile_definitions(test_path_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>"
+                           SINGSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_path_cli singscope)
 
 # Compiles the generated headers with the project's own compilers.

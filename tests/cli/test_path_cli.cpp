@@ -148,3 +148,25 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_2_with_a_location_and_writes_nothing) {
   const Run bad_requirement = run("path planar3r '" + traj + "' --require margin -1");
   BOOST_TEST(bad_requirement.code == 2);
 }
+
+BOOST_AUTO_TEST_CASE(a_urdf_arm_takes_its_joint_names_in_the_header) {
+  // UR5: q5 goes -0.2 -> 0.3 (sin(q5) = 0 at s = 0.4), then q3 goes 1.2 -> -0.1 (sin(q3) = 0 at
+  // s = 12/13).
+  const std::string traj =
+      write_file("ur5.csv",
+                 "shoulder_pan_joint,shoulder_lift_joint,elbow_joint,wrist_1_joint,wrist_2_joint,"
+                 "wrist_3_joint\n"
+                 "0,-1,1,0,-0.2,0\n0.1,-1.1,1.2,0.1,0.3,0.1\n0.2,-1.2,-0.1,0.1,0.3,0.1\n");
+  const Run r = run("path '" SINGSCOPE_SOURCE_DIR "/manipulators/catalogue/urdf/ur5.urdf' '" +
+                    traj + "' --format json");
+  BOOST_TEST(r.code == 0, r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  BOOST_TEST(j["joint_names"][0] == "shoulder_pan_joint");
+  BOOST_REQUIRE_EQUAL(j["segments"][0]["crossings"].size(), 1u);
+  BOOST_TEST(j["segments"][0]["crossings"][0]["factor"] == "sin(q5)");
+  BOOST_TEST(std::fabs(j["segments"][0]["crossings"][0]["s"].get<double>() - 0.4) < 1e-12);
+  BOOST_REQUIRE_EQUAL(j["segments"][1]["crossings"].size(), 1u);
+  BOOST_TEST(j["segments"][1]["crossings"][0]["factor"] == "sin(q3)");
+  BOOST_TEST(std::fabs(j["segments"][1]["crossings"][0]["s"].get<double>() - 12.0 / 13.0) < 1e-12);
+  BOOST_TEST(j["segments"][1]["crossings"][0]["configuration"]["q3"] == "0");
+}
