@@ -155,6 +155,7 @@ int run_path(const RobotOptions& robot, const PathOptions& o) {
     for (std::size_t j = 0; j < n; ++j) q[k][j] = trajectory.waypoints[k][j].to_double();
   }
   numeric::PathWorkspace workspace(compiled);
+  double t_crossings = 0, t_approach = 0;
   std::vector<PathSample> samples;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto sample = [&](double x, double sigma, std::vector<double> distance) {
@@ -166,6 +167,7 @@ int run_path(const RobotOptions& robot, const PathOptions& o) {
     seg.from = static_cast<int>(k);
     seg.to = static_cast<int>(k + 1);
     const bool last = k + 2 == count;
+    const auto tc = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < functions.size(); ++i) {
       const symbolic::SegmentZeros z =
           symbolic::segment_zeros(functions[i], exact[k], exact[k + 1]);
@@ -190,8 +192,11 @@ int run_path(const RobotOptions& robot, const PathOptions& o) {
       for (const auto& u : z.undecided)
         seg.undecided.push_back({static_cast<int>(i), u.lower, u.upper, u.bound, u.why});
     }
+    const auto ta = std::chrono::steady_clock::now();
+    t_crossings += std::chrono::duration<double>(ta - tc).count();
     const numeric::SegmentApproach a =
         numeric::closest_approach(compiled, numeric_functions, q[k], q[k + 1], workspace);
+    t_approach += seconds_since(ta);
     seg.closest = {a.factor, a.s, a.distance, a.sigma_s, a.sigma_ratio};
     // A certified crossing (or a segment inside the singular set) is distance zero there.
     if (!seg.on_singular_set.empty())
@@ -308,9 +313,10 @@ int run_path(const RobotOptions& robot, const PathOptions& o) {
       if (!r.holds) std::cerr << "FAIL " << r.requirement << ": " << r.why << '\n';
   if (o.timings)
     std::cerr << fmt::format(
-        "timings: read {:.3f} s, symbolic {:.3f} s, segments {:.3f} s ({} segments x {} "
-        "functions)\n",
-        t_read, t_symbolic, report.seconds, report.segments.size(), functions.size());
+        "timings: read {:.3f} s, symbolic {:.3f} s, segments {:.3f} s ({} segments x {} functions; "
+        "crossings {:.3f} s, closest approach {:.3f} s)\n",
+        t_read, t_symbolic, report.seconds, report.segments.size(), functions.size(), t_crossings,
+        t_approach);
   return all_hold ? 0 : 1;
 }
 

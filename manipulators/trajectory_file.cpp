@@ -202,10 +202,13 @@ Trajectory parse_trajectory(const std::string& text, const std::string& file, co
         }
         if (found < 0) {
           fail(line_number, cell.column,
-               "'" + cell.text + "' is not a joint of " + chain.name +
-                   did_you_mean(cell.text, names) +
-                   " (the header names the joint variables, e.g. q1,...,q" + std::to_string(n) +
-                   (cell.text.empty() ? "; empty column name" : "") + ")");
+               cell.text.empty()
+                   ? "empty column name in the header; expected a joint variable, e.g. q1,...,q" +
+                         std::to_string(n)
+                   : "'" + cell.text + "' is not a joint of " + chain.name +
+                         did_you_mean(cell.text, names) +
+                         " (the header names the joint variables, e.g. q1,...,q" +
+                         std::to_string(n) + ")");
         } else if (seen[static_cast<std::size_t>(found)]++) {
           fail(line_number, cell.column, "joint '" + cell.text + "' appears twice in the header");
         }
@@ -239,7 +242,8 @@ Trajectory parse_trajectory(const std::string& text, const std::string& file, co
       if (!parse_decimal(cells[c].text, v)) {
         fail(line_number, cells[c].column,
              "'" + cells[c].text +
-                 "' is not a decimal number (radians, or metres for a prismatic joint)");
+                 "' is not a decimal number (radians, or metres for a prismatic joint; "
+                 "at most 400 digits and exponents up to 400)");
         ok = false;
         continue;
       }

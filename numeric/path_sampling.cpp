@@ -13,7 +13,7 @@ namespace singscope::numeric {
 namespace {
 
 constexpr double max_step = 0.05;  ///< radians of the fastest joint between samples
-constexpr int golden_steps = 12;   ///< bracket shrinks by 0.618^12 ~ 3e-3
+constexpr int golden_steps = 10;   ///< bracket shrinks by 0.618^10 ~ 8e-3
 constexpr int parabola_steps = 3;  ///< successive parabolic steps for sigma (each one SVD)
 
 void at(std::span<const double> a, std::span<const double> b, double s, std::vector<double>& q) {
@@ -43,10 +43,9 @@ std::pair<double, double> golden(G g, double lo, double hi, double s0, double g0
 // a step): sigma_min / sigma_max is smooth away from crossings of singular values, so a few
 // steps reach the minimum to the sampling's rounding; the best value seen is kept.
 template <class G>
-std::pair<double, double> parabolic(G g, double lo, double hi, double s0, double g0, double h) {
-  double a = std::max(lo, s0 - h), b = s0, c = std::min(hi, s0 + h);
-  if (a == b || b == c) return {s0, g0};
-  double fa = g(a), fb = g0, fc = g(c);
+std::pair<double, double> parabolic(G g, double a, double fa, double b, double fb, double c,
+                                    double fc) {
+  const double s0 = b, g0 = fb;
   std::pair<double, double> best{s0, g0};
   for (int i = 0; i < parabola_steps; ++i) {
     const double p = (b - a) * (b - a) * (fb - fc) - (b - c) * (b - c) * (fb - fa);
@@ -107,10 +106,13 @@ SegmentApproach closest_approach(const CompiledChain& chain,
   std::vector<double> best_s(nf, 0);
   out.sigma_ratio = std::numeric_limits<double>::infinity();
   int best_sigma_k = 0;
+  std::vector<double>& sigma = w.sigma;
+  sigma.resize(static_cast<std::size_t>(samples));
   for (int k = 0; k < samples; ++k) {
     const double s = static_cast<double>(k) / (samples - 1);
     at(a, b, s, w.q);
     const double r = sigma_ratio_at(chain, w.q, w);
+    sigma[static_cast<std::size_t>(k)] = r;
     if (r < out.sigma_ratio) out.sigma_ratio = r, out.sigma_s = s, best_sigma_k = k;
     if (k == 0) out.start_sigma_ratio = r;
     for (std::size_t i = 0; i < nf; ++i) {
@@ -125,12 +127,18 @@ SegmentApproach closest_approach(const CompiledChain& chain,
       at(a, b, s, w.q);
       return sigma_ratio_at(chain, w.q, w);
     };
-    const double s0 = best_sigma_k * h;
-    const auto best = parabolic(g, 0.0, 1.0, s0, out.sigma_ratio, h);
-    out.sigma_s = best.first, out.sigma_ratio = best.second;
+    // The best sample and its neighbours (at an end of the segment: the two nearest inside).
+    const int mid = std::clamp(best_sigma_k, 1, samples - 2);
+    const auto k = static_cast<std::size_t>(mid);
+    auto best =
+        parabolic(g, (mid - 1) * h, sigma[k - 1], mid * h, sigma[k], (mid + 1) * h, sigma[k + 1]);
+    if (best.second < out.sigma_ratio) out.sigma_s = best.first, out.sigma_ratio = best.second;
   }
+  double sampled_best = std::numeric_limits<double>::infinity();
+  for (double d : out.factor_distance) sampled_best = std::min(sampled_best, d);
   for (std::size_t i = 0; i < nf; ++i) {
-    if (out.factor_distance[i] == 0) continue;
+    // Refined: the functions that can be the closest (sampled within twice the best).
+    if (out.factor_distance[i] == 0 || out.factor_distance[i] > 2 * sampled_best) continue;
     auto g = [&](double s) {
       at(a, b, s, w.q);
       return first_order_distance(functions[i], w.q, w.gradient);

@@ -20,9 +20,11 @@ struct SegmentApproach {
   double distance = 0;     ///< |s_i| / |grad s_i| there (radians, or metres for prismatic joints)
   double sigma_s = 0;      ///< where sigma_min / sigma_max is smallest
   double sigma_ratio = 0;  ///< that value
-  std::vector<double> factor_distance;  ///< per function: its smallest distance on the segment
-  double start_sigma_ratio = 0;         ///< at s = 0
-  std::vector<double> start_distance;   ///< per function, at s = 0
+  /// Per function: its smallest distance on the segment (refined for the functions sampled within
+  /// twice the smallest distance, sampled for the others).
+  std::vector<double> factor_distance;
+  double start_sigma_ratio = 0;        ///< at s = 0
+  std::vector<double> start_distance;  ///< per function, at s = 0
 };
 
 /// Reusable buffers for closest_approach (one per thread).
@@ -30,7 +32,7 @@ struct PathWorkspace {
   explicit PathWorkspace(const CompiledChain& chain);
   JacobianWorkspace jacobian;
   SmallJacobian j;
-  std::vector<double> q, gradient;
+  std::vector<double> q, gradient, sigma;
 };
 
 /// |f(q)| / |grad f(q)| (0 where f = 0; +infinity where the gradient vanishes and f does not).
