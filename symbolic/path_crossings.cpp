@@ -13,6 +13,10 @@ namespace {
 
 constexpr double min_width = 1e-12;  ///< pieces narrower than this are not split further
 constexpr int max_pieces = 4000;     ///< work limit per segment and function
+constexpr const char* near_zero =
+    "|s_i| stays within rounding of zero here: a tangency, zeros closer than 1e-12 or than "
+    "rounding "
+    "separates, or the path running inside the singular set";
 
 // f and, when `gradient` is set, df/dq_j (per entry of f.joints) over the box q.
 Interval evaluate(const CrossingFunction& f, const std::vector<Interval>& q,
@@ -283,11 +287,14 @@ SegmentZeros segment_zeros(const CrossingFunction& f, const Waypoint& a, const W
         continue;
       }
     }
+    // f' may vanish and |f| is within a few rounding errors of zero over all of s: splitting
+    // further cannot help (a tangency's flat zone is ~sqrt(rounding) wide).
+    if (slope.contains_zero() && range.magnitude() <= 8 * fm.width()) {
+      add_undecided(out, s.lo, s.hi, range.magnitude(), near_zero);
+      continue;
+    }
     if (s.width() < min_width) {
-      add_undecided(out, s.lo, s.hi, range.magnitude(),
-                    "|s_i| stays within rounding of zero here: a tangency, zeros closer than "
-                    "1e-12, or the path "
-                    "running inside the singular set");
+      add_undecided(out, s.lo, s.hi, range.magnitude(), near_zero);
       continue;
     }
     // Split near the middle, at a point where the sign of f is certain when one is close.

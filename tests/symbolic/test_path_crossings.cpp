@@ -241,3 +241,34 @@ BOOST_AUTO_TEST_CASE(bad_trajectories_give_file_line_column) {
   BOOST_TEST(t.waypoints[0][5] == GiNaC::numeric(3, 5));
   BOOST_TEST(t.lines[1] == 5);
 }
+
+BOOST_AUTO_TEST_CASE(tangencies_and_hidden_identities_stay_undecided) {
+  auto& arm = puma();
+  // 1 - cos(q5) touches zero at q5 = 0 without changing sign: no proof either way, so undecided
+  // (never a crossing, never "clear").
+  const CrossingFunction touch =
+      prepare_crossing_function(testing::ring_element(arm, "1-cos(q5)"), *arm.ring, *arm.chain);
+  const Waypoint a = make_waypoint(rationals({"0", "0.5", "0.3", "0", "-0.3", "0"}));
+  const Waypoint b = make_waypoint(rationals({"0.1", "0.6", "0.2", "0.1", "0.3", "0.2"}));
+  const SegmentZeros t = segment_zeros(touch, a, b);
+  BOOST_TEST(t.zeros.empty());
+  BOOST_REQUIRE(!t.undecided.empty());
+  bool covers_half = false;
+  for (const auto& u : t.undecided) covers_half = covers_half || (u.lower <= 0.5 && u.upper >= 0.5);
+  BOOST_TEST(covers_half);
+  for (const auto& u : t.undecided)
+    BOOST_TEST(u.upper - u.lower < 1e-6,
+               u.lower << " " << u.upper << " " << u.why);  // only near the touch
+  // sin(q2 - q3) with q2 and q3 moving together is identically zero although both joints move.
+  const CrossingFunction hidden = prepare_crossing_function(
+      testing::ring_element(arm, "sin(q2)*cos(q3)-cos(q2)*sin(q3)"), *arm.ring, *arm.chain);
+  const Waypoint c = make_waypoint(rationals({"0", "0.2", "0.2", "0", "0.5", "0"}));
+  const Waypoint d = make_waypoint(rationals({"0", "0.7", "0.7", "0", "0.5", "0"}));
+  const SegmentZeros h = segment_zeros(hidden, c, d);
+  BOOST_TEST(h.zeros.size() <= 2u);  // at most the exact zeros at the two waypoints
+  for (const auto& z : h.zeros) BOOST_TEST(z.at_waypoint);
+  BOOST_REQUIRE(!h.undecided.empty());
+  double covered = 0;
+  for (const auto& u : h.undecided) covered += u.upper - u.lower;
+  BOOST_TEST(covered > 0.99);
+}
