@@ -49,6 +49,10 @@ int run_codegen(const RobotOptions& robot, const CodegenOptions& o) {
   if (det.degenerate)
     throw InputError("codegen: det J of " + chain.name +
                      " is identically zero: there is no singularity function");
+  if (det.factors.empty())
+    throw InputError(
+        "codegen: " + chain.name +
+        " has no singularity function (det J is a nonzero constant): there is nothing to guard");
   symbolic::CodeGenerationInput in;
   in.chain = &chain;
   in.ring = &ring;

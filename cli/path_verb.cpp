@@ -133,6 +133,7 @@ int run_path(const RobotOptions& robot, const PathOptions& o) {
   report.manipulator = chain.name;
   report.trajectory = o.trajectory;
   report.waypoints = trajectory.waypoints.size();
+  report.assumptions = chain.assumptions;
   for (const Joint& j : chain.joints) {
     report.variables.push_back(j.variable);
     report.joint_names.push_back(j.origin_axis ? j.origin_axis->name : "");

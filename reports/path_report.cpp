@@ -83,6 +83,8 @@ std::string render_path_text(const PathReport& r) {
   out += "singularity functions:\n";
   for (std::size_t i = 0; i < r.factors.size(); ++i)
     out += fmt::format("  s{} = {}\n", i + 1, r.factors[i]);
+  if (r.factors.empty()) out += "  none: det J is a nonzero constant, the arm has no singularity\n";
+  for (const auto& a : r.assumptions) out += "assumed: " + a + "\n";
   out += fmt::format(
       "crossings: {} certified, {} undecided piece(s), {} segment(s) inside the singular set\n",
       count_crossings(r), count_undecided(r), count_on_set(r));
@@ -124,6 +126,9 @@ std::string render_path_markdown(const PathReport& r) {
   out += "## Singularity functions\n\n| | function |\n| --- | --- |\n";
   for (std::size_t i = 0; i < r.factors.size(); ++i)
     out += fmt::format("| s{} | `{}` |\n", i + 1, r.factors[i]);
+  if (r.factors.empty())
+    out += "| | none: det J is a nonzero constant, the arm has no singularity |\n";
+  for (const auto& a : r.assumptions) out += "\nAssumed: " + a + "\n";
   out += fmt::format(
       "\n## Crossings\n\n{} certified, {} undecided piece(s), {} segment(s) inside the singular "
       "set.\n\n",
@@ -223,6 +228,7 @@ std::string render_path_json(const PathReport& r) {
     req.push_back({{"requirement", q.requirement}, {"holds", q.holds}, {"why", q.why}});
   j["requirements"] = req;
   j["method"] = r.method;
+  if (!r.assumptions.empty()) j["assumptions"] = r.assumptions;
   return j.dump(2) + "\n";
 }
 

@@ -62,6 +62,8 @@ struct PathReport {
   std::vector<PathSegmentReport> segments;
   std::vector<PathSample> samples;  ///< for the picture
   std::vector<PathRequirementResult> requirements;
+  std::vector<std::string>
+      assumptions;     ///< made reading the arm (e.g. URDF angles snapped), one sentence each
   std::string method;  ///< how crossings were found, one sentence
   double seconds = 0;  ///< wall time of the check
 };

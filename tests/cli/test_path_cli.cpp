@@ -170,3 +170,14 @@ BOOST_AUTO_TEST_CASE(a_urdf_arm_takes_its_joint_names_in_the_header) {
   BOOST_TEST(std::fabs(j["segments"][1]["crossings"][0]["s"].get<double>() - 12.0 / 13.0) < 1e-12);
   BOOST_TEST(j["segments"][1]["crossings"][0]["configuration"]["q3"] == "0");
 }
+
+BOOST_AUTO_TEST_CASE(an_arm_without_singularities_passes_and_has_no_code_to_generate) {
+  // The Cartesian gantry's det J is a nonzero constant.
+  const std::string traj = write_file("gantry.csv", "q1,q2,q3\n0,0,0\n0.5,0.5,0.25\n");
+  const Run r = run("path cartesian '" + traj + "' --require no-crossing --require margin 0.1");
+  BOOST_TEST(r.code == 0, r.out + r.err);
+  BOOST_TEST(r.out.find("none: det J is a nonzero constant") != std::string::npos);
+  const Run c = run("codegen cartesian");
+  BOOST_TEST(c.code == 2);
+  BOOST_TEST(c.err.find("no singularity function") != std::string::npos, c.err);
+}
