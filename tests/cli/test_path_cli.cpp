@@ -65,6 +65,17 @@ BOOST_AUTO_TEST_CASE(a_wrist_crossing_fails_no_crossing_and_is_placed_exactly) {
   BOOST_TEST(r.err.find("FAIL no-crossing: 1 certified crossing(s)") != std::string::npos, r.err);
   const auto j = nlohmann::json::parse(r.out);
   BOOST_TEST(j["schema"] == "singscope.path/1");
+  // Valid against the published schema, which is not vacuous: a report without segments is not.
+  const std::string schema = SINGSCOPE_SOURCE_DIR "/reports/schema/singscope.path.schema.json";
+  const std::string validator = "/usr/bin/python3 '" SINGSCOPE_SOURCE_DIR
+                                "/tests/reports/validate_report.py' '" +
+                                schema + "' ";
+  const std::string good = write_file("cross.json", r.out);
+  BOOST_TEST(std::system((validator + "'" + good + "' >/dev/null").c_str()) == 0);
+  auto broken = j;
+  broken.erase("segments");
+  const std::string bad = write_file("broken.json", broken.dump());
+  BOOST_TEST(std::system((validator + "'" + bad + "' >/dev/null").c_str()) != 0);
   BOOST_TEST(j["manipulator"] == "PUMA 560");
   BOOST_TEST(j["waypoints"] == 3);
   BOOST_REQUIRE_EQUAL(j["segments"].size(), 2u);
