@@ -27,7 +27,8 @@ enable_language(C)
 singscope_add_test(codegen SOURCES test_codegen.cpp
                    LIBS singscope::symbolic singscope::numeric singscope::manipulators Eigen3::Eigen)
 target_compile_definitions(test_codegen PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>"
-                           SINGSCOPE_CXX="${CMAKE_CXX_COMPILER}" SINGSCOPE_CC="${CMAKE_C_COMPILER}")
+                           SINGSCOPE_CXX="${CMAKE_CXX_COMPILER}" SINGSCOPE_CC="${CMAKE_C_COMPILER}"
+                           SINGSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_codegen singscope)
 set_source_files_properties(test_codegen.cpp PROPERTIES COMPILE_OPTIONS
   "$<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>")

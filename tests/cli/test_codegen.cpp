@@ -53,7 +53,7 @@ struct Arm {
 };
 
 Arm analyse(const std::string& name) {
-  Arm a{builtin(name), nullptr, nullptr, {}, {}, {}, {}};
+  Arm a{load_robot(name), nullptr, nullptr, {}, {}, {}, {}};
   a.ring = std::make_unique<symbolic::TrigRing>(a.chain);
   a.kin = std::make_unique<symbolic::Kinematics>(a.chain, *a.ring);
   a.rows = symbolic::resolve_task(a.chain, symbolic::geometric_jacobian(*a.kin, 0));
@@ -70,12 +70,12 @@ std::vector<std::vector<double>> run_generated(const std::string& arm, bool c,
                                                const std::vector<std::vector<double>>& configs,
                                                std::size_t joints) {
   std::filesystem::create_directories(scratch);
-  const std::string stem = arm + (c ? "_c" : "_cpp");
+  const std::string stem = std::filesystem::path(arm).stem().string() + (c ? "_c" : "_cpp");
   const auto header = scratch / (stem + (c ? ".h" : ".hpp"));
   std::string log;
   BOOST_REQUIRE_MESSAGE(
-      shell(std::string("'") + SINGSCOPE_EXE + "' codegen " + arm + " --lang " + (c ? "c" : "cpp") +
-                " --namespace gen -o '" + header.string() + "'",
+      shell(std::string("'") + SINGSCOPE_EXE + "' codegen '" + arm + "' --lang " +
+                (c ? "c" : "cpp") + " --namespace gen -o '" + header.string() + "'",
             &log) == 0,
       log);
   const auto driver = scratch / (stem + (c ? "_main.c" : "_main.cpp"));
@@ -180,7 +180,9 @@ void check_arm(const std::string& name, bool c) {
                          .to_double();
     for (std::size_t i = 0; i < nf; ++i) {
       const double s = v[rows * n + i];
-      BOOST_TEST(std::fabs(s - numeric::evaluate(arm.functions[i], configs[k])) < 1e-12);
+      // tolerances relative to sum |coefficients| (UR5's URDF factor has coefficients near 1e4)
+      const double scale = numeric::coefficient_scale(arm.functions[i]);
+      BOOST_TEST(std::fabs(s - numeric::evaluate(arm.functions[i], configs[k])) < 1e-13 * scale);
       product *= std::pow(s, arm.det.factors[i].multiplicity);
     }
     if (rows == n) {
@@ -199,7 +201,8 @@ void check_arm(const std::string& name, bool c) {
             (numeric::evaluate(arm.functions[i], qp) - numeric::evaluate(arm.functions[i], qm)) /
             (2 * h);
         const double g = v[rows * n + nf + i * n + j];
-        BOOST_TEST(std::fabs(g - fd) < 1e-7, name << " g" << i << "," << j);
+        BOOST_TEST(std::fabs(g - fd) < 1e-7 * numeric::coefficient_scale(arm.functions[i]),
+                   name << " g" << i << "," << j);
         g2 += g * g;
       }
       const double d = v[rows * n + nf + nf * n + i];
@@ -216,3 +219,6 @@ BOOST_AUTO_TEST_CASE(puma_header_as_cpp17_matches_the_numeric_backend) {
 BOOST_AUTO_TEST_CASE(puma_header_as_c99_matches_the_numeric_backend) { check_arm("puma560", true); }
 BOOST_AUTO_TEST_CASE(stanford_arm_with_a_prismatic_joint) { check_arm("stanford", false); }
 BOOST_AUTO_TEST_CASE(ur5_as_c99) { check_arm("ur5", true); }
+BOOST_AUTO_TEST_CASE(ur5_urdf_joints_given_by_origin_and_axis) {
+  check_arm(SINGSCOPE_SOURCE_DIR "/manipulators/catalogue/urdf/ur5.urdf", false);
+}
