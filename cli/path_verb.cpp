@@ -330,10 +330,12 @@ Verb add_path_verb(CLI::App& app) {
   auto opts = std::make_shared<PathOptions>();
   add_robot_options(*command, *robot);
   command
-      ->add_option("trajectory", opts->trajectory,
+      ->add_option("TRAJECTORY", opts->trajectory,
                    "CSV file: header q1,...,qn (optionally t first), one waypoint a line")
       ->required();
-  command->add_option("--require", opts->require, "no-crossing, or margin RAD (repeatable)")
+  command
+      ->add_option("--require", opts->require,
+                   "no-crossing, or margin RAD (repeatable; after ROBOT TRAJECTORY)")
       ->expected(1, 2)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   command->add_option("--format", opts->format, "text, md or json")->capture_default_str();
