@@ -30,7 +30,8 @@ target_include_directories(bench_symbolic PRIVATE ${PROJECT_SOURCE_DIR})
 set(puma_generated ${CMAKE_CURRENT_BINARY_DIR}/generated/puma560_generated.hpp)
 add_custom_command(OUTPUT ${puma_generated}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
-  COMMAND $<TARGET_FILE:singscope> codegen puma560 --lang cpp --namespace puma560_generated -o ${puma_generated}
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0  # as in scripts/sanitize.sh
+          $<TARGET_FILE:singscope> codegen puma560 --lang cpp --namespace puma560_generated -o ${puma_generated}
   DEPENDS singscope
   COMMENT "Generating the PUMA 560 header (singscope codegen)"
   VERBATIM)

@@ -2,7 +2,10 @@
 set(servo_header ${CMAKE_CURRENT_BINARY_DIR}/generated/puma560_generated.hpp)
 add_custom_command(OUTPUT ${servo_header}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
-  COMMAND $<TARGET_FILE:singscope> codegen puma560 --lang cpp --namespace puma560_generated -o ${servo_header}
+  # Under the sanitizer build, the leak checker would fail on GiNaC's and CLN's static caches
+  # (scripts/sanitize.sh switches it off for the same reason).
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+          $<TARGET_FILE:singscope> codegen puma560 --lang cpp --namespace puma560_generated -o ${servo_header}
   DEPENDS singscope
   COMMENT "Generating the PUMA 560 header for the servo example (singscope codegen)"
   VERBATIM)
