@@ -16,3 +16,19 @@ set_tests_properties(robustness PROPERTIES TIMEOUT 900)
 singscope_add_test(urdf_cli SOURCES test_urdf_cli.cpp LIBS singscope::reports nlohmann_json::nlohmann_json)
 target_compile_definitions(test_urdf_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
 add_dependencies(test_urdf_cli singscope)
+
+singscope_add_test(path_cli SOURCES test_path_cli.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_path_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>"
+                           SINGSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_path_cli singscope)
+
+# Compiles the generated headers with the project's own compilers.
+enable_language(C)
+singscope_add_test(codegen SOURCES test_codegen.cpp
+                   LIBS singscope::symbolic singscope::numeric singscope::manipulators Eigen3::Eigen)
+target_compile_definitions(test_codegen PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>"
+                           SINGSCOPE_CXX="${CMAKE_CXX_COMPILER}" SINGSCOPE_CC="${CMAKE_C_COMPILER}"
+                           SINGSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_codegen singscope)
+set_source_files_properties(test_codegen.cpp PROPERTIES COMPILE_OPTIONS
+  "$<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>")

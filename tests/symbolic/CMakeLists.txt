@@ -36,3 +36,7 @@ if(TARGET test_singular_set)
   add_test(NAME singular_set_panda COMMAND test_singular_set --run_test=panda)
   add_test(NAME singular_set_gen3 COMMAND test_singular_set --run_test=kinova_gen3)
 endif()
+if(TARGET singscope::symbolic)
+  singscope_add_test(path_crossings SOURCES test_path_crossings.cpp
+                     LIBS singscope::symbolic singscope::manipulators singscope::numeric Eigen3::Eigen)
+endif()
