@@ -20,8 +20,9 @@ namespace {
 enum class Mode { text, tex };
 
 struct Factor {
-  std::string key;   ///< sort key
-  std::string body;  ///< printed base^exponent
+  std::string key;       ///< sort key
+  std::string body;      ///< printed base^exponent
+  std::string exponent;  ///< breaks ties between terms whose factors have the same bases
 };
 
 std::string print(const ex& e, Mode mode);
@@ -67,7 +68,11 @@ Factor factor_of(const ex& f, Mode mode) {
     const std::string e = atom(exponent, Mode::text);
     b += mode == Mode::tex ? "^{" + e + "}" : "^" + (GiNaC::is_a<GiNaC::numeric>(exponent) && exponent.info(GiNaC::info_flags::posint) ? e : "(" + e + ")");
   }
-  return {factor_key(base), b};
+  // Integer exponents zero-padded so that they compare as numbers (c before c^2 before c^10).
+  std::string order = atom(exponent, Mode::text);
+  if (GiNaC::is_a<GiNaC::numeric>(exponent) && exponent.info(GiNaC::info_flags::posint) && order.size() < 8)
+    order = std::string(8 - order.size(), '0') + order;
+  return {factor_key(base), b, order};
 }
 
 /// A product as (rational coefficient, sorted factors).
@@ -92,16 +97,20 @@ std::string rational(const GiNaC::numeric& c, Mode mode) {
   return atom(GiNaC::abs(c), Mode::text);
 }
 
-/// One term without its sign; `negative` tells the sign.
-std::string term_text(const ex& term, Mode mode, bool& negative, std::string& key) {
+/// One term without its sign; `negative` tells the sign. `key` orders the terms of a sum by their
+/// factors' bases; `tie` by the exponents where the bases agree (cos(q2) and cos(q2)^2), which
+/// would otherwise keep GiNaC's order, which varies between processes.
+std::string term_text(const ex& term, Mode mode, bool& negative, std::string& key, std::string& tie) {
   auto [c, factors] = product_of(term, mode);
   negative = c.is_negative();
-  std::string body, k;
+  std::string body, k, t;
   for (const Factor& f : factors) {
     body += body.empty() ? f.body : (mode == Mode::tex ? " " : "*") + f.body;
     k += f.key + "^";
+    t += f.exponent + "^";
   }
   key = k;
+  tie = t;
   const GiNaC::numeric mag = GiNaC::abs(c);
   if (factors.size() == 1 && factors[0].body == atom(GiNaC::Pi, mode)) {  // multiples of pi as people write them: 8*pi/9
     const std::string pi = mode == Mode::tex ? "\\pi" : "pi";
@@ -119,19 +128,21 @@ std::string print(const ex& e, Mode mode) {
     const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(e);
     return (n.is_negative() ? "-" : "") + rational(n, mode);
   }
-  std::vector<std::pair<std::string, std::string>> terms;  // (key, signed text)
+  std::vector<std::array<std::string, 3>> terms;  // (key, tie, signed text)
   std::vector<ex> parts;
   if (GiNaC::is_a<GiNaC::add>(e)) parts.assign(e.begin(), e.end());
   else parts.push_back(e);
   for (const ex& t : parts) {
     bool negative = false;
-    std::string key;
-    const std::string text = term_text(t, mode, negative, key);
-    terms.emplace_back(key.empty() ? "~" : key, (negative ? "-" : "+") + text);
+    std::string key, tie;
+    const std::string text = term_text(t, mode, negative, key, tie);
+    terms.push_back({key.empty() ? "~" : key, tie, (negative ? "-" : "+") + text});
   }
-  std::stable_sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) {
+    return a[0] != b[0] ? a[0] < b[0] : a[1] < b[1];
+  });
   std::string out;
-  for (const auto& [key, text] : terms) out += out.empty() && text[0] == '+' ? text.substr(1) : text;
+  for (const auto& [key, tie, text] : terms) out += out.empty() && text[0] == '+' ? text.substr(1) : text;
   return out;
 }
 
