@@ -15,6 +15,13 @@ target_link_libraries(singscope_pipeline
   PUBLIC singscope::symbolic singscope::reports
   PRIVATE singscope::numeric singscope::warnings)
 
+# Design sweeps' plan, output lines, merge and summary (no analysis), testable without the program.
+add_library(singscope_sweep STATIC sweep_plan.cpp sweep_merge.cpp)
+target_include_directories(singscope_sweep PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(singscope_sweep
+  PUBLIC singscope::manipulators nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp fmt::fmt singscope::warnings)
+
 add_executable(singscope
   main.cpp
   robot_input.cpp
@@ -26,10 +33,11 @@ add_executable(singscope
   jacobian_verb.cpp
   list_verb.cpp
   sample_verb.cpp
+  sweep_verb.cpp
   watchdog.cpp
 )
 set_target_properties(singscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_include_directories(singscope PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(singscope PRIVATE SINGSCOPE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(singscope PRIVATE singscope::pipeline singscope::numeric singscope::reports singscope::manipulators
+target_link_libraries(singscope PRIVATE singscope_sweep singscope::pipeline singscope::numeric singscope::reports singscope::manipulators
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt singscope::warnings)

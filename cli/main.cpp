@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   verbs.push_back(singscope::cli::add_jacobian_verb(app));
   verbs.push_back(singscope::cli::add_list_verb(app));
   verbs.push_back(singscope::cli::add_sample_verb(app));
+  verbs.push_back(singscope::cli::add_sweep_verb(app));
   try {
     try {
       app.parse(argc, argv);

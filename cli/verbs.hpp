@@ -26,5 +26,7 @@ Verb add_check_verb(CLI::App& app);
 Verb add_sample_verb(CLI::App& app);
 /// `singscope jacobian ROBOT [--frame K]`: the symbolic Jacobian.
 Verb add_jacobian_verb(CLI::App& app);
+/// `singscope sweep SWEEP.yaml` and `sweep --merge FILE...`: design sweeps.
+Verb add_sweep_verb(CLI::App& app);
 
 }  // namespace singscope::cli

@@ -16,3 +16,6 @@ set_tests_properties(robustness PROPERTIES TIMEOUT 900)
 singscope_add_test(urdf_cli SOURCES test_urdf_cli.cpp LIBS singscope::reports nlohmann_json::nlohmann_json)
 target_compile_definitions(test_urdf_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
 add_dependencies(test_urdf_cli singscope)
+
+# Design sweeps: the plan, the merge and the summary, without the program.
+singscope_add_test(sweep_plan SOURCES test_sweep_plan.cpp LIBS singscope_sweep)

@@ -1,0 +1,321 @@
+// `singscope sweep SWEEP.yaml`: one independent analysis per design point, JSON lines in index
+// order; `--shard K/N` runs every N-th point so any job runner can split a sweep, and
+// `sweep --merge FILE...` joins the shards, checks them and prints the verdict summary.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <sstream>
+
+#include "cli/pipeline.hpp"
+#include "cli/robot_input.hpp"
+#include "cli/sweep_merge.hpp"
+#include "cli/sweep_plan.hpp"
+#include "cli/verbs.hpp"
+#include "manipulators/errors.hpp"
+#include "reports/atomic_write.hpp"
+#include "reports/json_report.hpp"
+#include "symbolic/expression_text.hpp"
+
+namespace singscope::cli {
+
+namespace {
+
+struct SweepCliOptions {
+  std::string file;
+  std::string output;
+  std::string shard;
+  std::vector<std::string> merge;
+  std::string format = "text";
+  bool quiet = false;
+};
+
+/// An InputError whose diagnostics lack a location, placed at `at` (the sweep file's key that
+/// led to it); located ones (inside the DH file) are kept.
+InputError located(const InputError& e, const SourceLocation& at, const std::string& prefix) {
+  std::vector<Diagnostic> out;
+  for (Diagnostic d : e.diagnostics()) {
+    if (d.where.file.empty() && !d.where.known()) {
+      d.where = at;
+      d.message = prefix + d.message;
+    }
+    out.push_back(std::move(d));
+  }
+  return InputError(std::move(out));
+}
+
+/// Progress on stderr once a sweep has run 2 s: a line redrawn twice a second on a terminal,
+/// else (a batch job's log) a line a minute.
+class Progress {
+ public:
+  Progress(std::uint64_t total, bool quiet)
+      : total_(total), quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0) {}
+  void update(std::uint64_t done) {
+    if (quiet_) return;
+    const double t = elapsed();
+    if (t < 2.0 || t < last_ + (tty_ ? 0.5 : 60.0)) return;
+    last_ = t;
+    shown_ = true;
+    const double rate = static_cast<double>(done) / t;
+    const double left = rate > 0 ? static_cast<double>(total_ - done) / rate : 0;
+    std::fprintf(stderr, "%ssweep: %llu/%llu points (%.0f%%), %.3g points/s, about %.0f s left%s",
+                 tty_ ? "\r" : "", static_cast<unsigned long long>(done),
+                 static_cast<unsigned long long>(total_),
+                 100.0 * static_cast<double>(done) / static_cast<double>(total_), rate, left,
+                 tty_ ? "   " : "\n");
+    std::fflush(stderr);
+  }
+  void finish(std::uint64_t done) {
+    if (quiet_ || !shown_) return;
+    std::fprintf(stderr, "%ssweep: %llu points in %.1f s (%.3g points/s)\n", tty_ ? "\r" : "",
+                 static_cast<unsigned long long>(done), elapsed(),
+                 static_cast<double>(done) / elapsed());
+  }
+
+ private:
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  std::uint64_t total_;
+  bool quiet_, tty_, shown_ = false;
+  double last_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+/// Runs `work` in a child process and returns what it returned. Each design point is analysed in
+/// a fresh fork of the same parent state, so a point's report does not depend on which points ran
+/// before it in this process (GiNaC orders the terms of some printed expressions by hash values
+/// that depend on the process's history): a shard's lines equal the single process's byte for
+/// byte. The child's InputError, LimitError and other failures are rethrown here.
+std::string run_in_child(const std::function<std::string()>& work) {
+  std::cout.flush();
+  std::fflush(nullptr);
+  int fds[2];
+  if (::pipe(fds) != 0)
+    throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    // Tag, then the payload: 'O' the result; 'I' diagnostics as file, line, column, message
+    // separated by NUL bytes; 'L' / 'X' a message.
+    std::string reply;
+    try {
+      reply = "O" + work();
+    } catch (const InputError& e) {
+      reply = "I";
+      for (const Diagnostic& d : e.diagnostics())
+        reply += d.where.file + '\0' + std::to_string(d.where.line) + '\0' +
+                 std::to_string(d.where.column) + '\0' + d.message + '\0';
+    } catch (const LimitError& e) {
+      reply = std::string("L") + e.what();
+    } catch (const std::bad_alloc&) {
+      reply = "Lout of memory; try a smaller model or fewer samples";
+    } catch (const std::exception& e) {
+      reply = std::string("X") + e.what();
+    }
+    const char* p = reply.data();
+    std::size_t left = reply.size();
+    while (left > 0) {
+      const ssize_t n = ::write(fds[1], p, left);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) ::_exit(70);
+      p += n;
+      left -= static_cast<std::size_t>(n);
+    }
+    ::_exit(0);  // no atexit handlers or static destructors: the parent owns those
+  }
+  ::close(fds[1]);
+  std::string reply;
+  char buffer[65536];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    reply.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || reply.empty())
+    throw std::runtime_error(WIFSIGNALED(status) ? "the analysis ended by signal " +
+                                                       std::to_string(WTERMSIG(status))
+                                                 : "the analysis process failed");
+  const std::string payload = reply.substr(1);
+  switch (reply[0]) {
+    case 'O':
+      return payload;
+    case 'L':
+      throw LimitError(payload);
+    case 'X':
+      throw std::runtime_error(payload);
+    default:
+      break;
+  }
+  std::vector<Diagnostic> diagnostics;
+  std::vector<std::string> fields;
+  for (std::size_t at = 0; at < payload.size();) {
+    const std::size_t end = payload.find('\0', at);
+    fields.push_back(payload.substr(at, end - at));
+    at = end == std::string::npos ? payload.size() : end + 1;
+  }
+  for (std::size_t i = 0; i + 3 < fields.size(); i += 4)
+    diagnostics.push_back(
+        {SourceLocation{fields[i], std::stoi(fields[i + 1]), std::stoi(fields[i + 2])},
+         fields[i + 3]});
+  throw InputError(std::move(diagnostics));
+}
+
+std::string read_whole(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw InputError("cannot open sweep output '" + path +
+                     "'; expected a file `singscope sweep` wrote");
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) throw InputError("cannot read sweep output '" + path + "'");
+  return s.str();
+}
+
+int run_merge(const SweepCliOptions& o) {
+  if (!o.file.empty())
+    throw InputError("--merge joins sweep outputs; expected no SWEEP file beside it");
+  if (!o.shard.empty())
+    throw InputError("--merge joins sweep outputs; expected no --shard beside it");
+  if (o.format != "text" && o.format != "json")
+    throw InputError("--format '" + o.format + "' is not a summary format; expected text or json");
+  std::vector<sweep::PointRecord> records;
+  std::vector<Diagnostic> problems;
+  for (std::size_t f = 0; f < o.merge.size(); ++f) {
+    const std::string& file = o.merge[f];
+    if (std::find(o.merge.begin(), o.merge.begin() + static_cast<std::ptrdiff_t>(f), file) !=
+        o.merge.begin() + static_cast<std::ptrdiff_t>(f)) {
+      problems.push_back({SourceLocation{file, 0, 0},
+                          "given twice to --merge; expected each shard's output once"});
+      continue;
+    }
+    try {
+      for (auto& r : sweep::read_sweep_output(read_whole(file), file))
+        records.push_back(std::move(r));
+    } catch (const InputError& e) {
+      problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+  const auto merged = sweep::merge_records(std::move(records));
+  if (!o.output.empty()) {
+    std::string text;
+    for (const auto& r : merged) text += r.text;
+    write_atomically(o.output, text);
+  }
+  const auto summary = sweep::summarize(merged);
+  std::cout << (o.format == "json" ? sweep::render_summary_json(summary)
+                                   : sweep::render_summary_text(summary));
+  return 0;
+}
+
+int run_sweep(const SweepCliOptions& o) {
+  if (o.file.empty())
+    throw InputError("sweep needs SWEEP.yaml (or --merge FILE...); see singscope sweep --help");
+  if (o.format != "text")
+    throw InputError("--format chooses the --merge summary's format; expected it with --merge");
+  const sweep::Shard shard = o.shard.empty() ? sweep::Shard{} : sweep::parse_shard(o.shard);
+  const sweep::Plan plan = sweep::load_plan(o.file);
+  const std::string robot = sweep::resolve_robot(plan);
+  Chain chain;
+  try {
+    chain = load_robot(RobotOptions{robot, "", "", ""});
+  } catch (const InputError& e) {
+    throw located(e, plan.robot_where, "robot: ");
+  }
+  if (!plan.options.task.empty()) {
+    try {
+      chain = load_robot(RobotOptions{robot, plan.options.task, "", ""});
+    } catch (const InputError& e) {
+      throw located(e, plan.options.task_where, "options: ");
+    }
+  }
+  sweep::check_axes(plan, chain);
+
+  pipeline::AnalyzeOptions options;
+  options.numeric = plan.options.numeric;
+  options.samples = plan.options.samples;
+  options.seed = plan.options.seed;
+  options.threads = plan.options.threads;
+
+  const std::uint64_t points = plan.size();
+  const std::uint64_t mine = points > shard.k ? (points - shard.k + shard.n - 1) / shard.n : 0;
+  Progress progress(mine, o.quiet);
+  std::string out;
+  std::uint64_t done = 0;
+  for (std::uint64_t i = shard.k; i < points; i += shard.n) {
+    // Everything that builds GiNaC expressions for point i happens in the child.
+    const std::string line = run_in_child([&] {
+      const Chain design = sweep::design_point(chain, plan, i);
+      const std::vector<GiNaC::ex> values = plan.point(i);
+      std::vector<std::pair<std::string, std::string>> parameters;
+      for (std::size_t j = 0; j < plan.axes.size(); ++j)
+        parameters.emplace_back(plan.axes[j].name, symbolic::to_text(values[j]));
+      try {
+        return sweep::sweep_line(i, points, parameters,
+                                 render_json(pipeline::analyze(design, options)));
+      } catch (const InputError& e) {
+        std::string where;
+        for (const auto& [name, value] : parameters)
+          where += (where.empty() ? "" : ", ") + name + " = " + value;
+        throw located(e, SourceLocation{plan.file, 0, 0},
+                      "design point " + std::to_string(i) + " (" + where + "): ");
+      }
+    });
+    if (o.output.empty()) {
+      std::cout << line << std::flush;
+    } else {
+      out += line;
+    }
+    progress.update(++done);
+  }
+  if (!o.output.empty()) write_atomically(o.output, out);
+  progress.finish(done);
+  return 0;
+}
+
+}  // namespace
+
+Verb add_sweep_verb(CLI::App& app) {
+  CLI::App* command = app.add_subcommand("sweep",
+                                         "design sweep: one analysis per design point of "
+                                         "SWEEP.yaml (grid or seeded random), JSON lines in "
+                                         "index order; --shard K/N for job runners, --merge to "
+                                         "join shards and summarise the verdicts");
+  auto o = std::make_shared<SweepCliOptions>();
+  command->add_option("SWEEP", o->file,
+                      "the sweep file: robot, parameters (grid/values) or random, options");
+  command->add_option("-o,--output", o->output,
+                      "write the JSON lines (with --merge: the joined lines) to FILE atomically");
+  command->add_option("--shard", o->shard,
+                      "run only the points with index = K (mod N), 0 <= K < N");
+  command
+      ->add_option(
+          "--merge", o->merge,
+          "join sweep outputs (checking every index is there once) and print the verdict summary")
+      ->expected(1, -1);
+  command->add_option("--format", o->format, "--merge summary format: text or json")
+      ->capture_default_str();
+  command->add_flag("--quiet", o->quiet, "no progress on stderr");
+  return {command, [o] { return o->merge.empty() ? run_sweep(*o) : run_merge(*o); }};
+}
+
+}  // namespace singscope::cli
