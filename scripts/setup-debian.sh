@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libboost-test-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libbenchmark-dev liborocos-kdl-dev liburdfdom-dev
   python3-jsonschema
+  parallel
   clang-14 libclang-rt-14-dev
   texlive-latex-base texlive-latex-recommended texlive-pictures librsvg2-bin
 )

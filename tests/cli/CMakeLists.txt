@@ -19,3 +19,8 @@ add_dependencies(test_urdf_cli singscope)
 
 # Design sweeps: the plan, the merge and the summary, without the program.
 singscope_add_test(sweep_plan SOURCES test_sweep_plan.cpp LIBS singscope_sweep)
+# ... and the program: shards (under GNU parallel when installed) against one process, each point
+# against `analyze`, bad input.
+singscope_add_test(sweep_cli SOURCES test_sweep_cli.cpp LIBS singscope::manipulators nlohmann_json::nlohmann_json)
+target_compile_definitions(test_sweep_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+add_dependencies(test_sweep_cli singscope)
