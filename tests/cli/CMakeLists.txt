@@ -24,3 +24,6 @@ singscope_add_test(sweep_plan SOURCES test_sweep_plan.cpp LIBS singscope_sweep)
 singscope_add_test(sweep_cli SOURCES test_sweep_cli.cpp LIBS singscope::manipulators nlohmann_json::nlohmann_json)
 target_compile_definitions(test_sweep_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
 add_dependencies(test_sweep_cli singscope)
+# The GNU parallel and Slurm command lines of docs/sweeps.md, run locally.
+add_test(NAME sweep_docs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_docs_commands.sh $<TARGET_FILE:singscope> ${PROJECT_SOURCE_DIR})
