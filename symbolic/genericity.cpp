@@ -1098,6 +1098,7 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
       for (const auto& f : content_factors) covered = covered || in_radical(f, piece, free_parameters, options.deadline);
       if (!covered) verdict.degenerate_if.push_back(piece_text(piece, parameter_circles, free_parameters, options.deadline));
     }
+    std::sort(verdict.degenerate_if.begin(), verdict.degenerate_if.end());  // as the conditions below
     const symbol y("y");
     std::vector<ex> saturated = system;
     if (!content_constant) saturated.push_back(1 - y * content);
@@ -1186,6 +1187,8 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
       }
       verdict.conditions.push_back(piece_text(piece, parameter_circles, free_parameters, options.deadline));
     }
+    // The pieces come in an order that follows GiNaC's hash values, which vary between runs.
+    std::sort(verdict.conditions.begin(), verdict.conditions.end());
     if (verdict.conditions.empty()) {
       verdict.kind = VerdictKind::generic;
       verdict.method = std::string("eliminating the joint variables from <D, grad D, circle relations> leaves parameter values ") +
