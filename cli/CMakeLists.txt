@@ -19,7 +19,7 @@ target_link_libraries(singscope_pipeline
 add_library(singscope_sweep STATIC sweep_plan.cpp sweep_merge.cpp)
 target_include_directories(singscope_sweep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(singscope_sweep
-  PUBLIC singscope::manipulators nlohmann_json::nlohmann_json
+  PUBLIC singscope::manipulators singscope::reports nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp fmt::fmt singscope::warnings)
 
 add_executable(singscope

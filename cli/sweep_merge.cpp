@@ -137,6 +137,8 @@ PointRecord read_sweep_line(std::string_view line, SourceLocation where) {
     r.parameters.emplace_back(name, value.get<std::string>());
   }
   if (!j.contains("report")) throw fail("no 'report'");
+  if (j["report"].contains("manipulator") && j["report"]["manipulator"].is_object())
+    r.arm = j["report"]["manipulator"].value("name", "");
   try {
     r.verdict = classify_report(j["report"]);
   } catch (const std::invalid_argument& e) {
@@ -258,6 +260,30 @@ SweepSummary summarize(const std::vector<PointRecord>& records) {
     s.verdicts.push_back(std::move(vs));
   }
   return s;
+}
+
+SweepMap sweep_map(const std::vector<PointRecord>& records) {
+  if (records.empty() || records.front().parameters.size() != 2)
+    throw InputError("--map draws a sweep of two parameters; this one varies " +
+                     std::to_string(records.empty() ? 0 : records.front().parameters.size()));
+  SweepMap map;
+  map.title = records.front().arm;
+  map.x_name = records.front().parameters[0].first;
+  map.y_name = records.front().parameters[1].first;
+  std::map<std::string, double> values;
+  const auto value = [&](const std::string& text) {
+    auto it = values.find(text);
+    if (it == values.end()) {
+      const GiNaC::ex f = parse_expression(text, {}).evalf();
+      it = values.emplace(text, GiNaC::ex_to<GiNaC::numeric>(f).to_double()).first;
+    }
+    return it->second;
+  };
+  for (const PointRecord& r : records) {
+    const auto& [x, y] = std::pair(r.parameters[0].second, r.parameters[1].second);
+    map.points.push_back({x, y, value(x), value(y), std::string(to_string(r.verdict))});
+  }
+  return map;
 }
 
 std::string render_summary_text(const SweepSummary& s) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "manipulators/source_location.hpp"
+#include "reports/sweep_map.hpp"
 
 namespace singscope::sweep {
 
@@ -41,6 +42,7 @@ struct PointRecord {
   std::uint64_t index = 0, points = 0;
   std::vector<std::pair<std::string, std::string>> parameters;  ///< name, exact value text
   PointVerdict verdict = PointVerdict::undecided;
+  std::string arm;  ///< the report's manipulator name
   std::string text;
   SourceLocation where;
 };
@@ -77,6 +79,10 @@ struct SweepSummary {
 
 /// Counts and ranges of merged records (values compared as exact numbers).
 SweepSummary summarize(const std::vector<PointRecord>& records);
+
+/// The map of a two-parameter sweep (reports/sweep_map.hpp); InputError unless the records vary
+/// exactly two parameters.
+SweepMap sweep_map(const std::vector<PointRecord>& records);
 
 /// The summary for people, a verdict a line with the parameter ranges below it.
 std::string render_summary_text(const SweepSummary& summary);

@@ -23,6 +23,7 @@
 #include "manipulators/errors.hpp"
 #include "reports/atomic_write.hpp"
 #include "reports/json_report.hpp"
+#include "reports/sweep_map.hpp"
 #include "symbolic/expression_text.hpp"
 
 namespace singscope::cli {
@@ -35,6 +36,7 @@ struct SweepCliOptions {
   std::string shard;
   std::vector<std::string> merge;
   std::string format = "text";
+  std::string map;  ///< --merge: SVG map of a two-parameter sweep
   bool quiet = false;
 };
 
@@ -221,6 +223,7 @@ int run_merge(const SweepCliOptions& o) {
     for (const auto& r : merged) text += r.text;
     write_atomically(o.output, text);
   }
+  if (!o.map.empty()) write_atomically(o.map, render_sweep_map_svg(sweep::sweep_map(merged)));
   const auto summary = sweep::summarize(merged);
   std::cout << (o.format == "json" ? sweep::render_summary_json(summary)
                                    : sweep::render_summary_text(summary));
@@ -232,6 +235,8 @@ int run_sweep(const SweepCliOptions& o) {
     throw InputError("sweep needs SWEEP.yaml (or --merge FILE...); see singscope sweep --help");
   if (o.format != "text")
     throw InputError("--format chooses the --merge summary's format; expected it with --merge");
+  if (!o.map.empty())
+    throw InputError("--map draws merged sweep outputs; expected it with --merge");
   const sweep::Shard shard = o.shard.empty() ? sweep::Shard{} : sweep::parse_shard(o.shard);
   const sweep::Plan plan = sweep::load_plan(o.file);
   const std::string robot = sweep::resolve_robot(plan);
@@ -314,6 +319,9 @@ Verb add_sweep_verb(CLI::App& app) {
       ->expected(1, -1);
   command->add_option("--format", o->format, "--merge summary format: text or json")
       ->capture_default_str();
+  command->add_option(
+      "--map", o->map,
+      "--merge: draw a two-parameter sweep as an SVG map (verdict per cell) to FILE");
   command->add_flag("--quiet", o->quiet, "no progress on stderr");
   return {command, [o] { return o->merge.empty() ? run_sweep(*o) : run_merge(*o); }};
 }

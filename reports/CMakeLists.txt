@@ -8,6 +8,7 @@ add_library(singscope_reports
   latex_report.cpp
   render.cpp
   svg_picture.cpp
+  sweep_map.cpp
   atomic_write.cpp
 )
 add_library(singscope::reports ALIAS singscope_reports)

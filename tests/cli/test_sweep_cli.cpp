@@ -143,6 +143,18 @@ BOOST_AUTO_TEST_CASE(every_points_report_is_that_of_analyze_on_its_design) {
   BOOST_TEST(s["counts"]["generic"] == 2);
   BOOST_TEST(s["ranges"]["generic"]["a1"]["lo"] == "1/2");
   BOOST_TEST(s["ranges"]["generic"]["d2"]["lo"] == "1/4");
+  // The map: well-formed SVG (Python's XML parser), one cell per point, red where non-generic.
+  const SplitResult map = sweep("--merge all.jsonl --map map.svg", dir);
+  BOOST_TEST_REQUIRE(map.status == 0, map.err);
+  const CommandResult cells =
+      run("/usr/bin/python3 -c \"import sys, xml.etree.ElementTree as E; r = "
+          "E.parse(sys.argv[1]).getroot(); "
+          "cells = [e for e in r.iter('{http://www.w3.org/2000/svg}rect') if e.get('stroke') == "
+          "'white']; "
+          "print(len(cells), sum(e.get('fill') == '#d43d2a' for e in cells))\" " +
+          quoted(dir.path() / "map.svg"));
+  BOOST_TEST(cells.status == 0, cells.output);
+  BOOST_TEST(cells.output == "6 4\n");
 }
 
 BOOST_AUTO_TEST_CASE(random_points_with_numeric_checks_match_analyze_with_the_same_options) {

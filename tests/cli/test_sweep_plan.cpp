@@ -3,6 +3,7 @@
 // summary (cli/sweep_plan, cli/sweep_merge). The oracles are hand-computed rationals and the
 // rules of the sweep format.
 #define BOOST_TEST_MODULE sweep_plan
+#include <array>
 #include <boost/test/unit_test.hpp>
 #include <map>
 #include <set>
@@ -325,4 +326,47 @@ BOOST_AUTO_TEST_CASE(the_summary_counts_verdicts_and_their_exact_ranges) {
   const std::string t = sweep::render_summary_text(summary);
   BOOST_TEST(t.find("a2 from 3/10 to pi/8 (3 values)") != std::string::npos);
   BOOST_TEST(t.find("a2 = 1") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(a_two_parameter_sweep_draws_one_cell_per_point) {
+  std::string text;
+  // A 3 x 2 grid listed out of order, with uneven x values; verdicts: non-generic where x = 0.
+  const std::vector<std::array<std::string, 3>> points{
+      {"1/2", "0", "generic"},   {"0", "0", "non-generic"},  {"2", "1", "generic"},
+      {"0", "1", "non-generic"}, {"1/2", "1", "degenerate"}, {"2", "0", "generic"}};
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& [x, y, v] = points[i];
+    const auto r = v == "degenerate" ? report({"generic"}, true) : report({v});
+    text += sweep::sweep_line(i, points.size(), {{"a1", x}, {"d2", y}}, r.dump());
+  }
+  const auto records = sweep::merge_records(sweep::read_sweep_output(text, "a.jsonl"));
+  const SweepMap map = sweep::sweep_map(records);
+  BOOST_TEST(map.x_name == "a1");
+  BOOST_TEST(map.y_name == "d2");
+  BOOST_TEST(is_product_grid(map));
+  const std::string svg = render_sweep_map_svg(map);
+  const auto count = [&](const std::string& needle) {
+    std::size_t n = 0;
+    for (std::size_t at = svg.find(needle); at != std::string::npos; at = svg.find(needle, at + 1))
+      ++n;
+    return n;
+  };
+  // One cell per point (the legend adds one swatch per verdict), titled with its exact values.
+  BOOST_TEST(count("stroke=\"white\"") == 6u);
+  BOOST_TEST(count("<title>") == 6u);
+  BOOST_TEST(svg.find("<title>a1 = 1/2, d2 = 1: degenerate</title>") != std::string::npos);
+  BOOST_TEST(svg.find("generic (3)") != std::string::npos);
+  BOOST_TEST(svg.find("non-generic (2)") != std::string::npos);
+  BOOST_TEST(svg.find("degenerate (1)") != std::string::npos);
+  // Tick labels in increasing value: 0, 1/2, 2 across.
+  BOOST_TEST(svg.find(">0</text>") < svg.find(">1/2</text>"));
+  BOOST_TEST(svg.find(">1/2</text>") < svg.find(">2</text>"));
+  // Not a grid (a point missing): dots instead of cells; one parameter: no map.
+  SweepMap scatter = map;
+  scatter.points.pop_back();
+  BOOST_TEST(!is_product_grid(scatter));
+  BOOST_TEST(render_sweep_map_svg(scatter).find("<circle") != std::string::npos);
+  BOOST_CHECK_THROW(
+      sweep::sweep_map(sweep::read_sweep_output(line(0, 1, "1", "generic"), "b.jsonl")),
+      InputError);
 }
