@@ -10,8 +10,6 @@
 
 namespace singscope::cli {
 
-namespace {
-
 std::vector<TaskRow> parse_task(const std::string& text) {
   if (auto rows = named_task(text)) return *rows;
   std::string spaced = text;
@@ -33,8 +31,6 @@ std::vector<TaskRow> parse_task(const std::string& text) {
   if (rows.empty()) throw InputError("--task is empty; expected a task name or a list of rows");
   return rows;
 }
-
-}  // namespace
 
 void add_robot_options(CLI::App& command, RobotOptions& options) {
   command.add_option("ROBOT", options.robot,

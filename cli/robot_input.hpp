@@ -20,6 +20,10 @@ struct RobotOptions {
 /// Adds the positional ROBOT argument, `--task NAME` and `--base LINK` / `--tip LINK` to `command`.
 void add_robot_options(CLI::App& command, RobotOptions& options);
 
+/// A task name (spatial, position, orientation, planar, planar-position) or rows separated by
+/// commas or spaces ("vx,vy,wz"); InputError naming the choices otherwise.
+std::vector<TaskRow> parse_task(const std::string& text);
+
 /// The arm named by options.robot (singscope::load_robot; --base/--tip pick a URDF file's chain),
 /// with `--task` applied if given: a task
 /// name of CONTRACT 4.3 or rows separated by commas or spaces ("vx,vy,wz"). InputError otherwise.
