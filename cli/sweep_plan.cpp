@@ -348,7 +348,8 @@ class PlanReader {
   }
 
   void read_options(const Entry& section, Options& o) {
-    static const std::vector<std::string> keys{"numeric", "samples", "seed", "task", "threads"};
+    static const std::vector<std::string> keys{"numeric", "samples", "seed",
+                                               "task",    "threads", "timeout"};
     if (!section.value.IsMap()) {
       error(anchor(section),
             "options is " + type_name(section.value) + "; expected a map of " + listed(keys));
@@ -369,6 +370,16 @@ class PlanReader {
         if (auto n = count(e.value, e.key, "seed", 0, UINT64_MAX)) o.seed = *n;
       } else if (name == "threads") {
         if (auto n = count(e.value, e.key, "threads", 0, 1024)) o.threads = static_cast<int>(*n);
+      } else if (name == "timeout") {
+        if (const auto t = number(e.value, e.key, "timeout")) {
+          const double seconds = GiNaC::ex_to<GiNaC::numeric>(t->evalf()).to_double();
+          if (seconds > 0 && seconds <= 1e6)
+            o.timeout = seconds;
+          else
+            error(anchor(e),
+                  "timeout is not between 0 and 1000000 seconds; expected seconds per design "
+                  "point, e.g. 60");
+        }
       } else if (name == "task") {
         if (!e.value.IsScalar() || e.value.Scalar().empty())
           error(anchor(e),

@@ -38,7 +38,8 @@ struct Options {
   std::uint64_t samples = 10000;
   std::uint64_t seed = 1;
   int threads = 1;
-  std::string task;  ///< empty: the arm's own task
+  double timeout = 0;  ///< seconds per design point (analyze's --timeout); 0: none
+  std::string task;    ///< empty: the arm's own task
   SourceLocation task_where;
 };
 

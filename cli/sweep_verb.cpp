@@ -7,12 +7,14 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli/pipeline.hpp"
@@ -20,6 +22,7 @@
 #include "cli/sweep_merge.hpp"
 #include "cli/sweep_plan.hpp"
 #include "cli/verbs.hpp"
+#include "cli/watchdog.hpp"
 #include "manipulators/errors.hpp"
 #include "reports/atomic_write.hpp"
 #include "reports/json_report.hpp"
@@ -92,12 +95,14 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-/// Runs `work` in a child process and returns what it returned. Each design point is analysed in
-/// a fresh fork of the same parent state, so a point's report does not depend on which points ran
-/// before it in this process (GiNaC orders the terms of some printed expressions by hash values
-/// that depend on the process's history): a shard's lines equal the single process's byte for
-/// byte. The child's InputError, LimitError and other failures are rethrown here.
-std::string run_in_child(const std::function<std::string()>& work) {
+/// Runs `work` in a child process and returns what it returned; `what()` names the work in
+/// messages. Each design point is analysed in a fresh fork of the same parent state, so its report
+/// cannot depend on the points analysed before it in this process (GiNaC's symbol table and
+/// caches, libSingular's rings), and a shard's lines equal the single process's byte for byte.
+/// The child's InputError, LimitError and other failures are rethrown here; a child ended by its
+/// alarm (options.timeout) is a LimitError.
+std::string run_in_child(const std::function<std::string()>& what,
+                         const std::function<std::string()>& work) {
   std::cout.flush();
   std::fflush(nullptr);
   int fds[2];
@@ -152,10 +157,15 @@ std::string run_in_child(const std::function<std::string()>& work) {
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
+    throw LimitError(what() +
+                     ": the analysis did not stop within its time limit (it was in a stage that "
+                     "cannot be interrupted); try a larger options.timeout");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || reply.empty())
-    throw std::runtime_error(WIFSIGNALED(status) ? "the analysis ended by signal " +
-                                                       std::to_string(WTERMSIG(status))
-                                                 : "the analysis process failed");
+    throw std::runtime_error(what() + ": the analysis " +
+                             (WIFSIGNALED(status)
+                                  ? "ended by signal " + std::to_string(WTERMSIG(status))
+                                  : std::string("process failed")));
   const std::string payload = reply.substr(1);
   switch (reply[0]) {
     case 'O':
@@ -260,15 +270,32 @@ int run_sweep(const SweepCliOptions& o) {
   options.samples = plan.options.samples;
   options.seed = plan.options.seed;
   options.threads = plan.options.threads;
+  options.timeout_seconds = plan.options.timeout;
+  // A stage that cannot stop at the deadline is ended by the alarm a grace period later, as the
+  // watchdog of `analyze` does.
+  const unsigned alarm_seconds =
+      plan.options.timeout > 0
+          ? static_cast<unsigned>(
+                std::ceil(plan.options.timeout + Watchdog::grace_seconds(plan.options.timeout)))
+          : 0;
 
   const std::uint64_t points = plan.size();
   const std::uint64_t mine = points > shard.k ? (points - shard.k + shard.n - 1) / shard.n : 0;
   Progress progress(mine, o.quiet);
   std::string out;
   std::uint64_t done = 0;
+  std::vector<std::uint64_t> partial;  // points whose analysis stopped at the time limit
   for (std::uint64_t i = shard.k; i < points; i += shard.n) {
     // Everything that builds GiNaC expressions for point i happens in the child.
-    const std::string line = run_in_child([&] {
+    const auto describe = [&] {
+      std::string where;
+      const std::vector<GiNaC::ex> values = plan.point(i);
+      for (std::size_t j = 0; j < plan.axes.size(); ++j)
+        where += (j ? ", " : "") + plan.axes[j].name + " = " + symbolic::to_text(values[j]);
+      return "design point " + std::to_string(i) + " (" + where + ")";
+    };
+    const std::string line = run_in_child(describe, [&] {
+      if (alarm_seconds > 0) ::alarm(alarm_seconds);
       const Chain design = sweep::design_point(chain, plan, i);
       const std::vector<GiNaC::ex> values = plan.point(i);
       std::vector<std::pair<std::string, std::string>> parameters;
@@ -278,13 +305,10 @@ int run_sweep(const SweepCliOptions& o) {
         return sweep::sweep_line(i, points, parameters,
                                  render_json(pipeline::analyze(design, options)));
       } catch (const InputError& e) {
-        std::string where;
-        for (const auto& [name, value] : parameters)
-          where += (where.empty() ? "" : ", ") + name + " = " + value;
-        throw located(e, SourceLocation{plan.file, 0, 0},
-                      "design point " + std::to_string(i) + " (" + where + "): ");
+        throw located(e, SourceLocation{plan.file, 0, 0}, describe() + ": ");
       }
     });
+    if (!nlohmann::json::parse(line)["report"].value("complete", true)) partial.push_back(i);
     if (o.output.empty()) {
       std::cout << line << std::flush;
     } else {
@@ -294,7 +318,14 @@ int run_sweep(const SweepCliOptions& o) {
   }
   if (!o.output.empty()) write_atomically(o.output, out);
   progress.finish(done);
-  return 0;
+  if (partial.empty()) return 0;
+  std::string list;
+  for (std::size_t k = 0; k < partial.size() && k < 10; ++k)
+    list += (k ? ", " : "") + std::to_string(partial[k]);
+  std::cerr << "error: " << partial.size() << " design point(s) reached the time limit of "
+            << plan.options.timeout << " s (index " << list << (partial.size() > 10 ? ", ..." : "")
+            << "); their verdicts are undecided; try a larger options.timeout\n";
+  return 3;
 }
 
 }  // namespace

@@ -218,3 +218,34 @@ BOOST_AUTO_TEST_CASE(bad_input_is_located_and_exits_2) {
   expect("", "--merge p0.jsonl p1.jsonl --format yaml", "--format 'yaml' is not a summary format");
   expect("", "sweeps/grid.yaml --merge p0.jsonl", "expected no SWEEP file beside it");
 }
+
+BOOST_AUTO_TEST_CASE(a_point_past_its_time_limit_is_undecided_as_with_analyze) {
+  ScratchDir dir("singscope-sweep");
+  // 1 ms per point: PUMA 560's genericity stage starts past the deadline and stops cleanly.
+  write_file(dir.path() / "slow.yaml",
+             "robot: puma560\nparameters: {a3: {values: [0, 0.05]}}\n"
+             "options: {numeric: false, timeout: 0.001}\n");
+  const SplitResult r = sweep("slow.yaml -o out.jsonl", dir);
+  const auto lines = lines_of(read_file(dir.path() / "out.jsonl"));
+  BOOST_TEST_REQUIRE(lines.size() == 2u);
+  bool complete = true;
+  for (const auto& l : lines) {
+    const auto report = nlohmann::json::parse(l)["report"];
+    complete = complete && report["complete"].get<bool>();
+    for (const auto& g : report["genericity"]) BOOST_TEST(g["verdict"] == "undecided");
+  }
+  // The exit code is analyze's for such reports: 3 when one is incomplete, naming the points.
+  const SplitResult a =
+      run_split(exe + " analyze puma560 --no-numeric --timeout 0.001 --format json", dir.path());
+  BOOST_TEST(a.status == (nlohmann::json::parse(a.out)["complete"].get<bool>() ? 0 : 3));
+  BOOST_TEST(r.status == (complete ? 0 : 3), r.err);
+  if (!complete)
+    BOOST_TEST(r.err.find("reached the time limit of 0.001 s") != std::string::npos, r.err);
+  write_file(dir.path() / "bad.yaml",
+             "robot: puma560\nparameters: {a3: {values: [0]}}\noptions: {timeout: -1}\n");
+  const SplitResult bad = sweep("bad.yaml", dir);
+  BOOST_TEST(bad.status == 2);
+  BOOST_TEST(bad.err.find("bad.yaml:3:20: error: timeout is not between 0 and 1000000 seconds") !=
+                 std::string::npos,
+             bad.err);
+}
