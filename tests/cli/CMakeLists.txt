@@ -21,9 +21,20 @@ add_dependencies(test_urdf_cli singscope)
 singscope_add_test(sweep_plan SOURCES test_sweep_plan.cpp LIBS singscope_sweep)
 # ... and the program: shards (under GNU parallel when installed) against one process, each point
 # against `analyze`, bad input.
-singscope_add_test(sweep_cli SOURCES test_sweep_cli.cpp LIBS singscope::manipulators nlohmann_json::nlohmann_json)
-target_compile_definitions(test_sweep_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+# One CTest test per test case, so that each stays short.
+add_executable(test_sweep_cli test_sweep_cli.cpp)
+target_link_libraries(test_sweep_cli PRIVATE singscope::manipulators nlohmann_json::nlohmann_json
+  Boost::unit_test_framework singscope::warnings)
+target_compile_definitions(test_sweep_cli PRIVATE BOOST_TEST_DYN_LINK SINGSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
 add_dependencies(test_sweep_cli singscope)
+foreach(case IN ITEMS shards_merged_equal_the_single_process_byte_for_byte
+                      every_points_report_is_that_of_analyze_on_its_design
+                      random_points_with_numeric_checks_match_analyze_with_the_same_options
+                      bad_input_is_located_and_exits_2
+                      a_point_past_its_time_limit_is_undecided_as_with_analyze)
+  add_test(NAME sweep_cli.${case} COMMAND test_sweep_cli --run_test=${case})
+endforeach()
 # The GNU parallel and Slurm command lines of docs/sweeps.md, run locally.
 add_test(NAME sweep_docs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_docs_commands.sh $<TARGET_FILE:singscope> ${PROJECT_SOURCE_DIR})
