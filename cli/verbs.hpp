@@ -30,5 +30,7 @@ Verb add_jacobian_verb(CLI::App& app);
 Verb add_path_verb(CLI::App& app);
 /// `singscope codegen ROBOT --lang cpp|c -o FILE`: a self-contained header of J and the s_i.
 Verb add_codegen_verb(CLI::App& app);
+/// `singscope sweep SWEEP.yaml` and `sweep --merge FILE...`: design sweeps.
+Verb add_sweep_verb(CLI::App& app);
 
 }  // namespace singscope::cli
