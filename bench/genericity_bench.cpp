@@ -12,6 +12,7 @@
 #include "manipulators/catalogue.hpp"
 #include "manipulators/symbols.hpp"
 #include "manipulators/to_numeric.hpp"
+#include "symbolic/decoupling.hpp"
 #include "symbolic/determinant.hpp"
 #include "symbolic/genericity.hpp"
 #include "symbolic/singularity_functions.hpp"
@@ -87,23 +88,9 @@ std::vector<CatalogueCase> catalogue_cases() {
     const auto rows = resolve_task(chain, geometric_jacobian(kin, 0));
     const auto det = analyze_determinant(kin, rows);
     if (!det.square || det.degenerate) continue;
-    const int n = static_cast<int>(chain.size());
+    // The sub-manipulators the pipeline tests (Pai & Leu's Appendix B split where it applies).
     std::vector<std::pair<ex, std::vector<int>>> parts;
-    if (n == 6 && rows.size() == 6 && det.wrist_frame) {
-      const auto J = geometric_jacobian(kin, det.frame, det.wrist_frame);
-      ExMatrix A(3, std::vector<ex>(3)), D(3, std::vector<ex>(3));
-      for (std::size_t r = 0; r < 3; ++r)
-        for (std::size_t c = 0; c < 3; ++c) {
-          A[r][c] = J.m[r][c];
-          D[r][c] = J.m[r + 3][c + 3];
-        }
-      parts.push_back({determinant(A, ring), {0, 1, 2}});
-      parts.push_back({determinant(D, ring), {3, 4, 5}});
-    } else {
-      std::vector<int> all;
-      for (int j = 0; j < n; ++j) all.push_back(j);
-      parts.push_back({det.determinant, all});
-    }
+    for (const auto& p : genericity_parts(kin, det, ring)) parts.push_back({p.determinant, p.joints});
     for (const auto& [d, joints] : parts) {
       CatalogueCase c;
       c.determinant = d;
