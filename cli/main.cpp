@@ -8,6 +8,7 @@
 
 #include "cli/verbs.hpp"
 #include "manipulators/errors.hpp"
+#include "reports/atomic_write.hpp"
 
 namespace {
 
@@ -46,6 +47,9 @@ int main(int argc, char** argv) {
   } catch (const singscope::LimitError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return exit_limit;
+  } catch (const singscope::OutputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return exit_usage;
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory; try a smaller model or fewer samples\n";
     return exit_limit;

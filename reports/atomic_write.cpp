@@ -16,7 +16,7 @@ namespace singscope {
 namespace {
 
 [[noreturn]] void fail(const std::string& what, const std::filesystem::path& path, int error) {
-  throw std::runtime_error("cannot write " + path.string() + ": " + what + ": " + std::strerror(error));
+  throw OutputError("cannot write " + path.string() + ": " + what + ": " + std::strerror(error));
 }
 
 /// Closes the descriptor and removes the temporary file unless released.
@@ -48,7 +48,7 @@ class TemporaryFile {
 }  // namespace
 
 void write_atomically(const std::filesystem::path& path, std::string_view content) {
-  if (path.empty()) throw std::runtime_error("cannot write a file with an empty name");
+  if (path.empty()) throw OutputError("cannot write a file with an empty name");
   const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   std::string pattern = (directory / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
   std::vector<char> buffer(pattern.begin(), pattern.end());

@@ -3,14 +3,22 @@
 #pragma once
 
 #include <filesystem>
+#include <stdexcept>
 #include <string_view>
 
 namespace singscope {
 
+/// A file that could not be written: a path the user gave that does not exist, is a directory,
+/// or may not be written. The program reports it as bad usage (exit 2), not as an internal error.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Writes `content` to `path` atomically: a temporary file in the same directory is written,
 /// fsync'ed and renamed over `path` (then the directory is fsync'ed). On any failure the
-/// temporary file is removed, an existing `path` is left untouched, and std::runtime_error is
-/// thrown naming the path and the system's reason (errno text).
+/// temporary file is removed, an existing `path` is left untouched, and OutputError is thrown
+/// naming the path and the system's reason (errno text).
 void write_atomically(const std::filesystem::path& path, std::string_view content);
 
 }  // namespace singscope

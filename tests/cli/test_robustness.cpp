@@ -134,3 +134,17 @@ BOOST_AUTO_TEST_CASE(expression_size_limit_is_exit_3_with_what_was_reached) {
   BOOST_TEST(r.err.find("more than the limit of 2000") != std::string::npos, r.err);
   BOOST_TEST(r.out.empty());
 }
+
+// A report path the user got wrong is bad usage (exit 2) with the system's reason, not an
+// internal error (exit 70); nothing is left behind.
+BOOST_AUTO_TEST_CASE(an_output_that_cannot_be_written_is_exit_2_with_the_reason) {
+  ScratchDir dir("singscope-robust-output");
+  const std::string missing = (dir.path() / "no-such-dir" / "r.md").string();
+  for (const std::string target : {missing, std::string("/proc/version")}) {
+    const SplitResult r = run_split(exe + " analyze puma560 --no-numeric --format md -o " + singscope::test::quoted(target), dir.path());
+    BOOST_TEST(r.status == 2, target << ": " << r.err);
+    BOOST_TEST(r.err.find("error: cannot write " + target) != std::string::npos, r.err);
+    BOOST_TEST(r.err.find("internal error") == std::string::npos, r.err);
+  }
+  BOOST_TEST(!std::filesystem::exists(dir.path() / "no-such-dir"));
+}
