@@ -64,7 +64,7 @@ class DhReader {
       SourceLocation at{file_, e.mark.line >= 0 ? e.mark.line + 1 : 1,
                         e.mark.column >= 0 ? e.mark.column + 1 : 1};
       const std::string why = e.msg == "bad file" ? "nested too deeply or malformed" : e.msg;
-      throw InputError("invalid YAML: " + why + "; expected a DH file (CONTRACT 4)", at);
+      throw InputError("invalid YAML: " + why + "; expected a DH file (a YAML mapping with name, convention, parameters, joints; see the README)", at);
     }
     if (docs.empty() || docs[0].IsNull())
       throw InputError("the file is empty; expected a map with name, convention and joints",

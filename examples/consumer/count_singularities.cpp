@@ -1,5 +1,5 @@
 // Loads a DH file with the installed singscope library and prints how many singularity functions
-// (the factors of det J, CONTRACT 5) the design has, without the numeric verification.
+// (the factors of det J in the JSON report) the design has, without the numeric verification.
 #include <exception>
 #include <fstream>
 #include <iostream>

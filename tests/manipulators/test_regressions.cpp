@@ -59,7 +59,7 @@ BOOST_AUTO_TEST_CASE(yaml_cpp_loadall_loops_on_comma, *utf::timeout(60)) {
   const auto comma = dh_errors(",");
   BOOST_TEST(comma.front().format() ==
              "arm.yaml:1:1: error: invalid YAML: unexpected ','; a comma separates items only inside [ ] or { }; "
-             "expected a DH file (CONTRACT 4)");
+             "expected a DH file (a YAML mapping with name, convention, parameters, joints; see the README)");
   const auto later = dh_errors("name: x\nconvention: standard\njoints: [{type: R}]\n...\n, y\n");
   BOOST_TEST(later.front().where.line == 5);
   BOOST_TEST(later.front().where.column == 1);
