@@ -429,8 +429,8 @@ ManipulatorReport read_manipulator(const Node& node) {
   ManipulatorReport m;
   m.name = node.at("name").string();
   m.convention = node.at("convention").string();
-  if (m.convention != "standard" && m.convention != "modified")
-    node.at("convention").fail("expected \"standard\" or \"modified\", got \"" + m.convention + "\"");
+  if (m.convention != "standard" && m.convention != "modified" && m.convention != "parallel")
+    node.at("convention").fail("expected \"standard\", \"modified\" or \"parallel\", got \"" + m.convention + "\"");
   const long long joints = node.at("joints").integer();
   m.variables = node.at("variables").strings();
   if (joints < 0 || static_cast<std::size_t>(joints) != m.variables.size())
@@ -599,6 +599,66 @@ NumericReport read_numeric(const Node& node) {
   return n;
 }
 
+ConstraintDeterminantReport read_constraint_determinant(const Node& node) {
+  ConstraintDeterminantReport d;
+  d.expression = ExprText{node.at("expression").string(), node.string_or("expression_tex")};
+  d.constant = ExprText{node.at("constant").string(), node.string_or("constant_tex")};
+  for (const auto& item : node.at("factors").items()) {
+    FactorReport f;
+    f.expression = ExprText{item.at("expression").string(), item.string_or("tex")};
+    f.multiplicity = item.at("multiplicity").small_integer();
+    f.variables = item.at("variables").strings();
+    const std::string klass = item.at("class").string();
+    const auto parsed = factor_class_from_string(klass);
+    if (!parsed) item.at("class").fail("expected inverse, direct or combined, got \"" + klass + "\"");
+    f.klass = *parsed;
+    f.meaning = item.string_or("meaning");
+    f.components = item.strings_or("components");
+    d.factors.push_back(std::move(f));
+  }
+  return d;
+}
+
+/// The reader's half of parallel_json(): expressions come back as text (the writer keeps no TeX
+/// for constraints and Jacobian entries).
+ParallelReport read_parallel(const Node& node) {
+  ParallelReport p;
+  p.platform = node.string_or("platform");
+  p.q_variables = node.strings_or("actuated");
+  p.x_variables = node.strings_or("platform_variables");
+  for (const auto& c : node.strings_or("constraints")) p.constraints.push_back(ExprText{c, ""});
+  auto matrix = [&](const char* key) {
+    std::vector<std::vector<ExprText>> m;
+    if (!node.has(key)) return m;
+    for (const auto& row : node.at(key).items()) {
+      std::vector<ExprText> r;
+      for (const auto& e : row.strings()) r.push_back(ExprText{e, ""});
+      m.push_back(std::move(r));
+    }
+    return m;
+  };
+  p.jx = matrix("jx");
+  p.jq = matrix("jq");
+  p.inverse = read_constraint_determinant(node.at("inverse"));
+  p.direct = read_constraint_determinant(node.at("direct"));
+  if (node.has("numeric")) {
+    const Node n = node.at("numeric");
+    ParallelNumericReport r;
+    r.samples = n.integer_or("samples", 0);
+    r.assembled = n.integer_or("assembled", 0);
+    r.seed = static_cast<unsigned long long>(n.integer_or("seed", 1));
+    r.threshold = n.real_or("threshold", 0);
+    r.near_singular_inverse = n.integer_or("near_singular_inverse", 0);
+    r.near_singular_direct = n.integer_or("near_singular_direct", 0);
+    r.unexplained_near_singular = n.integer_or("unexplained_near_singular", 0);
+    r.spurious_factors = n.integer_or("spurious_factors", 0);
+    r.min_sigma_inverse = n.real_or("min_sigma_inverse", 0);
+    r.min_sigma_direct = n.real_or("min_sigma_direct", 0);
+    p.numeric = r;
+  }
+  return p;
+}
+
 SingularSetReport read_singular_set(const Node& node) {
   SingularSetReport s;
   s.rank = node.at("rank").small_integer();
@@ -671,6 +731,7 @@ Analysis analysis_from_json(const std::string& text) {
   a.determinant = read_determinant(root.at("determinant"));
   for (const auto& item : root.at("genericity").items()) a.genericity.push_back(read_genericity(item));
   if (root.has("singular_set")) a.singular_set = read_singular_set(root.at("singular_set"));
+  if (root.has("parallel")) a.parallel = read_parallel(root.at("parallel"));
   if (root.has("numeric")) a.numeric = read_numeric(root.at("numeric"));
   if (root.has("timings")) {
     const Node t = root.at("timings");

@@ -275,4 +275,52 @@ inline Analysis redundant7() {
   return a;
 }
 
+/// A two-limb planar mechanism with a parallel section (det Jq and det Jx factored, numeric counts).
+inline Analysis parallel_pair() {
+  Analysis a;
+  a.version = "0.1.0";
+  a.manipulator.name = "five-bar";
+  a.manipulator.convention = "parallel";
+  a.manipulator.variables = {"q1", "q2"};
+  a.task_rows = {"vx", "vy"};
+  a.task_name = "planar-position";
+  a.determinant.expression = ExprText{"sin(q1)*sin(q2)", "s_{1} s_{2}"};
+  a.determinant.constant = {"1", "1"};
+  ParallelReport p;
+  p.platform = "translation";
+  p.q_variables = {"q1", "q2"};
+  p.x_variables = {"x", "y"};
+  p.constraints = {{"x^2+y^2-1", ""}, {"(x-1)^2+y^2-1", ""}};
+  p.jx = {{{"2*x", ""}, {"2*y", ""}}, {{"2*x-2", ""}, {"2*y", ""}}};
+  p.jq = {{{"sin(q1)", ""}, {"0", ""}}, {{"0", ""}, {"sin(q2)", ""}}};
+  FactorReport inv;
+  inv.expression = {"sin(q1)", "s_{1}"};
+  inv.variables = {"q1"};
+  inv.klass = FactorClass::inverse;
+  inv.meaning = "limb 1 is stretched";
+  p.inverse.expression = {"sin(q1)*sin(q2)", "s_{1} s_{2}"};
+  p.inverse.constant = {"1", "1"};
+  p.inverse.factors = {inv};
+  FactorReport dir;
+  dir.expression = {"y", "y"};
+  dir.variables = {"y"};
+  dir.klass = FactorClass::direct;
+  dir.meaning = "the two distal links are aligned";
+  p.direct.expression = {"4*y", "4 y"};
+  p.direct.constant = {"4", "4"};
+  p.direct.factors = {dir};
+  ParallelNumericReport n;
+  n.samples = 2000;
+  n.assembled = 1500;
+  n.seed = 3;
+  n.threshold = 0.001;
+  n.near_singular_inverse = 7;
+  n.near_singular_direct = 5;
+  n.min_sigma_inverse = 1.5e-4;
+  n.min_sigma_direct = 2.25e-4;
+  p.numeric = n;
+  a.parallel = p;
+  return a;
+}
+
 }  // namespace singscope::test

@@ -46,7 +46,7 @@ BOOST_AUTO_TEST_CASE(validator_is_installed) {
 }
 
 BOOST_AUTO_TEST_CASE(reports_validate_against_the_schema) {
-  for (const Analysis& a : {puma560(), scara(), redundant7()}) {
+  for (const Analysis& a : {puma560(), scara(), redundant7(), parallel_pair()}) {
     for (bool timings : {false, true}) {
       const auto r = validate(render_json(a, RenderOptions{timings, ""}));
       BOOST_TEST(r.status == 0, a.manipulator.name << ": " << r.output);
@@ -114,7 +114,7 @@ BOOST_AUTO_TEST_CASE(doubles_round_trip_exactly) {
 }
 
 BOOST_AUTO_TEST_CASE(reading_back_gives_the_same_json) {
-  for (const Analysis& a : {puma560(), scara(), redundant7()}) {
+  for (const Analysis& a : {puma560(), scara(), redundant7(), parallel_pair()}) {
     const std::string json = render_json(a);
     const Analysis back = analysis_from_json(json);
     BOOST_TEST(render_json(back) == json, a.manipulator.name);
@@ -132,6 +132,12 @@ BOOST_AUTO_TEST_CASE(reading_back_gives_the_same_json) {
   BOOST_TEST(srs.singular_set->components[1].equations[1] == "cos(q3)");
   BOOST_TEST(srs.singular_set->components[0].klass == FactorClass::elbow);
   BOOST_TEST(*srs.singular_set->components[0].real);
+  // The parallel key reads back too (it was written but not read).
+  const Analysis five_bar = analysis_from_json(render_json(parallel_pair()));
+  BOOST_REQUIRE(five_bar.parallel.has_value());
+  BOOST_TEST(five_bar.parallel->direct.factors[0].klass == FactorClass::direct);
+  BOOST_TEST(five_bar.parallel->jq[1][1].text == "sin(q2)");
+  BOOST_TEST(five_bar.parallel->numeric->near_singular_direct == 5);
 }
 
 BOOST_AUTO_TEST_CASE(a_minimal_contract_report_is_readable) {
