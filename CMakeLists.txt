@@ -22,7 +22,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SingscopeDependencies)
 include(SingscopeWarnings)
 
-# One library per stage of the data flow (DESIGN.md); the link graph enforces its direction:
+# One library per stage of the data flow (README, Layout); the link graph enforces its direction:
 # vocabulary -> manipulators -> symbolic -> reports, vocabulary -> numeric; cli uses them all.
 add_subdirectory(vocabulary)
 add_subdirectory(manipulators)

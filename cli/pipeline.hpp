@@ -1,6 +1,6 @@
 // The analysis as one pure function of (chain, options): runs the symbolic stage, the genericity
 // tests and the numeric verification, and assembles the Analysis value the renderers read
-// (DESIGN.md data flow). No I/O here; cli/ verbs call it and write the result.
+// (the README's layout: one folder a stage). No I/O here; cli/ verbs call it and write the result.
 #pragma once
 
 #include <cstdint>

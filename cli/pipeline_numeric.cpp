@@ -77,7 +77,7 @@ SlicePicture slice(const symbolic::GenericityAnalysis& genericity, int index, co
   return pic;
 }
 
-/// The numeric side of genericity (DESIGN.md "Numeric genericity"): a witness the Gauss-Newton
+/// The numeric side of genericity: a witness the Gauss-Newton
 /// search reached contradicts a `generic` verdict on a part covering every joint (a bug, said
 /// loudly) and, for an `undecided` one, is a numeric hint (said as such, never a verdict). Parts
 /// of a decoupled 6R are left alone: the whole 6-joint map is non-generic there by design.

@@ -1,5 +1,5 @@
 // Agreement, both ways, between the symbolic singularity functions and the numeric SVD
-// (DESIGN.md "Numeric backend"): near-singular samples must lie near some factor's zero set, and
+// (the numeric backend): near-singular samples must lie near some factor's zero set, and
 // every factor's zero set must be singular; plus the numeric side of genericity (|grad det| on
 // the singular set and a witness search for det = 0, grad det = 0).
 #pragma once

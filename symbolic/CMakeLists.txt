@@ -1,5 +1,5 @@
 # symbolic/: trig polynomial ring, kinematics and Jacobian, determinant, singularity functions,
-# classification, genericity (DESIGN.md items 1-7).
+# classification, genericity, singular sets, path crossings, code generation.
 add_library(singscope_symbolic
   ideal_singular.cpp
   real_roots.cpp

@@ -1,5 +1,5 @@
 // Display form of singularity functions with compound angles, as textbooks write them
-// (c23 = cos(q2+q3), s234 = sin(q2+q3+q4)): DESIGN.md item 3, "when that shortens a factor".
+// (c23 = cos(q2+q3), s234 = sin(q2+q3+q4)), when that shortens a factor.
 #pragma once
 
 #include <ginac/ginac.h>

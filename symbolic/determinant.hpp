@@ -1,4 +1,4 @@
-// Determinants of Jacobians over the trig ring with an explicit algorithm (DESIGN.md item 3):
+// Determinants of Jacobians over the trig ring with an explicit algorithm:
 // Laplace expansion along columns with every minor cached (2^n minors, each a normal form),
 // never GiNaC's automatic choice (which ran for minutes on a 6x6).
 #pragma once

@@ -1,5 +1,5 @@
 // Pai & Leu's Theorem 2 decided with Groebner bases, elimination and certified real roots
-// (genericity.hpp states the method; DESIGN.md item 5 the rules: no verdict without a reason).
+// (genericity.hpp states the method; the rule: no verdict without a reason).
 #include "symbolic/genericity.hpp"
 
 #include <algorithm>

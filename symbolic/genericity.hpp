@@ -1,4 +1,4 @@
-// Genericity of a 3-joint arm with a 3-D task space, decided exactly (DESIGN.md item 5).
+// Genericity of a 3-joint arm with a 3-D task space, decided exactly.
 // Pai & Leu 1992 (IEEE T-RA 8(5)), Theorem 2: the arm is generic iff det J = 0 implies
 // grad_q det J != 0, i.e. iff the ideal
 //     I = < D, dD/dq_1, dD/dq_2, dD/dq_3, c_i^2 + s_i^2 - 1 >   (dc/dq = -s, ds/dq = c)

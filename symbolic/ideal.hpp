@@ -1,5 +1,5 @@
 // Polynomial ideals over Q behind one small interface: reduced Groebner bases, elimination,
-// Krull dimension (DESIGN.md item 5; the engine is libSingular, whose headers, global ring state
+// Krull dimension (the engine is libSingular, whose headers, global ring state
 // and signal flag stay inside ideal_singular.cpp). Parameters of a design family are ordinary
 // ring variables here: to eliminate the joint variables, keep the parameters.
 //

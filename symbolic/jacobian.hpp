@@ -1,4 +1,4 @@
-// The geometric Jacobian by the cross-product method (Pai & Leu 1992 eq. 5; DESIGN.md item 2),
+// The geometric Jacobian by the cross-product method (Pai & Leu 1992 eq. 5),
 // expressed in any frame K and about any reference point, and the task rows of CONTRACT 4.3.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Forward kinematics in the trig ring: the link transforms of both DH conventions and the tool,
-// and the pose of any frame relative to any other (DESIGN.md item 2).
+// and the pose of any frame relative to any other.
 #pragma once
 
 #include <array>

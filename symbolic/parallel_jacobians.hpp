@@ -1,4 +1,4 @@
-// Constraint Jacobians of a parallel mechanism (DESIGN.md item 8; DMAC 4.7-4.8): from the loop
+// Constraint Jacobians of a parallel mechanism (DMAC 4.7-4.8): from the loop
 // constraints f(x, q) = 0 of manipulators/parallel.hpp, Jx = df/dx and Jq = -df/dq, so that
 // Jx xdot = Jq qdot. det Jq = 0 is an inverse-kinematics singularity (an actuator moves and the
 // platform does not), det Jx = 0 a direct-kinematics singularity (the platform gains a motion the

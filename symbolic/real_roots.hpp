@@ -1,5 +1,5 @@
-// Certified real roots of univariate polynomials with rational coefficients (DESIGN.md item 5:
-// "univariate eliminant plus certified real-root counting"). Counting and isolation use exact
+// Certified real roots of univariate polynomials with rational coefficients (the "univariate
+// eliminant plus certified real-root counting" of the genericity test). Counting and isolation use exact
 // Sturm sequences over Q (FLINT fmpz_poly / fmpq_poly arithmetic), never floating point, so a
 // count of zero is a proof that a polynomial has no real root.
 #pragma once

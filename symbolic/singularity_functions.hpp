@@ -1,5 +1,5 @@
 // det J (or the maximal minors of a non-square J) as constant * prod s_i(q)^m_i, every factor
-// classified with its physical meaning (DMAC eq. 4.38; DESIGN.md items 2-4).
+// classified with its physical meaning (DMAC eq. 4.38).
 #pragma once
 
 #include <ginac/ginac.h>

@@ -1,5 +1,5 @@
-// Complete factorisation of a trig-ring element into irreducible trigonometric factors
-// (DESIGN.md item 3). The (c, s) ring mod c^2 + s^2 - 1 is not a UFD (s^2 = (1 - c)(1 + c)), so
+// Complete factorisation of a trig-ring element into irreducible trigonometric factors.
+// The (c, s) ring mod c^2 + s^2 - 1 is not a UFD (s^2 = (1 - c)(1 + c)), so
 // factoring the reduced normal form as an ordinary polynomial merges factors. Instead:
 //  1. substitute the tangent half-angle t = tan(q/2) (c = (1-t^2)/(1+t^2), s = 2t/(1+t^2)) for every
 //     angle and clear (1+t^2)^m: a polynomial in Q[t, ...], a UFD, factored by FLINT;

@@ -1,4 +1,4 @@
-// The trigonometric polynomial ring of DESIGN.md item 1. Each revolute joint variable q_i and each
+// The trigonometric polynomial ring. Each revolute joint variable q_i and each
 // symbolic constant angle becomes a pair of polynomial variables (c, s) with c^2 + s^2 = 1;
 // prismatic variables and lengths are plain variables. Angles with rational cosine and sine
 // (multiples of pi/2, atan(3/4)) become exact numbers.
