@@ -502,29 +502,37 @@ DirectionReport read_direction(const Node& node) {
   return d;
 }
 
+/// A `class` value: one of the FactorClass spellings.
+FactorClass read_class(const Node& node) {
+  const std::string klass = node.string();
+  const auto parsed = factor_class_from_string(klass);
+  if (!parsed)
+    node.fail("expected wrist, elbow, shoulder, coupled, prismatic, none, inverse, direct or combined, got \"" +
+              klass + "\"");
+  return *parsed;
+}
+
+/// One entry of a `factors` list (det J's, or det Jq's / det Jx's of a parallel mechanism).
+FactorReport read_factor(const Node& item) {
+  FactorReport f;
+  f.expression = ExprText{item.at("expression").string(), item.string_or("tex")};
+  f.multiplicity = item.at("multiplicity").small_integer();
+  if (f.multiplicity < 1) item.at("multiplicity").fail("expected a positive integer");
+  f.variables = item.at("variables").strings();
+  f.klass = read_class(item.at("class"));
+  f.meaning = item.string_or("meaning");
+  f.components = item.strings_or("components");
+  if (item.has("direction")) f.direction = read_direction(item.at("direction"));
+  return f;
+}
+
 DeterminantReport read_determinant(const Node& node) {
   DeterminantReport d;
   d.square = node.at("square").boolean();
   if (node.has("expression")) d.expression = ExprText{node.at("expression").string(), node.string_or("expression_tex")};
   if (d.square && !d.expression) node.fail("missing required key \"expression\" (the Jacobian is square)");
   d.constant = ExprText{node.at("constant").string(), node.string_or("constant_tex")};
-  for (const auto& item : node.at("factors").items()) {
-    FactorReport f;
-    f.expression = ExprText{item.at("expression").string(), item.string_or("tex")};
-    f.multiplicity = item.at("multiplicity").small_integer();
-    if (f.multiplicity < 1) item.at("multiplicity").fail("expected a positive integer");
-    f.variables = item.at("variables").strings();
-    const std::string klass = item.at("class").string();
-    const auto parsed_class = factor_class_from_string(klass);
-    if (!parsed_class)
-      item.at("class").fail("expected wrist, elbow, shoulder, coupled, prismatic, none, inverse, direct or combined, got \"" +
-                            klass + "\"");
-    f.klass = *parsed_class;
-    f.meaning = item.string_or("meaning");
-    f.components = item.strings_or("components");
-    if (item.has("direction")) f.direction = read_direction(item.at("direction"));
-    d.factors.push_back(std::move(f));
-  }
+  for (const auto& item : node.at("factors").items()) d.factors.push_back(read_factor(item));
   if (node.has("degenerate")) d.degenerate = node.at("degenerate").boolean();
   d.degenerate_if = node.strings_or("degenerate_if");
   d.loose_components = node.strings_or("loose_components");
@@ -603,19 +611,7 @@ ConstraintDeterminantReport read_constraint_determinant(const Node& node) {
   ConstraintDeterminantReport d;
   d.expression = ExprText{node.at("expression").string(), node.string_or("expression_tex")};
   d.constant = ExprText{node.at("constant").string(), node.string_or("constant_tex")};
-  for (const auto& item : node.at("factors").items()) {
-    FactorReport f;
-    f.expression = ExprText{item.at("expression").string(), item.string_or("tex")};
-    f.multiplicity = item.at("multiplicity").small_integer();
-    f.variables = item.at("variables").strings();
-    const std::string klass = item.at("class").string();
-    const auto parsed = factor_class_from_string(klass);
-    if (!parsed) item.at("class").fail("expected inverse, direct or combined, got \"" + klass + "\"");
-    f.klass = *parsed;
-    f.meaning = item.string_or("meaning");
-    f.components = item.strings_or("components");
-    d.factors.push_back(std::move(f));
-  }
+  for (const auto& item : node.at("factors").items()) d.factors.push_back(read_factor(item));
   return d;
 }
 
@@ -674,10 +670,7 @@ SingularSetReport read_singular_set(const Node& node) {
     if (item.has("real") && !item.at("real").is_null()) c.real = item.at("real").boolean();
     for (const auto& [name, value] : item.at("witness").members()) c.witness[name] = value.string();
     c.witness_exact = item.has("witness_exact") && item.at("witness_exact").boolean();
-    const std::string klass = item.at("class").string();
-    const auto parsed = factor_class_from_string(klass);
-    if (!parsed) item.at("class").fail("expected wrist, elbow, shoulder, coupled, prismatic or none, got \"" + klass + "\"");
-    c.klass = *parsed;
+    c.klass = read_class(item.at("class"));
     c.meaning = item.string_or("meaning");
     c.joints = item.strings_or("joints");
     s.components.push_back(std::move(c));
