@@ -20,6 +20,10 @@ symbolic::GenericityAnalysis add_genericity(Analysis& a, const Chain& chain, con
                                             const symbolic::DeterminantAnalysis& det,
                                             const symbolic::Deadline& deadline);
 
+/// Pai & Leu's rank strata of a `joints`-joint map into a `rows`-dimensional task, with the
+/// stratum of the witness's rank marked.
+std::vector<RankStratum> strata_report(int joints, int rows, std::optional<int> witness_rank);
+
 /// The singular set of a non-square Jacobian (CONTRACT 9) and the whole arm's genericity entry
 /// from its families' codimensions.
 void add_singular_set(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,

@@ -23,16 +23,20 @@ GenericityReport report_of(const symbolic::PartGenericity& p, const Chain& chain
     g.witness_rank = p.witness_rank;
     g.witness_inside_limits = p.design.witness_inside_limits;
   }
-  if (!p.limit_reached) {
-    for (const auto& s : symbolic::rank_strata(static_cast<int>(p.sub.joints.size()),
-                                               static_cast<int>(p.sub.block.size())))
-      g.strata.push_back({s.rank, s.codimension, s.dimension, s.must_be_empty,
-                          g.witness_rank && *g.witness_rank == s.rank});
-  }
+  if (!p.limit_reached)
+    g.strata = strata_report(static_cast<int>(p.sub.joints.size()), static_cast<int>(p.sub.block.size()),
+                             g.witness_rank);
   return g;
 }
 
 }  // namespace
+
+std::vector<RankStratum> strata_report(int joints, int rows, std::optional<int> witness_rank) {
+  std::vector<RankStratum> out;
+  for (const auto& s : symbolic::rank_strata(joints, rows))
+    out.push_back({s.rank, s.codimension, s.dimension, s.must_be_empty, witness_rank && *witness_rank == s.rank});
+  return out;
+}
 
 symbolic::GenericityAnalysis add_genericity(Analysis& a, const Chain& chain,
                                             const symbolic::TrigRing& ring,

@@ -8,7 +8,6 @@
 #include "manipulators/errors.hpp"
 #include "symbolic/component_geometry.hpp"
 #include "symbolic/compound_angles.hpp"
-#include "symbolic/rank_strata.hpp"
 #include "symbolic/singular_set.hpp"
 
 namespace singscope::pipeline::detail {
@@ -104,9 +103,7 @@ GenericityReport whole_arm_entry(const symbolic::SingularSet& set, const Singula
             : "the singular-set decomposition is incomplete (work limit), so no family count "
               "decides genericity";
   }
-  for (const auto& s : symbolic::rank_strata(set.cols, set.rows))
-    g.strata.push_back({s.rank, s.codimension, s.dimension, s.must_be_empty,
-                        g.witness_rank && *g.witness_rank == s.rank});
+  g.strata = strata_report(set.cols, set.rows, g.witness_rank);
   return g;
 }
 
