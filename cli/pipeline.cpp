@@ -69,8 +69,9 @@ DeterminantReport determinant_report(const symbolic::DeterminantAnalysis& d, con
   DeterminantReport r;
   r.square = d.square;
   r.degenerate = d.degenerate;
-  if (d.square) r.expression = text_of(d.determinant);
-  r.constant = text_of(d.square ? d.constant : ex(1));
+  if (d.square) r.expression = text_of(d.determinant_display);
+  r.constant = text_of(d.square ? d.constant_display : ex(1));
+  r.field = d.field;
   r.frame = d.frame;
   r.reference_point = d.reference_point;
   r.loose_components = d.loose_components;

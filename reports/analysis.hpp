@@ -99,6 +99,9 @@ struct DeterminantReport {
   bool degenerate = false;             ///< det J (all maximal minors) identically zero
   std::optional<ExprText> expression;  ///< square only
   ExprText constant;
+  /// The number field of the design's constants when they are not all rational ("Q(sqrt(3))"):
+  /// det J, its factors and the genericity test are exact over it. Empty: Q.
+  std::string field;
   std::vector<FactorReport> factors;
   std::vector<std::string> degenerate_if;  ///< parameter conditions making det vanish identically
   std::vector<std::string> loose_components;

@@ -146,6 +146,7 @@ Json determinant_json(const DeterminantReport& d, const std::vector<std::string>
   }
   out["constant"] = d.constant.text;
   out["constant_tex"] = d.constant.tex;
+  if (!d.field.empty()) out["field"] = d.field;
   Json factors = Json::array();
   for (const auto& f : d.factors) {
     Json factor = Json::object();
@@ -532,6 +533,7 @@ DeterminantReport read_determinant(const Node& node) {
   if (node.has("expression")) d.expression = ExprText{node.at("expression").string(), node.string_or("expression_tex")};
   if (d.square && !d.expression) node.fail("missing required key \"expression\" (the Jacobian is square)");
   d.constant = ExprText{node.at("constant").string(), node.string_or("constant_tex")};
+  d.field = node.string_or("field");
   for (const auto& item : node.at("factors").items()) d.factors.push_back(read_factor(item));
   if (node.has("degenerate")) d.degenerate = node.at("degenerate").boolean();
   d.degenerate_if = node.strings_or("degenerate_if");

@@ -303,6 +303,7 @@ void determinant_section(std::string& out, const Analysis& a) {
                   : "The Jacobian is not square; the common factor of its maximal minors (the codimension-one part "
                     "of the singular set) is\n";
   out += "\\begin{equation*}\n" + std::string(d.square ? "\\det J = " : "") + detail::factored_tex(d) + "\n\\end{equation*}\n";
+  if (!d.field.empty()) out += "Exact over the number field " + tt(d.field) + " of the design's constants.\n\n";
   if (!detail::expression_is_factored_form(d) && !d.expression->tex.empty()) {
     // Inline math, so that TeX may break a long expansion after its + and - signs.
     out += "{\\raggedright Expanded: $\\det J = " + d.expression->tex + "$\\par}\n\n";

@@ -138,6 +138,7 @@ void determinant_section(std::string& out, const Analysis& a, const RenderOption
                   : "The Jacobian is not square; the common factor of its maximal minors (the codimension-one "
                     "part of the singular set):\n\n";
   out += "$$" + std::string(d.square ? "\\det J = " : "") + detail::factored_tex(d) + "$$\n\n";
+  if (!d.field.empty()) out += "Exact over the number field " + code(d.field) + " of the design's constants.\n\n";
   if (!detail::expression_is_factored_form(d)) out += "Expanded: " + code(d.expression->text) + "\n\n";
   if (!d.degenerate_if.empty()) {
     out += "The arm is degenerate (det J ≡ 0) if " + join(codes(d.degenerate_if), " or ") + "; that is assumed away below.\n\n";

@@ -75,6 +75,7 @@ void determinant_section(std::string& out, const Analysis& a) {
   if (d.degenerate) out += "  !! det J is identically zero: the arm is singular everywhere.\n";
   const std::string det = d.square ? "det J" : "gcd of the maximal minors of J";
   out += "  " + det + " = " + detail::factored_text(d) + "\n";
+  if (!d.field.empty()) out += "    over the number field " + d.field + " of the design's constants (exact)\n";
   if (!detail::expression_is_factored_form(d)) out += "    expanded: " + d.expression->text + "\n";
   if (!d.degenerate_if.empty()) out += "  degenerate (det J = 0 everywhere) if: " + join(d.degenerate_if, "; ") + "\n";
   std::vector<std::vector<std::string>> rows{{"", "factor", "class", "joints", "mult."}};

@@ -19,6 +19,8 @@ add_library(singscope_symbolic
   singular_set.cpp
   polynomial_factors.cpp
   numeric_form.cpp
+  number_field.cpp
+  field_view.cpp
   expression_text.cpp
   parallel_jacobians.cpp
   limits.cpp

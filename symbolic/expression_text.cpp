@@ -63,7 +63,27 @@ Factor factor_of(const ex& f, Mode mode) {
   std::string b = GiNaC::is_a<GiNaC::symbol>(base) ? symbol_text(GiNaC::ex_to<GiNaC::symbol>(base), mode)
                   : compound                       ? print(base, mode)
                                                    : atom(base, mode);  // Pi, sqrt(2), functions
-  if (compound) b = (mode == Mode::tex ? "\\left(" : "(") + b + (mode == Mode::tex ? "\\right)" : ")");
+  // A fraction or a negative number as a base needs parentheses too: 33521/400000^(1/2) would
+  // read back as 33521/(400000^(1/2)).
+  const bool fraction = GiNaC::is_a<GiNaC::numeric>(base) &&
+                        (!base.info(GiNaC::info_flags::integer) || base.info(GiNaC::info_flags::negative));
+  const bool half = GiNaC::is_a<GiNaC::numeric>(exponent) && exponent.info(GiNaC::info_flags::rational) &&
+                    GiNaC::ex_to<GiNaC::numeric>(exponent).denom() == 2;
+  if (half) {
+    // Square roots as people write them: sqrt(3), sqrt(3)^3, 1/sqrt(3) as sqrt(3)^(-1).
+    const std::string inner = compound ? print(base, mode) : b;
+    b = mode == Mode::tex ? "\\sqrt{" + inner + "}" : "sqrt(" + inner + ")";
+    const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(exponent).numer();
+    if (!n.is_equal(1)) {
+      const std::string e = atom(n, Mode::text);
+      b += mode == Mode::tex ? "^{" + e + "}" : "^" + (n.is_positive() ? e : "(" + e + ")");
+    }
+    // Numeric roots first, as coefficients are written: sqrt(3)*cos(q3).
+    const std::string key = GiNaC::is_a<GiNaC::numeric>(base) ? "!" + atom(base, Mode::text) : factor_key(base);
+    return {key + "^" + atom(exponent, Mode::text), b};
+  }
+  if (compound || (fraction && !exponent.is_equal(1)))
+    b = (mode == Mode::tex ? "\\left(" : "(") + b + (mode == Mode::tex ? "\\right)" : ")");
   if (!exponent.is_equal(1)) {
     const std::string e = atom(exponent, Mode::text);
     b += mode == Mode::tex ? "^{" + e + "}" : "^" + (GiNaC::is_a<GiNaC::numeric>(exponent) && exponent.info(GiNaC::info_flags::posint) ? e : "(" + e + ")");

@@ -13,6 +13,7 @@
 
 #include "manipulators/errors.hpp"
 #include "symbolic/expression_text.hpp"
+#include "symbolic/number_field.hpp"
 #include "symbolic/real_roots.hpp"
 #include "symbolic/ring_arithmetic.hpp"
 
@@ -801,23 +802,6 @@ std::vector<ex> joint_coefficients(const ex& e, const std::vector<symbol>& joint
   return result;
 }
 
-/// cos and sin of an exact angle: atan(r) and atan2(y, x) through sqrt(1 + r^2) and
-/// sqrt(x^2 + y^2) (exact for Pythagorean values), anything else through GiNaC's evaluation.
-std::pair<ex, ex> exact_cos_sin(const ex& angle) {
-  if (GiNaC::is_the_function<GiNaC::atan_SERIAL>(angle)) {
-    const ex r = angle.op(0);
-    const ex h = GiNaC::sqrt(1 + r * r);
-    return {(1 / h).eval(), (r / h).eval()};
-  }
-  if (GiNaC::is_the_function<GiNaC::atan2_SERIAL>(angle)) {
-    const ex y = angle.op(0), x = angle.op(1);
-    const ex h = GiNaC::sqrt(x * x + y * y);
-    return {(x / h).eval(), (y / h).eval()};
-  }
-  return {GiNaC::cos(angle).eval(), GiNaC::sin(angle).eval()};
-}
-
-
 /// Why the Groebner stage is not attempted under options.max_groebner_terms, or nullopt.
 std::optional<std::string> groebner_work_limit(const ex& D, const GenericityOptions& options) {
   if (!options.max_groebner_terms) return std::nullopt;
@@ -913,29 +897,38 @@ std::string first_irrational(const ex& e) {
 
 }  // namespace
 
-Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoint>& joints,
-                          const std::vector<GenericityParameter>& parameters,
-                          const std::vector<DeterminantFactor>& factors, const GenericityOptions& options) {
+namespace {
+
+Verdict decide_without_offsets(const ex& determinant, const std::vector<GenericityJoint>& joints,
+                               const std::vector<GenericityParameter>& parameters,
+                               const std::vector<DeterminantFactor>& factors, const GenericityOptions& options) {
   // Parameters: substitute values, keep the free ones as ring variables.
+  // Algebraic values (sqrt(3)/2, a length sqrt(0.2845^2 + 0.0535^2)) are polynomials in the
+  // square-root atoms r_i of a real number field (number_field.hpp).
   exmap values;
+  RadicalField field;
   std::vector<Pair> pairs;
   std::vector<symbol> free_parameters;
   std::vector<ex> parameter_circles;
+  std::vector<std::string> transcendental;  // angles kept as named constants
   for (const auto& p : parameters) {
+    if (p.value && !p.angle) {
+      const auto v = field.embed(*p.value);
+      if (!v) return over_q_only("parameter " + p.name + " = " + text_of(*p.value) + " is not an algebraic number in square roots");
+      values[p.symbol] = *v;
+      continue;
+    }
+    std::optional<std::pair<ex, ex>> cs;
     if (p.value) {
-      if (!p.angle) {
-        if (!GiNaC::is_a<numeric>(*p.value) || !GiNaC::ex_to<numeric>(*p.value).is_rational())
-          return over_q_only("parameter " + p.name + " = " + text_of(*p.value) + " is not rational");
-        values[p.symbol] = *p.value;
-      } else {
-        const auto [c, s] = exact_cos_sin(*p.value);
-        if (!GiNaC::is_a<numeric>(c) || !GiNaC::is_a<numeric>(s) || !GiNaC::ex_to<numeric>(c).is_rational() ||
-            !GiNaC::ex_to<numeric>(s).is_rational()) {
-          return over_q_only("angle " + p.name + " = " + text_of(*p.value) + " has no rational cosine and sine");
-        }
-        values[p.cos] = c;
-        values[p.sin] = s;
+      if (const auto exact = algebraic_cos_sin(*p.value)) {
+        const auto c = field.embed(exact->first), s = field.embed(exact->second);
+        if (c && s) cs = std::pair<ex, ex>{*c, *s};
       }
+      if (!cs) transcendental.push_back(p.name);
+    }
+    if (cs) {
+      values[p.cos] = cs->first;
+      values[p.sin] = cs->second;
     } else if (p.angle) {
       pairs.push_back(Pair{p.cos, p.sin});
       free_parameters.push_back(p.cos);
@@ -950,10 +943,31 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
     if (j.type == JointType::revolute) joint_pairs.push_back(Pair{j.cos, j.sin});
   }
   pairs.insert(pairs.end(), joint_pairs.begin(), joint_pairs.end());
-  const ex d = reduce(determinant.subs(values), pairs);
+  // Over the field: each atom r_i = sqrt(b_i) becomes y_i^2 with y_i real and y_i^4 = b_i(y^2),
+  // so that the real points of the ideal are exactly those of this real embedding (r_i > 0); the
+  // y_i join the unknowns (never sliced, eliminated with the joints in the family test).
+  const ex d_field = reduce(field.reduce(determinant.subs(values)), pairs);
+  exmap atom_as_square;
+  std::vector<symbol> roots;
+  const std::vector<std::size_t> used_atoms = field.atoms_in(d_field);
+  for (std::size_t i : used_atoms) {
+    const auto& a = field.atoms()[i];
+    // Named so that printed certificates read back: (3^(1/4))^2 is sqrt(3).
+    const std::string b = to_text(field.to_radicals(a.radicand));
+    const bool integer = a.radicand.info(GiNaC::info_flags::posint);
+    roots.emplace_back("(" + (integer ? b : "(" + b + ")") + "^(1/4))");
+    atom_as_square[a.symbol] = GiNaC::pow(roots.back(), 2);
+  }
+  std::vector<ex> field_relations;
+  for (std::size_t i = 0; i < roots.size(); ++i)
+    field_relations.push_back(
+        (GiNaC::pow(roots[i], 4) - field.atoms()[used_atoms[i]].radicand.subs(atom_as_square)).expand());
+  const ex d = d_field.subs(atom_as_square).expand();
   if (!polynomial_over_q(d)) return over_q_only("det J has the constant " + first_irrational(d));
 
   Verdict verdict;
+  if (!used_atoms.empty()) verdict.field = field.name_of(used_atoms);
+  for (const auto& name : transcendental) verdict.named_constants.push_back(name);
   if (d.is_zero()) {
     verdict.method = "det J vanishes identically: the arm is degenerate and Theorem 2 does not apply";
     verdict.degenerate_if.push_back("always");
@@ -984,8 +998,9 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
     verdict.certificate = "det J = " + text_of(d);
     return verdict;
   }
+  joint_symbols.insert(joint_symbols.end(), roots.begin(), roots.end());
   std::vector<ex> system{d};
-  std::vector<ex> circles;
+  std::vector<ex> circles = field_relations;
   for (const auto& j : present) {
     system.push_back(reduce(trig_derivative(d, j), pairs));
     if (j.type == JointType::revolute) circles.push_back(circle(Pair{j.cos, j.sin}));
@@ -1001,7 +1016,7 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
       std::vector<ex> joint_factors;
       std::vector<int> multiplicities;
       for (const auto& f : factors) {
-        const ex g = reduce(f.factor.subs(values), pairs);
+        const ex g = reduce(field.reduce(f.factor.subs(values)), pairs).subs(atom_as_square).expand();
         bool has_joint = false;
         for (const auto& x : joint_symbols) has_joint = has_joint || g.has(x);
         if (has_joint) {
@@ -1223,6 +1238,119 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
     verdict.method = std::string("undecided: ") + e.what();
     return verdict;
   }
+}
+
+/// A constant angle that enters D only through q_k + theta (a DH theta offset of joint k).
+struct Offset {
+  std::size_t joint;  ///< index into the joints
+  GenericityParameter angle;
+};
+
+/// Shifts a witness of the offset-free D (in q' = q + theta) back to q = q' - theta.
+void shift_back(Verdict& v, const std::vector<Offset>& offsets, const std::vector<GenericityJoint>& joints) {
+  for (const Offset& o : offsets) {
+    const GenericityJoint& j = joints[o.joint];
+    const ex theta = *o.angle.value;
+    auto w = std::find_if(v.witness.begin(), v.witness.end(), [&](const WitnessValue& x) { return x.joint == j.name; });
+    if (w == v.witness.end()) continue;
+    const auto c_it = v.witness_point.find(j.cos), s_it = v.witness_point.find(j.sin);
+    if (c_it == v.witness_point.end() || s_it == v.witness_point.end()) continue;
+    const ex c1 = c_it->second, s1 = s_it->second;
+    if (w->exact) {
+      const ex angle = c1.is_equal(1) && s1.is_zero()    ? ex(0)
+                       : c1.is_zero() && s1.is_equal(1)  ? GiNaC::Pi / 2
+                       : c1.is_equal(-1) && s1.is_zero() ? ex(GiNaC::Pi)
+                       : c1.is_zero() && s1.is_equal(-1) ? -GiNaC::Pi / 2
+                                                         : ex(GiNaC::atan2(s1, c1));
+      w->text = text_of((angle - theta).expand());
+    }
+    w->value -= GiNaC::ex_to<numeric>(GiNaC::evalf(theta)).to_double();
+    // cos(q' - theta), sin(q' - theta): exact when theta's cosine and sine are rational.
+    const auto cs = algebraic_cos_sin(theta);
+    const bool rational = cs && cs->first.info(GiNaC::info_flags::rational) && cs->second.info(GiNaC::info_flags::rational);
+    const ex ct = rational ? cs->first : GiNaC::evalf(GiNaC::cos(theta)), st = rational ? cs->second : GiNaC::evalf(GiNaC::sin(theta));
+    v.witness_point[j.cos] = GiNaC::evalf(c1 * ct + s1 * st);
+    v.witness_point[j.sin] = GiNaC::evalf(s1 * ct - c1 * st);
+    if (rational) {
+      v.witness_point[j.cos] = (c1 * ct + s1 * st).expand();
+      v.witness_point[j.sin] = (s1 * ct - c1 * st).expand();
+    } else {
+      v.witness_exact = false;
+    }
+  }
+}
+
+}  // namespace
+
+Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoint>& joints,
+                          const std::vector<GenericityParameter>& parameters,
+                          const std::vector<DeterminantFactor>& factors, const GenericityOptions& options) {
+  // A constant angle theta that D contains only through some q_k + theta (a DH offset) is removed
+  // by the reparametrisation q_k' = q_k + theta: the verdict then holds for every theta (0.3 rad
+  // included, whose cosine is not algebraic), the witness moves back by -theta exactly, and the
+  // joint limits move by +theta.
+  std::vector<Pair> pairs;
+  for (const auto& p : parameters)
+    if (p.angle) pairs.push_back(Pair{p.cos, p.sin});
+  for (const auto& j : joints)
+    if (j.type == JointType::revolute) pairs.push_back(Pair{j.cos, j.sin});
+  ex d = determinant;
+  std::vector<GenericityJoint> shifted_joints = joints;
+  std::vector<GenericityParameter> rest;
+  std::vector<Offset> offsets;
+  std::vector<bool> used(joints.size(), false);
+  for (const auto& p : parameters) {
+    bool removed = false;
+    if (p.angle && (d.has(p.cos) || d.has(p.sin))) {
+      for (std::size_t k = 0; k < joints.size() && !removed; ++k) {
+        const GenericityJoint& j = joints[k];
+        if (used[k] || j.type != JointType::revolute || !(d.has(j.cos) || d.has(j.sin))) continue;
+        const exmap rotate{{j.cos, j.cos * p.cos + j.sin * p.sin}, {j.sin, j.sin * p.cos - j.cos * p.sin}};
+        const ex moved = reduce(d.subs(rotate), pairs);
+        if (moved.has(p.cos) || moved.has(p.sin)) continue;
+        d = moved;
+        used[k] = removed = true;
+        offsets.push_back(Offset{k, p});
+        auto& limits = shifted_joints[k].limits;
+        if (limits && p.value) {
+          const double t = GiNaC::ex_to<numeric>(GiNaC::evalf(*p.value)).to_double();
+          limits = std::pair{limits->first + t, limits->second + t};
+        } else {
+          limits.reset();
+        }
+      }
+    }
+    if (!removed) rest.push_back(p);
+  }
+  if (offsets.empty()) return decide_without_offsets(determinant, joints, parameters, factors, options);
+  // Quick-witness factors: those that lost the offset too (the others would not divide D').
+  std::vector<DeterminantFactor> shifted_factors;
+  for (const auto& f : factors) {
+    ex g = f.factor;
+    for (const Offset& o : offsets) {
+      const GenericityJoint& j = joints[o.joint];
+      g = reduce(g.subs(exmap{{j.cos, j.cos * o.angle.cos + j.sin * o.angle.sin},
+                              {j.sin, j.sin * o.angle.cos - j.cos * o.angle.sin}}),
+                 pairs);
+    }
+    bool clean = true;
+    for (const Offset& o : offsets) clean = clean && !g.has(o.angle.cos) && !g.has(o.angle.sin);
+    if (clean) shifted_factors.push_back({g, f.multiplicity});
+  }
+  Verdict v = decide_without_offsets(d, shifted_joints, rest, shifted_factors, options);
+  std::string names;
+  for (const Offset& o : offsets) {
+    names += (names.empty() ? "" : ", ") + joints[o.joint].name + " + " + o.angle.name;
+    if (!o.angle.value) continue;
+    v.named_constants.erase(std::remove(v.named_constants.begin(), v.named_constants.end(), o.angle.name),
+                            v.named_constants.end());
+  }
+  bool valued = true;
+  for (const Offset& o : offsets) valued = valued && o.angle.value.has_value();
+  if (valued && v.kind == VerdictKind::non_generic) shift_back(v, offsets, joints);
+  v.method += "; det J depends on " + names + " only, so the constant offset was removed (q' = q + offset) and "
+              "the verdict holds for every value of it";
+  return v;
 }
 
 }  // namespace singscope::symbolic

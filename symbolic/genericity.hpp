@@ -38,9 +38,12 @@ struct GenericityJoint {
 };
 
 /// A named constant of the design: a plain symbol (a length) or an angle held as its ring pair
-/// (cos, sin) with cos^2 + sin^2 = 1. With `value` the design's own verdict is decided: a
-/// rational for a plain parameter, an exact angle with rational cosine and sine (0, pi/2,
-/// atan(3/4), ...) for an angle; without it the parameter stays free.
+/// (cos, sin) with cos^2 + sin^2 = 1. With `value` the design's own verdict is decided: an
+/// algebraic number in square roots for a plain parameter (3/2, sqrt(2)), an angle whose cosine
+/// and sine are algebraic (pi/3, pi - atan(12/5); number_field.hpp) for an angle, decided over
+/// the number field they generate; an angle without algebraic cosine (0.3 rad) stays a named
+/// constant tied by cos^2 + sin^2 = 1 (Verdict::named_constants); without a value the parameter
+/// stays free.
 struct GenericityParameter {
   std::string name;
   bool angle = false;
@@ -105,6 +108,11 @@ struct Verdict {
   /// not be decided; `limits_method` says how it was decided, or why not.
   std::optional<bool> witness_inside_limits;
   std::string limits_method;
+  /// The number field the test was decided over ("Q(sqrt(3))"); empty: Q.
+  std::string field;
+  /// Angles with a value whose cosine is not algebraic (0.3 rad): kept as named constants with
+  /// cos^2 + sin^2 = 1, so the verdict is the family's over them.
+  std::vector<std::string> named_constants;
 };
 
 /// Pai & Leu 1992, Thm 2, on D = det J given in the ring (pairs cos(q)/sin(q), prismatic

@@ -41,6 +41,8 @@ std::vector<GenericityParameter> genericity_parameters(const ex& D, const Chain&
     if (GiNaC::is_a<GiNaC::symbol>(t.angle)) {
       const Parameter* p = chain.find_parameter(name);
       if (with_values && p && p->value) value = *p->value;
+    } else if (GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(t.angle))) {
+      value = t.angle;  // a constant angle of the design (pi/3, 0.3), in the family test too
     }
     out.push_back(GenericityParameter::angle_pair(name, t.cos, t.sin, value));
   }
@@ -62,8 +64,9 @@ PartGenericity decide(const SubManipulator& p, const Chain& chain, const TrigRin
   opts.deadline = deadline;
   opts.max_groebner_terms = max_groebner_terms;
   const auto with_values = genericity_parameters(p.determinant, chain, ring, true);
-  const bool any_value = std::any_of(with_values.begin(), with_values.end(),
-                                     [](const auto& q) { return q.value.has_value(); });
+  const bool any_value = std::any_of(chain.parameters.begin(), chain.parameters.end(), [&](const Parameter& q) {
+    return q.value && p.determinant.has(symbol_named(q.name));
+  });
   PartGenericity out;
   out.sub = p;
   out.design = decide_genericity(p.determinant, joints, with_values, factors, opts);
@@ -80,6 +83,17 @@ PartGenericity decide(const SubManipulator& p, const Chain& chain, const TrigRin
   out.degenerate_if = family.degenerate_if;
   if (!out.design.limits_method.empty())
     out.design.method += "; joint limits: " + out.design.limits_method;
+  if (!out.design.field.empty())
+    out.design.method += "; decided over the number field " + out.design.field +
+                         " of the design's constants, each square root r written y^2 with y real so that only "
+                         "this real embedding counts";
+  if (!out.design.named_constants.empty()) {
+    std::string names;
+    for (const auto& n : out.design.named_constants) names += (names.empty() ? "" : ", ") + n;
+    out.design.method += "; the angle(s) " + names +
+                         " have no algebraic cosine and sine: both are kept as named constants with cos^2 + sin^2 = "
+                         "1, so this verdict is the family's over that angle";
+  }
   // Computed at the witness point as given; for an approximate witness (a rational point
   // within 1e-40 of it) this rank is not proved (issue 16: certify it or refine the point).
   if (out.design.kind == VerdictKind::non_generic && !out.design.witness_point.empty()) {

@@ -5,6 +5,7 @@
 
 #include "symbolic/compound_angles.hpp"
 #include "symbolic/determinant.hpp"
+#include "symbolic/field_view.hpp"
 
 namespace singscope::symbolic {
 
@@ -127,6 +128,7 @@ DeterminantAnalysis analyze_determinant(const Kinematics& kin, const std::vector
     classify(s, out.roles, chain);
     out.factors.push_back(std::move(s));
   }
+  evaluate_in_field(out, ring);
   out.factor_seconds = seconds_since(t0);
   return out;
 }

@@ -17,7 +17,8 @@ namespace singscope::symbolic {
 
 struct SingularityFunction {
   GiNaC::ex expression;  ///< ring normal form (pairs cos(qi), sin(qi)), canonical
-  GiNaC::ex display;     ///< the same function with compound angles (cos(q2+q3)) when shorter
+  GiNaC::ex display;     ///< the same function with compound angles (cos(q2+q3)) when shorter and
+                         ///< constant angles at their exact values (sqrt(3)/2)
   int multiplicity = 1;
   std::vector<int> joints;  ///< 0-based joints whose variables it contains
   FactorClass klass = FactorClass::coupled;  ///< wrist | elbow | shoulder | coupled | prismatic
@@ -37,6 +38,11 @@ struct DeterminantAnalysis {
   bool degenerate = false;   ///< det J (all maximal minors) identically zero
   GiNaC::ex determinant;     ///< normal form (square only)
   GiNaC::ex constant = 1;    ///< joint-free factor (square only; 1 for non-square)
+  /// The same with the constant angles' pairs at their exact values (field_view.hpp), for the
+  /// report; equal to determinant/constant when there are none.
+  GiNaC::ex determinant_display, constant_display = 1;
+  /// The number field of the constants ("Q(sqrt(3))"); empty when every constant is rational.
+  std::string field;
   std::vector<SingularityFunction> factors;
   std::vector<GiNaC::ex> minors;             ///< maximal minors (non-square only)
   std::vector<std::string> loose_components;  ///< see TrigFactorization

@@ -4,6 +4,7 @@
 
 #include "manipulators/symbols.hpp"
 #include "symbolic/limits.hpp"
+#include "symbolic/number_field.hpp"
 #include "symbolic/ring_arithmetic.hpp"
 
 namespace singscope::symbolic {
@@ -115,26 +116,27 @@ std::pair<ex, ex> TrigRing::cos_sin(const ex& angle_in) {
     for (const TrigVariable& t : trig_)
       if (t.joint < 0 && (t.angle - a).expand().is_zero()) return {t.cos, t.sin};
     trig_.push_back(make_pair_for(a, -1));
+    if (GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(a)))  // a constant, not a parameter's angle
+      trig_.back().algebraic = algebraic_cos_sin(a);
     return {trig_.back().cos, trig_.back().sin};
   };
   if (!linear) return add_angles(result, pair_of(angle));
   for (const auto& [s, k] : parts) result = add_angles(result, multiple(pair_of(s), k));
   if (!rest.is_zero()) {
-    // Split off rational multiples of pi (GiNaC leaves cos(pi + atan(3/4)) unevaluated), so that
-    // each part's cos and sin can be exact numbers.
-    ex pi_part = 0, other = 0;
-    for (const ex& term : GiNaC::is_a<GiNaC::add>(rest) ? GiNaC::exvector(rest.begin(), rest.end()) : GiNaC::exvector{rest})
-      (GiNaC::is_a<GiNaC::numeric>(term / GiNaC::Pi) ? pi_part : other) += term;
-    auto exact = [](const ex& a, std::pair<ex, ex>& out) {
-      const ex c = GiNaC::cos(a), s = GiNaC::sin(a);
-      out = {c, s};
-      return c.info(GiNaC::info_flags::rational) && s.info(GiNaC::info_flags::rational);
-    };
-    std::pair<ex, ex> p1, p2;
-    if (exact(pi_part, p1) && exact(other, p2))
-      result = add_angles(result, add_angles(p1, p2));
-    else
-      result = add_angles(result, pair_of(rest));
+    // A constant angle: exact numbers when its cosine and sine are rational (pi/2, pi - atan(12/5));
+    // else a pair of its own, one per angle up to sign (sin(-x) = -sin(x)), whose algebraic
+    // values (number_field.hpp) the later stages substitute.
+    const auto exact = algebraic_cos_sin(rest);
+    if (exact && exact->first.info(GiNaC::info_flags::rational) && exact->second.info(GiNaC::info_flags::rational)) {
+      result = add_angles(result, *exact);
+    } else {
+      const ex value = GiNaC::evalf(rest);
+      const bool negative = GiNaC::is_a<GiNaC::numeric>(value) && GiNaC::ex_to<GiNaC::numeric>(value).is_real() &&
+                            GiNaC::ex_to<GiNaC::numeric>(value).is_negative();
+      auto p = pair_of(negative ? ex(-rest) : rest);
+      if (negative) p.second = -p.second;
+      result = add_angles(result, p);
+    }
   }
   return result;
 }

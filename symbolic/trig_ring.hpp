@@ -1,7 +1,10 @@
 // The trigonometric polynomial ring. Each revolute joint variable q_i and each
 // symbolic constant angle becomes a pair of polynomial variables (c, s) with c^2 + s^2 = 1;
 // prismatic variables and lengths are plain variables. Angles with rational cosine and sine
-// (multiples of pi/2, atan(3/4)) become exact numbers.
+// (multiples of pi/2, atan(3/4)) become exact numbers. Other constant angles (pi/3, 0.3) keep a
+// pair, so that the ring stays a polynomial ring over Q (fast, factorable with FLINT); the pair
+// records the exact algebraic values when there are any (sqrt(3)/2), which the report and the
+// genericity test substitute over the number field they generate.
 //
 // Normal form: expanded, with rational coefficients, degree <= 1 in every s (s^2 -> 1 - c^2).
 // It is canonical, so two ring elements are equal iff their normal forms are identical.
@@ -25,6 +28,9 @@ struct TrigVariable {
   GiNaC::symbol cos, sin;
   GiNaC::ex angle;  ///< the angle itself: a joint variable, a parameter, or a constant expression
   int joint = -1;   ///< index of the joint whose variable this is; -1 for a constant angle
+  /// A constant angle's cosine and sine as exact square roots (sqrt(3)/2) when they are algebraic
+  /// (number_field.hpp); nullopt for joints, parameters and transcendental angles (0.3 rad).
+  std::optional<std::pair<GiNaC::ex, GiNaC::ex>> algebraic;
 };
 
 class TrigRing {

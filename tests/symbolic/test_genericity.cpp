@@ -412,17 +412,23 @@ BOOST_AUTO_TEST_CASE(random_rational_3r_arms) {
   BOOST_TEST(generic + non_generic > 0);
 }
 
-BOOST_AUTO_TEST_CASE(irrational_constants_are_undecided_not_an_internal_error) {
+BOOST_AUTO_TEST_CASE(irrational_constants_are_decided_over_their_field_not_an_internal_error) {
   // Regression: a length sqrt(2)/10 reached the ideal engine, which takes polynomials over Q only,
-  // and ended the run as an internal error (exit 70).
+  // and ended the run as an internal error (exit 70). A bare irrational in D is still refused;
+  // given as a parameter's value it is decided over Q(sqrt(2)): at q3 = 0, q2 = pi/2 both D and
+  // its gradient vanish (D = -2 s3 (sqrt(2) c2 + c23)).
   const ex d = -2 * s(3) * (GiNaC::sqrt(ex(2)) * c(2) + c(2) * c(3) - s(2) * s(3));
   const auto v = decide_genericity(d, {rev(1), rev(2), rev(3)});
   BOOST_TEST(v.kind == VerdictKind::undecided);
   BOOST_TEST(v.method.find("works over the rationals") != std::string::npos, v.method);
   const auto p = decide_genericity(-2 * s(3) * (sym("L") * c(2) + c(2) * c(3) - s(2) * s(3)), {rev(1), rev(2), rev(3)},
                                    {GenericityParameter::plain("L", sym("L"), ex(GiNaC::sqrt(ex(2))))});
-  BOOST_TEST(p.kind == VerdictKind::undecided);
-  BOOST_TEST(p.method.find("parameter L = ") != std::string::npos, p.method);
+  BOOST_TEST(p.field == "Q(sqrt(2))");
+  check_witness(d, {rev(1), rev(2), rev(3)}, p);
+  const auto q = decide_genericity(-2 * s(3) * (sym("L") * c(2) + c(2) * c(3) - s(2) * s(3)), {rev(1), rev(2), rev(3)},
+                                   {GenericityParameter::plain("L", sym("L"), ex(GiNaC::Pi))});
+  BOOST_TEST(q.kind == VerdictKind::undecided);
+  BOOST_TEST(q.method.find("parameter L = ") != std::string::npos, q.method);
 }
 
 BOOST_AUTO_TEST_CASE(deadline_turns_into_undecided) {
