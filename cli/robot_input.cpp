@@ -40,10 +40,21 @@ void add_robot_options(CLI::App& command, RobotOptions& options) {
   command.add_option("--tip", options.tip, "URDF: the chain's last link (default: the single leaf below --base)");
   command.add_option("--task", options.task,
                      "task space: spatial, position, orientation, planar, planar-position, or rows like vx,vy,wz");
+  command.add_option("--angles", options.angles,
+                     "decimal angles of files (URDF rpy, DH alpha/theta): 'snapped' takes one within "
+                     "--angle-tolerance of a multiple of pi/4 as that multiple (each listed as an assumption); "
+                     "'as-written' keeps every angle exactly as written")
+      ->check(CLI::IsMember({"snapped", "as-written"}))
+      ->default_val("snapped");
+  command.add_option("--angle-tolerance", options.angle_tolerance,
+                     "radians: how close a decimal angle must be to a multiple of pi/4 to be snapped")
+      ->check(CLI::Range(0.0, 0.1))
+      ->default_val(1e-3);
 }
 
 Chain load_robot(const RobotOptions& options) {
-  Chain chain = singscope::load_robot(options.robot, UrdfChainOptions{options.base, options.tip});
+  const AngleReading angles{options.angles == "as-written", options.angle_tolerance};
+  Chain chain = singscope::load_robot(options.robot, UrdfChainOptions{options.base, options.tip, angles});
   if (!options.task.empty()) chain.task = parse_task(options.task);
   return chain;
 }

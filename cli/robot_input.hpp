@@ -15,6 +15,8 @@ struct RobotOptions {
   std::string task;   ///< empty: the file's task, else CONTRACT 4.3 default rule
   std::string base;   ///< URDF: first link of the chain (empty: the root)
   std::string tip;    ///< URDF: last link of the chain (empty: the single leaf)
+  std::string angles = "snapped";  ///< --angles: snapped | as-written
+  double angle_tolerance = 1e-3;   ///< --angle-tolerance, radians
 };
 
 /// Adds the positional ROBOT argument, `--task NAME` and `--base LINK` / `--tip LINK` to `command`.

@@ -43,6 +43,7 @@ add_library(singscope_manipulators
   yaml_documents.cpp
   input_file.cpp
   urdf_file.cpp
+  angle_snapping.cpp
   dh_equivalent.cpp
   decimal_text.cpp
   urdf_writer.cpp

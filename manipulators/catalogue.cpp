@@ -93,7 +93,7 @@ Chain load_robot(const std::string& spec, const UrdfChainOptions& urdf) {
     if (first != std::string::npos && text[first] == '<') return parse_urdf(text, "<stdin>", urdf);
     if (!urdf.base.empty() || !urdf.tip.empty())
       throw InputError("--base and --tip pick the chain of a URDF; standard input holds a DH file");
-    return parse_dh(text, "<stdin>");
+    return parse_dh(text, "<stdin>", urdf.angles);
   }
   std::error_code ec;
   const std::filesystem::path path(spec);
@@ -103,7 +103,7 @@ Chain load_robot(const std::string& spec, const UrdfChainOptions& urdf) {
     if (path.extension() == ".urdf") return load_urdf_file(spec, urdf);
     if (!urdf.base.empty() || !urdf.tip.empty())
       throw InputError("--base and --tip pick the chain of a .urdf file; '" + spec + "' is a DH file");
-    return load_dh_file(spec);
+    return load_dh_file(spec, urdf.angles);
   }
   if (!urdf.base.empty() || !urdf.tip.empty())
     throw InputError("--base and --tip pick the chain of a .urdf file; '" + spec + "' is not one");

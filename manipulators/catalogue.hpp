@@ -38,6 +38,7 @@ Chain builtin(std::string_view name);
 /// URDF file (extension .urdf; `urdf` picks the chain) or a DH file (a path wins over a built-in
 /// name); otherwise a built-in name. A missing file, an unknown name, or --base/--tip given for
 /// anything but a URDF file is an InputError (exit 2), naming the close built-in names.
+/// `urdf.angles` says how decimal angles of files (URDF or DH) are read; built-in arms are exact.
 Chain load_robot(const std::string& spec, const UrdfChainOptions& urdf = {});
 
 }  // namespace singscope

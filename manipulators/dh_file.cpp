@@ -54,7 +54,8 @@ struct Entry {
 
 class DhReader {
  public:
-  DhReader(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+  DhReader(std::string_view text, const std::string& file, const AngleReading& angles)
+      : text_(text), file_(file), angles_(angles) {}
 
   Chain read() {
     std::vector<YAML::Node> docs;
@@ -217,6 +218,7 @@ class DhReader {
     }
 
     if (auto it = top.find("task"); it != top.end()) chain.task = read_task(it->second);
+    chain.assumptions.insert(chain.assumptions.end(), snapped_.begin(), snapped_.end());
     return chain;
   }
 
@@ -272,6 +274,14 @@ class DhReader {
           continue;
         }
         *slot = *v;
+        if (std::string(key) == "alpha" || std::string(key) == "theta") {
+          if (const auto s = snap_angle(*v, angles_)) {
+            *slot = s->exact;
+            const SourceLocation at = where(anchor(it->second));
+            snapped_.push_back(at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": " +
+                               snap_assumption(what + " " + key, it->second.value.Scalar(), *s));
+          }
+        }
       }
     }
   }
@@ -409,6 +419,8 @@ class DhReader {
 
   std::string_view text_;
   const std::string& file_;
+  AngleReading angles_;
+  std::vector<std::string> snapped_;  ///< assumptions: decimal angles taken as multiples of pi/4
   std::vector<Diagnostic> diagnostics_;
 };
 
@@ -444,9 +456,9 @@ void write_row(std::ostringstream& os, const DhRow& row, const std::string& inde
 
 }  // namespace
 
-Chain parse_dh(std::string_view text, const std::string& file) {
+Chain parse_dh(std::string_view text, const std::string& file, const AngleReading& angles) {
   try {
-    return DhReader(text, file).read();
+    return DhReader(text, file, angles).read();
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -454,8 +466,8 @@ Chain parse_dh(std::string_view text, const std::string& file) {
   }
 }
 
-Chain load_dh_file(const std::string& path) {
-  return parse_dh(read_input_file(path, "DH"), path);
+Chain load_dh_file(const std::string& path, const AngleReading& angles) {
+  return parse_dh(read_input_file(path, "DH"), path, angles);
 }
 
 std::string to_dh_file(const Chain& chain) {

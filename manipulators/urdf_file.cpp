@@ -156,44 +156,21 @@ std::optional<ex> number(const TiXmlElement* e, const char* attr, const std::str
   throw InputError(what + ": " + attr + "=\"" + text + "\" is not a decimal number", el.at(e));
 }
 
-/// k pi/2 as people write it: "pi/2", "-pi", "3*pi/2".
-std::string right_angles(long k) {
-  if (k == 0) return "0";
-  const long n = k % 2 == 0 ? k / 2 : k;
-  std::string out = n == 1 ? "pi" : n == -1 ? "-pi" : std::to_string(n) + "*pi";
-  return k % 2 == 0 ? out : out + "/2";
-}
-
-/// rpy angles within the tolerance of k pi/2 become k pi/2; each such change is an assumption
+/// rpy angles near k pi/4 become k pi/4 (angle_snapping.hpp); each such change is an assumption
 /// that quotes the attribute's own text (`text`, may be null).
-Vec3 snap_rpy(const Vec3& rpy, const char* text, const std::string& what, std::vector<std::string>& assumptions) {
+Vec3 snap_rpy(const Vec3& rpy, const char* text, const std::string& what, const AngleReading& angles,
+              std::vector<std::string>& assumptions) {
   static const char* names[3] = {"roll", "pitch", "yaw"};
   std::vector<std::string> words;
   std::istringstream in(text ? text : "");
   for (std::string w; in >> w;) words.push_back(w);
   Vec3 out = rpy;
   for (std::size_t i = 0; i < 3; ++i) {
-    const double v = GiNaC::ex_to<GiNaC::numeric>(rpy[i]).to_double();
-    const double k = std::round(v / (M_PI / 2));
-    const ex exact = GiNaC::numeric(static_cast<long>(k)) * GiNaC::Pi / 2;
-    const double error = std::abs(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(rpy[i] - exact)).to_double());
-    if (error > urdf_right_angle_tolerance && error <= urdf_near_right_angle) {
-      std::ostringstream os;
-      os.precision(2);
-      os << what << ": rpy " << names[i] << " " << (i < words.size() ? words[i] : to_expression_string(rpy[i]))
-         << " is " << error << " rad from " << right_angles(static_cast<long>(k))
-         << ", more than the tolerance " << urdf_right_angle_tolerance
-         << ", so it stays the exact constant angle " << to_expression_string(rpy[i])
-         << " (give more digits of " << right_angles(static_cast<long>(k)) << " for the exact right angle)";
-      assumptions.push_back(os.str());
-    }
-    if (error > urdf_right_angle_tolerance || (rpy[i] - exact).is_zero()) continue;
-    out[i] = exact;
-    std::ostringstream os;
-    os.precision(3);
-    os << what << ": rpy " << names[i] << " " << (i < words.size() ? words[i] : to_expression_string(rpy[i]))
-       << " taken as " << right_angles(static_cast<long>(k)) << " exactly (difference " << error << " rad)";
-    assumptions.push_back(os.str());
+    const auto s = snap_angle(rpy[i], angles);
+    if (!s) continue;
+    out[i] = s->exact;
+    assumptions.push_back(snap_assumption(what + ": rpy " + names[i],
+                                          i < words.size() ? words[i] : to_expression_string(rpy[i]), *s));
   }
   return out;
 }
@@ -364,7 +341,7 @@ Chain parse_urdf(std::string_view text, const std::string& file, const UrdfChain
     const TiXmlElement* origin = e ? e->FirstChildElement("origin") : nullptr;
     const Vec3 xyz = numbers(origin, "xyz", Vec3{0, 0, 0}, what + " <origin>", el);
     const Vec3 rpy = snap_rpy(numbers(origin, "rpy", Vec3{0, 0, 0}, what + " <origin>", el),
-                              origin ? origin->Attribute("rpy") : nullptr, what, chain.assumptions);
+                              origin ? origin->Attribute("rpy") : nullptr, what, options.angles, chain.assumptions);
     append(pending, {xyz, rpy});
     if (uj.type == urdf::Joint::FIXED) {
       last_fixed = uj.name;

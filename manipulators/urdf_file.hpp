@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "manipulators/angle_snapping.hpp"
 #include "manipulators/chain.hpp"
 
 namespace singscope {
@@ -15,20 +16,14 @@ namespace singscope {
 /// lists the leaves).
 struct UrdfChainOptions {
   std::string base, tip;
+  AngleReading angles;  ///< how rpy values near multiples of pi/4 are read
 };
-
-/// Largest angle error (rad) by which an rpy angle is still taken as its nearest multiple of pi/2.
-inline constexpr double urdf_right_angle_tolerance = 1e-9;
-/// An rpy angle closer than this to k pi/2 but beyond the tolerance stays as it is, and
-/// Chain::assumptions says so (a right angle written with too few digits, e.g. 1.570796325).
-inline constexpr double urdf_near_right_angle = 1e-6;
 
 /// Parses URDF text (checked by urdfdom; numbers re-read from the attribute texts so decimals
 /// become exact rationals). Revolute, continuous and prismatic joints become origin-axis joints
 /// with variables q1 ... qn; fixed joints fold into the next origin, those after the last moving
-/// joint into Chain::tool_origin. An rpy angle within urdf_right_angle_tolerance of k pi/2 becomes
-/// k pi/2 exactly and Chain::assumptions says so (as it does for an angle within
-/// urdf_near_right_angle that is not snapped). Floating, planar and mimic joints on the chain,
+/// joint into Chain::tool_origin. An rpy angle near k pi/4 (options.angles, angle_snapping.hpp) becomes
+/// k pi/4 exactly and Chain::assumptions says so. Floating, planar and mimic joints on the chain,
 /// axes without a rational length, malformed XML, missing links and cycles are InputErrors whose
 /// messages name the element (with its line when known); `file` names the input.
 Chain parse_urdf(std::string_view text, const std::string& file = "<input>", const UrdfChainOptions& options = {});

@@ -279,3 +279,23 @@ BOOST_AUTO_TEST_CASE(files_on_disk) {
   BOOST_CHECK_THROW(load_dh_file(big), LimitError);
   std::remove(big.c_str());
 }
+
+BOOST_AUTO_TEST_CASE(decimal_angles_copied_from_manuals_snap_to_quarter_turns) {
+  const std::string text =
+      "name: manual\nconvention: standard\njoints:\n"
+      "  - {type: R, alpha: 1.5708, d: 0.3}\n"
+      "  - {type: R, a: 0.4, theta: -1.5708, alpha: 0.3}\n"
+      "  - {type: R, a: 0.3, alpha: pi/3}\n";
+  const Chain c = parse_dh(text, "manual.yaml");
+  BOOST_TEST((c.joints[0].dh.alpha - GiNaC::Pi / 2).is_zero());
+  BOOST_TEST((c.joints[1].dh.theta + GiNaC::Pi / 2).is_zero());
+  BOOST_TEST((c.joints[1].dh.alpha - GiNaC::numeric(3, 10)).is_zero());  // not near pi/4: as written
+  BOOST_TEST((c.joints[2].dh.alpha - GiNaC::Pi / 3).is_zero());          // exact already
+  BOOST_REQUIRE(c.assumptions.size() == 2u);
+  BOOST_TEST(c.assumptions[0].rfind("manual.yaml:4:", 0) == 0, c.assumptions[0]);
+  BOOST_TEST(c.assumptions[0].find("alpha 1.5708 taken as pi/2 exactly") != std::string::npos, c.assumptions[0]);
+  BOOST_TEST(c.assumptions[1].find("theta -1.5708 taken as -pi/2 exactly") != std::string::npos, c.assumptions[1]);
+  const Chain w = parse_dh(text, "manual.yaml", AngleReading{true, 1e-3});
+  BOOST_TEST((w.joints[0].dh.alpha - GiNaC::numeric(3927, 2500)).is_zero());
+  BOOST_TEST(w.assumptions.empty());
+}

@@ -123,14 +123,22 @@ BOOST_AUTO_TEST_CASE(axis_defaults_and_tiny_angles) {
   BOOST_TEST(contains(c.assumptions[2], "<limit"));
 }
 
-BOOST_AUTO_TEST_CASE(right_angles_with_too_few_digits_stay_exact_and_are_reported) {
-  // ur_description's older xacro computed pi/2 as 1.570796325 (1.8e-9 from pi/2).
-  const std::string text = robot("a b", joint("j", "continuous", "a", "b", "    <origin rpy=\"0 1.570796325 0\"/>\n"));
+BOOST_AUTO_TEST_CASE(truncated_angles_snap_to_multiples_of_a_quarter_turn) {
+  // Published descriptions write 1.57, 3.14159, -1.5708 and 0.785 for multiples of pi/4.
+  const std::string text = robot("a b", joint("j", "continuous", "a", "b", "    <origin rpy=\"1.57 3.14159 -0.785\"/>\n"));
   const Chain c = parse_urdf(text, "t.urdf");
-  BOOST_TEST(same(c.joints[0].origin_axis->rpy, Vec3{0, numeric(62831853, 40000000), 0}));
-  BOOST_REQUIRE(c.assumptions.size() == 1u);
-  BOOST_TEST(contains(c.assumptions[0], "pitch 1.570796325 is 1.8e-09 rad from pi/2"), c.assumptions[0]);
-  BOOST_TEST(contains(c.assumptions[0], "stays the exact constant angle 62831853/40000000"), c.assumptions[0]);
+  BOOST_TEST(same(c.joints[0].origin_axis->rpy, Vec3{GiNaC::Pi / 2, GiNaC::Pi, -GiNaC::Pi / 4}));
+  BOOST_REQUIRE(c.assumptions.size() == 3u);
+  BOOST_TEST(contains(c.assumptions[0], "roll 1.57 taken as pi/2 exactly (difference 0.0008 rad"), c.assumptions[0]);
+  BOOST_TEST(contains(c.assumptions[1], "pitch 3.14159 taken as pi exactly (difference 2.7e-06 rad"), c.assumptions[1]);
+  BOOST_TEST(contains(c.assumptions[2], "yaw -0.785 taken as -pi/4 exactly"), c.assumptions[2]);
+  // --angles as-written keeps the rationals; a tolerance of 1e-4 keeps 1.57 (8e-4 away) only.
+  const Chain w = parse_urdf(text, "t.urdf", UrdfChainOptions{"", "", AngleReading{true, 1e-3}});
+  BOOST_TEST(same(w.joints[0].origin_axis->rpy, Vec3{numeric(157, 100), numeric(314159, 100000), numeric(-157, 200)}));
+  BOOST_TEST(w.assumptions.empty());
+  const Chain t = parse_urdf(text, "t.urdf", UrdfChainOptions{"", "", AngleReading{false, 1e-4}});
+  BOOST_TEST(same(t.joints[0].origin_axis->rpy, Vec3{numeric(157, 100), GiNaC::Pi, numeric(-157, 200)}));
+  BOOST_TEST(t.assumptions.size() == 1u);
 }
 
 BOOST_AUTO_TEST_CASE(chain_selection) {
