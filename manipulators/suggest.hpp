@@ -7,7 +7,8 @@
 
 namespace singscope {
 
-/// Levenshtein distance (insertions, deletions, substitutions; all cost 1).
+/// Edit distance: insertions, deletions, substitutions and swaps of two adjacent letters ("alpah"
+/// for "alpha"), all cost 1 (optimal string alignment).
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
 /// The candidates within a small edit distance of `word` (about a third of its length, at least

@@ -140,6 +140,11 @@ BOOST_AUTO_TEST_CASE(unknown_keys_suggest_the_right_one) {
   check_error(head + "jionts: [{type: R}]\n", 3, 1, "unknown key 'jionts' in the DH file; expected name, convention");
   check_error(head + "jionts: [{type: R}]\n", 3, 1, "did you mean 'joints'?");
   check_error(head + "joints:\n  - {type: R, apha: 1}\n", 4, 15, "did you mean 'alpha'?");
+  // two letters swapped count as one edit
+  check_error(head + "joints:\n  - {type: R, alpah: 1}\n", 4, 15,
+              "unknown key 'alpah' in joint 1; expected");
+  check_error(head + "joints:\n  - {type: R, alpah: 1}\n", 4, 15, "did you mean 'alpha'?");
+  check_error(head + "joints: [{type: R}]\ntool: {tehta: 1}\n", 4, 8, "did you mean 'theta'?");
   check_error(head + "joints:\n  - {type: R, limit: [0, 1]}\n", 4, 15, "did you mean 'limits'?");
   check_error(head + "joints: [{type: R}]\ntool: {dd: 1}\n", 4, 8, "unknown key 'dd' in the tool");
   check_error("name: x\nconvention: standrd\njoints: [{type: R}]\n", 2, 13, "did you mean 'standard'?");
