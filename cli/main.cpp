@@ -2,12 +2,15 @@
 // every exception onto the contract's exit codes, here and nowhere else.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <new>
+#include <string>
 #include <vector>
 
 #include "cli/verbs.hpp"
 #include "manipulators/errors.hpp"
+#include "manipulators/suggest.hpp"
 #include "reports/atomic_write.hpp"
 
 namespace {
@@ -31,6 +34,20 @@ int main(int argc, char** argv) {
   verbs.push_back(singscope::cli::add_path_verb(app));
   verbs.push_back(singscope::cli::add_codegen_verb(app));
   verbs.push_back(singscope::cli::add_sweep_verb(app));
+  // The program takes no positional argument of its own, so a first word that is no option
+  // must be a verb; a misspelt one gets a suggestion rather than CLI11's "not expected".
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const auto& verb : verbs) names.push_back(verb.command->get_name());
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      std::cerr << "error: unknown verb '" << argv[1] << "'; expected one of " << list
+                << singscope::did_you_mean(argv[1], names)
+                << " (singscope --help describes them)\n";
+      return exit_usage;
+    }
+  }
   try {
     try {
       app.parse(argc, argv);

@@ -8,6 +8,7 @@
 #include "manipulators/catalogue_files.hpp"
 #include "manipulators/dh_file.hpp"
 #include "manipulators/errors.hpp"
+#include "manipulators/parallel.hpp"
 #include "manipulators/suggest.hpp"
 #include "manipulators/urdf_file.hpp"
 
@@ -18,13 +19,11 @@ namespace {
 std::string builtin_file_name(std::string_view name) { return "builtin:" + std::string(name); }
 
 std::string unknown_robot_message(const std::string& spec) {
-  std::string message = "unknown robot '" + spec + "'; expected a DH file, '-' for standard input or a built-in name";
-  const std::vector<std::string> close = close_names(spec, builtin_names());
-  if (!close.empty()) {
-    message += " such as ";
-    for (std::size_t i = 0; i < close.size(); ++i) message += (i ? ", " : "") + close[i];
-  }
-  return message + " (singscope list shows them all)";
+  std::vector<std::string> names = builtin_names();
+  for (const ParallelEntry& p : parallel_catalogue()) names.push_back(p.name);
+  return "unknown robot '" + spec +
+         "'; expected a DH file, '-' for standard input or a built-in name" +
+         did_you_mean(spec, names) + " (singscope list shows them all)";
 }
 
 std::string read_stdin() {

@@ -104,6 +104,15 @@ BOOST_AUTO_TEST_CASE(help_and_version) {
 
 BOOST_AUTO_TEST_CASE(usage_errors_exit_2) {
   BOOST_TEST(run("frobnicate").code == 2);
+  const Run verb = run("analyse puma560");
+  BOOST_TEST(verb.code == 2);
+  BOOST_TEST(verb.out.empty(), verb.out);
+  BOOST_TEST(verb.err.find("error: unknown verb 'analyse'; expected one of analyze, check") !=
+                 std::string::npos,
+             verb.err);
+  BOOST_TEST(verb.err.find("did you mean 'analyze'?") != std::string::npos, verb.err);
+  BOOST_TEST(run("jacobain puma560").err.find("did you mean 'jacobian'?") != std::string::npos);
+  BOOST_TEST(run("frobnicate").err.find("did you mean") == std::string::npos);
   BOOST_TEST(run("--no-such-option").code == 2);
   BOOST_TEST(run("list extra").code == 2);
 }
@@ -131,6 +140,15 @@ BOOST_AUTO_TEST_CASE(a_malformed_file_gets_file_line_col_and_exit_2) {
   BOOST_TEST(r.err.find("did you mean 'a2'?") != std::string::npos, r.err);
   BOOST_TEST(r.err.find(path + ":6:12: error: joint 2 has unknown type 'Q'") != std::string::npos, r.err);
 
+  const std::string swapped = write_file(
+      "alpah.yaml", "name: x\nconvention: standard\njoints:\n  - {type: R, alpah: pi/2}\n");
+  const Run key = run(verb + " '" + swapped + "'");
+  BOOST_TEST(key.code == 2);
+  BOOST_TEST(
+      key.err.find(swapped + ":4:15: error: unknown key 'alpah' in joint 1") != std::string::npos,
+      key.err);
+  BOOST_TEST(key.err.find("did you mean 'alpha'?") != std::string::npos, key.err);
+
   const Run syntax = run(verb + " '" + write_file("syntax.yaml", "name: [\n") + "'");
   BOOST_TEST(syntax.code == 2);
   BOOST_TEST(syntax.err.find("syntax.yaml:2:1: error: invalid YAML") != std::string::npos, syntax.err);
@@ -148,6 +166,12 @@ BOOST_AUTO_TEST_CASE(an_unknown_built_in_name_or_missing_file_exits_2) {
   BOOST_TEST(r.code == 2);
   BOOST_TEST(r.err.find("error: unknown robot 'puma650'") != std::string::npos, r.err);
   BOOST_TEST(r.err.find("puma560") != std::string::npos, r.err);
+  const Run typo = run(verb + " pumma560");
+  BOOST_TEST(typo.code == 2);
+  BOOST_TEST(typo.err.find("error: unknown robot 'pumma560'") != std::string::npos, typo.err);
+  BOOST_TEST(typo.err.find("did you mean 'puma560'?") != std::string::npos, typo.err);
+  const Run parallel = run(verb + " detla");  // the parallel built-ins are names too
+  BOOST_TEST(parallel.err.find("did you mean 'delta'?") != std::string::npos, parallel.err);
   const Run missing = run(verb + " missing/arm.yaml");
   BOOST_TEST(missing.code == 2);
   BOOST_TEST(missing.err.find("no such file 'missing/arm.yaml'") != std::string::npos, missing.err);
