@@ -10,6 +10,7 @@
 #   lib/libsingscope_*.a
 #   include/singscope/{vocabulary,manipulators,symbolic,numeric,reports,cli}/*.hpp   (#include "symbolic/...")
 #   lib/cmake/singscope/singscope{Config,ConfigVersion,Targets}.cmake, SingscopeDesignCheck.cmake
+#   share/singscope/singscope.report.schema.json, share/man/man1/singscope.1
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -58,6 +59,9 @@ install(FILES ${PROJECT_SOURCE_DIR}/cli/pipeline.hpp DESTINATION ${SINGSCOPE_INS
 # The JSON Schema of the report (CONTRACT 5), for consumers validating stored baselines.
 install(FILES ${PROJECT_SOURCE_DIR}/reports/schema/singscope.report.schema.json
         DESTINATION ${CMAKE_INSTALL_DATADIR}/singscope)
+
+# The manual page (docs/singscope.1, checked against --help by tests/packaging).
+install(FILES ${PROJECT_SOURCE_DIR}/docs/singscope.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT man)
 
 install(EXPORT singscopeTargets
   NAMESPACE singscope::

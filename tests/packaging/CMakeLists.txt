@@ -23,3 +23,22 @@ singscope_add_design_check(NAME design_check_missing_file_is_not_an_expected_fai
 set_tests_properties(design_check_missing_file_is_not_an_expected_failure PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(design_check_orthogonal3r_generic design_check_puma560_not_generic
   design_check_missing_file_is_not_an_expected_failure PROPERTIES LABELS "singscope;packaging")
+
+# The man page lists every verb and option of --help, and no other.
+find_program(SINGSCOPE_PYTHON3 python3)
+if(SINGSCOPE_PYTHON3)
+  add_test(NAME docs_man_page
+           COMMAND ${SINGSCOPE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_man_page.py $<TARGET_FILE:singscope>
+                   ${PROJECT_SOURCE_DIR}/docs/singscope.1)
+endif()
+# `cmake --install --component man` puts it where man(1) looks: share/man/man1 under the prefix.
+add_test(NAME docs_man_page_install
+         COMMAND bash -euc [=[
+           prefix=$(mktemp -d); trap 'rm -rf "$prefix"' EXIT
+           "$1" --install "$2" --prefix "$prefix" --component man >/dev/null
+           test -s "$prefix/share/man/man1/singscope.1"
+         ]=] install ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})
+set_tests_properties(docs_man_page_install PROPERTIES LABELS packaging)
+if(SINGSCOPE_PYTHON3)
+  set_tests_properties(docs_man_page PROPERTIES LABELS packaging)
+endif()
