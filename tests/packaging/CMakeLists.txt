@@ -24,9 +24,11 @@ set_tests_properties(design_check_missing_file_is_not_an_expected_failure PROPER
 set_tests_properties(design_check_orthogonal3r_generic design_check_puma560_not_generic
   design_check_missing_file_is_not_an_expected_failure PROPERTIES LABELS "singscope;packaging")
 
-# The man page lists every verb and option of --help, and no other.
+# The documentation stands alone: relative links of README.md and docs/*.md resolve and no file
+# refers to internal notes; the man page lists every verb and option of --help, and no other.
 find_program(SINGSCOPE_PYTHON3 python3)
 if(SINGSCOPE_PYTHON3)
+  add_test(NAME docs_links COMMAND ${SINGSCOPE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_docs.py ${PROJECT_SOURCE_DIR})
   add_test(NAME docs_man_page
            COMMAND ${SINGSCOPE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_man_page.py $<TARGET_FILE:singscope>
                    ${PROJECT_SOURCE_DIR}/docs/singscope.1)
@@ -40,5 +42,5 @@ add_test(NAME docs_man_page_install
          ]=] install ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})
 set_tests_properties(docs_man_page_install PROPERTIES LABELS packaging)
 if(SINGSCOPE_PYTHON3)
-  set_tests_properties(docs_man_page PROPERTIES LABELS packaging)
+  set_tests_properties(docs_links docs_man_page PROPERTIES LABELS packaging)
 endif()
