@@ -40,3 +40,6 @@ if(TARGET singscope::symbolic)
   singscope_add_test(path_crossings SOURCES test_path_crossings.cpp
                      LIBS singscope::symbolic singscope::manipulators singscope::numeric Eigen3::Eigen)
 endif()
+if(TARGET singscope::symbolic)
+  singscope_add_test(number_field SOURCES test_number_field.cpp LIBS singscope::symbolic)
+endif()

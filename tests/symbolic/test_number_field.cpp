@@ -1,0 +1,193 @@
+// Exact constants beyond the rationals (symbolic/number_field, field_view, genericity over a
+// field). Independent checks: cosines and sines against GiNaC's 40-digit evaluation, printed
+// numbers read back by the DH expression parser, and the genericity test of 3-joint arms with
+// 30, 45, 60 and 120 degree twists against the Singular program over Q(a) with `minpoly`.
+#define BOOST_TEST_MODULE number_field
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "manipulators/dh_file.hpp"
+#include "manipulators/expression.hpp"
+#include "symbolic/expression_text.hpp"
+#include "symbolic/genericity_analysis.hpp"
+#include "symbolic/jacobian.hpp"
+#include "symbolic/number_field.hpp"
+#include "symbolic/singularity_functions.hpp"
+#include "tests/support/singular_oracle.hpp"
+
+namespace {
+
+using namespace singscope;
+using GiNaC::ex;
+using GiNaC::numeric;
+
+numeric value40(const ex& e) {
+  GiNaC::Digits = 40;
+  const ex v = GiNaC::evalf(e);
+  return GiNaC::ex_to<numeric>(v);
+}
+
+bool near40(const ex& a, const ex& b) { return GiNaC::abs(value40(a - b)) < numeric(1, 10).power(30); }
+
+struct Arm {
+  Chain chain;
+  symbolic::TrigRing ring;
+  symbolic::Kinematics kin;
+  symbolic::DeterminantAnalysis det;
+  explicit Arm(const std::string& text)
+      : chain(parse_dh(text, "arm.yaml")),
+        ring(chain),
+        kin(chain, ring),
+        det(symbolic::analyze_determinant(
+            kin, symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0)))) {}
+};
+
+/// A 3R arm with the given twists; with `offsets` also a1 and d3 (which make it generic).
+std::string three_r(const std::string& alpha1, const std::string& alpha2, bool offsets = false) {
+  return "name: t\nconvention: standard\ntask: position\njoints:\n"
+         "  - {type: R, alpha: " + alpha1 + ", d: 0.4" + (offsets ? ", a: 0.2" : "") + "}\n"
+         "  - {type: R, a: 0.5, alpha: " + alpha2 + ", d: 0.15}\n"
+         "  - {type: R, a: 0.35" + (offsets ? ", d: 0.1" : "") + "}\n";
+}
+
+/// True when the Singular program's reduced basis of <D, grad D, circles> over Q(a), a the root
+/// of `minpoly`, is {1}. `a` replaces sqrt(radicand) in D.
+bool singular_says_unit(const ex& D, const symbolic::TrigRing& ring, const std::string& minpoly, int radicand) {
+  const GiNaC::symbol a("a");
+  GiNaC::exmap pairs;
+  for (const auto& t : ring.trig_variables())
+    if (t.joint < 0 && t.algebraic) {
+      pairs[t.cos] = t.algebraic->first;
+      pairs[t.sin] = t.algebraic->second;
+    }
+  ex d = D.subs(pairs).expand().subs(GiNaC::exmap{{GiNaC::sqrt(ex(radicand)), a}}).expand();
+  std::vector<ex> system{d};
+  std::ostringstream vars;
+  GiNaC::exmap rename;
+  int k = 0;
+  for (int j = 0; j < ring.joints(); ++j) {
+    const auto* p = ring.joint_pair(j);
+    if (!d.has(p->cos) && !d.has(p->sin)) continue;
+    system.push_back((p->cos * d.diff(p->sin) - p->sin * d.diff(p->cos)).expand());
+    system.push_back(p->cos * p->cos + p->sin * p->sin - 1);
+    const GiNaC::symbol c("c" + std::to_string(++k)), s("s" + std::to_string(k));
+    rename[p->cos] = c;
+    rename[p->sin] = s;
+    vars << (k > 1 ? "," : "") << c << "," << s;
+  }
+  std::ostringstream script;
+  script << "ring r = (0,a),(" << vars.str() << "),dp;\nminpoly = " << minpoly << ";\noption(redSB);\nideal I = ";
+  for (std::size_t i = 0; i < system.size(); ++i) script << (i ? ", " : "") << system[i].subs(rename).expand();
+  script << ";\nideal G = std(I);\nprint(size(G));\nprint(string(G[1]));\nquit;\n";
+  const std::string out = singscope::testing::run_singular(script.str());
+  BOOST_TEST_INFO("Singular:\n" << script.str() << out);
+  std::istringstream lines(out);
+  std::string size, first;
+  std::getline(lines, size);
+  std::getline(lines, first);
+  BOOST_REQUIRE(!size.empty());
+  return size == "1" && first == "1";
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(cosines_and_sines_of_the_angles_people_use_are_exact) {
+  using GiNaC::Pi;
+  for (const ex angle : {ex(Pi / 3), ex(Pi / 4), ex(-Pi / 6), ex(Pi / 5), ex(Pi / 8), ex(3 * Pi / 10), ex(Pi / 12),
+                         ex(2 * Pi / 3), ex(7 * Pi / 12), ex(Pi - GiNaC::atan(ex(12) / 5)),
+                         ex(Pi / 6 + GiNaC::atan(ex(3) / 4)), ex(GiNaC::atan(GiNaC::sqrt(ex(2)))), ex(-3 * Pi / 8)}) {
+    const auto cs = symbolic::algebraic_cos_sin(angle);
+    BOOST_REQUIRE_MESSAGE(cs.has_value(), angle);
+    BOOST_TEST(near40(cs->first, GiNaC::cos(angle)), angle << ": cos " << cs->first);
+    BOOST_TEST(near40(cs->second, GiNaC::sin(angle)), angle << ": sin " << cs->second);
+    symbolic::RadicalField f;
+    const auto c = f.embed(cs->first), s = f.embed(cs->second);
+    BOOST_REQUIRE(c && s);
+    BOOST_TEST(f.reduce(*c * *c + *s * *s - 1).is_zero(), angle << ": cos^2 + sin^2 - 1 in " << f.name_of(f.atoms_in(*c + *s)));
+  }
+  BOOST_TEST(!symbolic::algebraic_cos_sin(ex(3) / 10).has_value());  // 0.3 rad: transcendental
+  BOOST_TEST(!symbolic::algebraic_cos_sin(GiNaC::Pi / 7).has_value());
+}
+
+BOOST_AUTO_TEST_CASE(printed_radicals_read_back) {
+  // Regression: sqrt(33521/400000) printed as 33521/400000^(1/2), about 53 when read back.
+  const ex a = GiNaC::sqrt(ex(33521) / 400000);
+  const std::string text = symbolic::to_text(a);
+  BOOST_TEST(text == "sqrt(33521/400000)");
+  BOOST_TEST(near40(parse_expression(text, {}), a));
+  symbolic::RadicalField f;
+  for (const ex e : {a, ex(1 / (1 + GiNaC::sqrt(ex(5)))), ex(GiNaC::sqrt(2 + GiNaC::sqrt(ex(2))) / 2),
+                     ex(GiNaC::pow(ex(3), ex(-1) / 2))}) {
+    const auto v = f.embed(e);
+    BOOST_REQUIRE(v.has_value());
+    const std::string t = symbolic::to_text(f.to_radicals(*v));
+    BOOST_TEST(near40(parse_expression(t, {}), e), e << " printed " << t);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(constant_angles_have_one_pair_up_to_sign) {
+  Arm arm(three_r("-pi/3", "pi/3"));
+  int constant_pairs = 0;
+  for (const auto& t : arm.ring.trig_variables()) constant_pairs += t.joint < 0 ? 1 : 0;
+  BOOST_TEST(constant_pairs == 1);  // sin(-pi/3) = -sin(pi/3)
+  BOOST_TEST(arm.det.field == "Q(sqrt(3))");
+  BOOST_TEST(symbolic::to_text(arm.det.determinant_display).find("Pi") == std::string::npos,
+             arm.det.determinant_display);
+}
+
+BOOST_AUTO_TEST_CASE(genericity_over_number_fields_agrees_with_singular) {
+  struct Case {
+    std::string alpha1, alpha2, minpoly;
+    int radicand;
+    bool offsets = false;
+  };
+  int generic = 0, non_generic = 0;
+  for (const Case& c : {Case{"pi/2", "pi/3", "a^2-3", 3}, Case{"pi/6", "pi/2", "a^2-3", 3},
+                        Case{"pi/4", "pi/2", "a^2-2", 2}, Case{"2*pi/3", "pi/2", "a^2-3", 3},
+                        Case{"pi/6", "pi/3", "a^2-3", 3}, Case{"45deg", "-pi/4", "a^2-2", 2},
+                        Case{"pi/2", "pi/3", "a^2-3", 3, true}, Case{"2*pi/3", "pi/6", "a^2-3", 3, true},
+                        Case{"pi/3", "pi/3", "a^2-3", 3, true}, Case{"45deg", "-pi/4", "a^2-2", 2, true}}) {
+    Arm arm(three_r(c.alpha1, c.alpha2, c.offsets));
+    BOOST_TEST_CONTEXT("alpha1 " << c.alpha1 << ", alpha2 " << c.alpha2) {
+      const auto g = symbolic::analyze_genericity(arm.chain, arm.ring, arm.kin, arm.det, {});
+      BOOST_REQUIRE(g.parts.size() == 1u);
+      const auto& v = g.parts[0].design;
+      BOOST_TEST(v.kind != VerdictKind::undecided, v.method);
+      const bool unit = singular_says_unit(arm.det.determinant, arm.ring, c.minpoly, c.radicand);
+      if (v.kind == VerdictKind::generic) {
+        ++generic;
+        if (v.certificate == "reduced Groebner basis {1}") BOOST_TEST(unit);
+      } else if (v.kind == VerdictKind::non_generic) {
+        ++non_generic;
+        BOOST_TEST(!unit);  // a real non-generic point is a complex one
+      }
+    }
+  }
+  BOOST_TEST(generic == 4);  // the arms with offsets
+  BOOST_TEST(non_generic == 6);
+}
+
+BOOST_AUTO_TEST_CASE(an_offset_of_pi_over_6_shifts_the_exact_witness) {
+  // An elbow arm (parallel axes 2 and 3) is non-generic: the stretched elbow meets the shoulder
+  // factor. A theta offset pi/6 on joint 2 moves the witness by -pi/6 exactly.
+  const std::string text = "name: e\nconvention: standard\ntask: position\njoints:\n"
+                           "  - {type: R, alpha: pi/2, d: 0.4}\n  - {type: R, a: 0.5, theta: THETA}\n"
+                           "  - {type: R, a: 0.4}\n";
+  auto with = [&](const std::string& theta) {
+    std::string t = text;
+    t.replace(t.find("THETA"), 5, theta);
+    Arm arm(t);
+    return symbolic::analyze_genericity(arm.chain, arm.ring, arm.kin, arm.det, {}).parts.at(0).design;
+  };
+  const auto plain = with("0"), shifted = with("pi/6"), transcendental = with("0.3");
+  BOOST_REQUIRE(plain.kind == VerdictKind::non_generic);
+  BOOST_REQUIRE(shifted.kind == VerdictKind::non_generic);
+  BOOST_REQUIRE(transcendental.kind == VerdictKind::non_generic);
+  BOOST_TEST(plain.witness.at(1).text == "-pi/2");
+  BOOST_TEST(shifted.witness.at(1).text == "-2*pi/3");
+  BOOST_TEST(transcendental.witness.at(1).text == "-pi/2-3/10");
+  BOOST_TEST(std::abs(transcendental.witness.at(1).value - (-std::numbers::pi / 2 - 0.3)) < 1e-12);
+}
