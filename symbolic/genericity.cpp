@@ -911,6 +911,11 @@ Verdict decide_without_offsets(const ex& determinant, const std::vector<Generici
   std::vector<symbol> free_parameters;
   std::vector<ex> parameter_circles;
   std::vector<std::string> transcendental;  // angles kept as named constants
+  // Lindemann-Weierstrass: cos x is transcendental for algebraic x != 0 (0.3 rad, sqrt(2) rad),
+  // so such an angle satisfies no polynomial equation in (cos x, sin x) but the circle's. When
+  // the only free parameter is one such angle, a family condition that is a proper algebraic
+  // subset of its circle cannot hold for the design.
+  bool lindemann = true;
   for (const auto& p : parameters) {
     if (p.value && !p.angle) {
       const auto v = field.embed(*p.value);
@@ -924,7 +929,12 @@ Verdict decide_without_offsets(const ex& determinant, const std::vector<Generici
         const auto c = field.embed(exact->first), s = field.embed(exact->second);
         if (c && s) cs = std::pair<ex, ex>{*c, *s};
       }
-      if (!cs) transcendental.push_back(p.name);
+      if (!cs) {
+        transcendental.push_back(p.name);
+        lindemann = lindemann && is_radical_expression(p.value->expand()) && !p.value->is_zero();
+      }
+    } else {
+      lindemann = false;  // a parameter without a value: the family's verdict is the answer
     }
     if (cs) {
       values[p.cos] = cs->first;
@@ -1143,7 +1153,10 @@ Verdict decide_without_offsets(const ex& determinant, const std::vector<Generici
       verdict.certificate = "elimination ideal <1>";
       return verdict;
     }
-    if (elimination.empty()) {
+    // An elimination ideal inside the angle relations is the zero ideal on the parameter circles.
+    bool only_circles = !elimination.empty() && !angle_pairs.empty();
+    for (const auto& g : elimination) only_circles = only_circles && reduce(g, angle_pairs).is_zero();
+    if (elimination.empty() || only_circles) {
       // Non-generic points for every parameter value (over C): look for a witness valid for all.
       std::vector<std::vector<std::pair<symbol, numeric>>> grid{{}};
       for (const auto& j : present) {
@@ -1232,6 +1245,17 @@ Verdict decide_without_offsets(const ex& determinant, const std::vector<Generici
     }
     verdict.kind = VerdictKind::conditional;
     verdict.method = "eliminating the joint variables from <D, grad D, circle relations> (content of D assumed nonzero) leaves equations on the parameters: the family is non-generic only where they hold (Pai & Leu Thm 2)";
+    // One angle only: two rational angles (0.3, 0.7) have algebraically dependent cosines.
+    if (lindemann && transcendental.size() == 1) {
+      std::string names;
+      for (const auto& n : transcendental) names += (names.empty() ? "" : ", ") + n;
+      verdict.kind = VerdictKind::generic;
+      verdict.method += "; the angle(s) " + names +
+                        " are algebraic numbers of radians, so their cosines are transcendental "
+                        "(Lindemann-Weierstrass) and satisfy none of these equations, nor those of degenerate_if: "
+                        "the design is generic";
+      verdict.certificate = "family " + verdict.certificate + "; Lindemann-Weierstrass for " + names;
+    }
     return verdict;
   } catch (const LimitError& e) {
     verdict = Verdict{};
