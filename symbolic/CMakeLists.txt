@@ -4,6 +4,7 @@ add_library(singscope_symbolic
   ideal_singular.cpp
   real_roots.cpp
   genericity.cpp
+  factor_real_zeros.cpp
   rank_strata.cpp
   decoupling.cpp
   genericity_analysis.cpp

@@ -1,6 +1,7 @@
 // Pai & Leu's Theorem 2 decided with Groebner bases, elimination and certified real roots
 // (genericity.hpp states the method; the rule: no verdict without a reason).
 #include "symbolic/genericity.hpp"
+#include "symbolic/factor_real_zeros.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -1223,6 +1224,28 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
     verdict.method = std::string("undecided: ") + e.what();
     return verdict;
   }
+}
+
+RealZeroSearch search_real_zero(const std::vector<ex>& generators, const std::vector<symbol>& variables,
+                                const std::vector<std::pair<symbol, symbol>>& pairs, int budget,
+                                Deadline deadline) {
+  std::vector<SliceVariable> slices;
+  for (const auto& [c, s] : pairs) slices.push_back(SliceVariable{true, c, s, {}});
+  for (const auto& v : variables) {
+    const bool in_pair = std::any_of(pairs.begin(), pairs.end(), [&](const auto& p) {
+      return p.first.is_equal(v) || p.second.is_equal(v);
+    });
+    if (!in_pair) slices.push_back(SliceVariable{false, {}, {}, v});
+  }
+  const RealSearch r = find_real_point(generators, variables, slices, budget, deadline);
+  RealZeroSearch out;
+  out.status = r.status == RealSearch::Status::found  ? RealZeroSearch::Status::found
+               : r.status == RealSearch::Status::none ? RealZeroSearch::Status::none
+                                                      : RealZeroSearch::Status::unknown;
+  out.reason = r.reason;
+  out.point = r.point;
+  out.exact = r.exact;
+  return out;
 }
 
 }  // namespace singscope::symbolic

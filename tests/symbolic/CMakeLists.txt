@@ -40,3 +40,7 @@ if(TARGET singscope::symbolic)
   singscope_add_test(path_crossings SOURCES test_path_crossings.cpp
                      LIBS singscope::symbolic singscope::manipulators singscope::numeric Eigen3::Eigen)
 endif()
+if(TARGET singscope::symbolic)
+  singscope_add_test(factor_real_zeros SOURCES test_factor_real_zeros.cpp
+                     LIBS singscope::symbolic singscope::manipulators)
+endif()
