@@ -6,6 +6,7 @@
 #include "manipulators/errors.hpp"
 #include "manipulators/to_numeric.hpp"
 #include "symbolic/expression_text.hpp"
+#include "symbolic/factor_real_zeros.hpp"
 #include "symbolic/limits.hpp"
 
 namespace singscope::pipeline {
@@ -91,6 +92,19 @@ DeterminantReport determinant_report(const symbolic::DeterminantAnalysis& d, con
   return r;
 }
 
+/// Decides for each factor whether it has a real zero; a factor without one is said to be never
+/// zero instead of given a singularity meaning.
+void add_real_zeros(DeterminantReport& r, const symbolic::DeterminantAnalysis& d, const Chain& chain,
+                    const symbolic::TrigRing& ring, const symbolic::Deadline& deadline) {
+  for (std::size_t i = 0; i < d.factors.size() && i < r.factors.size(); ++i) {
+    const symbolic::FactorRealZeros z = symbolic::factor_real_zeros(d.factors[i].expression, chain, ring, deadline);
+    FactorReport& f = r.factors[i];
+    f.real = z.real;
+    f.real_certificate = z.certificate;
+    if (z.real == false) f.meaning = "never zero (no real configuration): " + z.certificate;
+  }
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -125,6 +139,7 @@ Analysis analyze(const Chain& input, const AnalyzeOptions& options) {
   if (options.timeout_seconds > 0)
     deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                         std::chrono::duration<double>(options.timeout_seconds));
+  if (det.square && !det.degenerate) add_real_zeros(a.determinant, det, chain, ring, deadline);
   const symbolic::GenericityAnalysis genericity = detail::add_genericity(a, chain, ring, kin, det, deadline);
   symbolic::set_stage("the singular set");
   detail::add_singular_set(a, chain, ring, kin, det, deadline);

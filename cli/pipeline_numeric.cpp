@@ -77,6 +77,10 @@ SlicePicture slice(const symbolic::GenericityAnalysis& genericity, int index, co
   return pic;
 }
 
+std::string detail_factor_name(std::size_t i, const FactorReport& f) {
+  return "s" + std::to_string(i + 1) + " = " + f.expression.text;
+}
+
 /// The numeric side of genericity: a witness the Gauss-Newton
 /// search reached contradicts a `generic` verdict on a part covering every joint (a bug, said
 /// loudly) and, for an `undecided` one, is a numeric hint (said as such, never a verdict). Parts
@@ -107,6 +111,25 @@ void add_numeric_genericity(const Analysis& a, NumericReport& r, const numeric::
   }
 }
 
+/// Square arms: each factor's Newton projections against its exact real-zero decision.
+void confirm_real_zeros(const Analysis& a, NumericReport& r, const numeric::AgreementResult& agree, int starts) {
+  for (std::size_t i = 0; i < agree.factors.size() && i < a.determinant.factors.size(); ++i) {
+    const FactorReport& f = a.determinant.factors[i];
+    const bool projected = agree.factors[i].projected > 0;
+    const std::string name = detail_factor_name(i, f);
+    if (f.real == false && projected) {
+      ++r.unconfirmed_factors;
+      r.notes.push_back(name + " is proved never zero, yet Newton projection reached it (a bug; please report it)");
+    } else if (f.real != false && !projected) {
+      ++r.unconfirmed_factors;
+      r.notes.push_back("no Newton projection (of " + std::to_string(starts) + ") reached " + name + " = 0, " +
+                        (f.real ? "although it has a real zero (" + f.real_certificate + ")"
+                                : "and the exact test did not decide whether it has real zeros") +
+                        ": its zero set is unconfirmed");
+    }
+  }
+}
+
 }  // namespace
 
 void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
@@ -128,6 +151,8 @@ void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring
     polys.push_back(symbolic::to_numeric_polynomial(f.expression, ring, chain));
     ao.multiplicities.push_back(f.multiplicity);
   }
+  for (const FactorReport& f : a.determinant.factors) ao.never_zero.push_back(f.real == false);
+  if (ao.never_zero.size() != polys.size()) ao.never_zero.clear();
   numeric::AgreementResult agree = numeric::check_agreement(compiled, polys, s, ao);
   if (!det.square) {
     std::vector<NumericTrigPolynomial> minors;
@@ -167,6 +192,7 @@ void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring
   if (r.spurious_factors > 0)
     r.notes.push_back(std::to_string(r.spurious_factors) +
                       " singularity function(s) show no rank drop on their zero set (a bug; please report it)");
+  if (det.square) confirm_real_zeros(a, r, agree, ao.projection_starts);
   add_numeric_genericity(a, r, agree, chain);
   for (std::size_t i = 0; i < agree.factors.size() && i < a.determinant.factors.size(); ++i) {
     const numeric::FactorCheck& fc = agree.factors[i];

@@ -66,9 +66,11 @@ RequirementResult judge(const std::string& requirement, const Analysis& a) {
       r.holds = false;
       r.reasons.push_back("no numeric verification was run (it needs every parameter to have a value; do not pass --no-numeric)");
     } else {
-      r.holds = a.numeric->unexplained_near_singular == 0 && a.numeric->spurious_factors == 0;
+      r.holds = a.numeric->unexplained_near_singular == 0 && a.numeric->spurious_factors == 0 &&
+                a.numeric->unconfirmed_factors == 0;
       r.reasons.push_back(std::to_string(a.numeric->unexplained_near_singular) + " unexplained near-singular samples, " +
-                          std::to_string(a.numeric->spurious_factors) + " spurious factors in " +
+                          std::to_string(a.numeric->spurious_factors) + " spurious factors, " +
+                          std::to_string(a.numeric->unconfirmed_factors) + " factors whose real zeros were not confirmed in " +
                           std::to_string(a.numeric->samples) + " samples");
     }
   } else if (requirement == "generic-within-limits") {

@@ -28,6 +28,9 @@ void AgreementOptions::validate(std::size_t factor_count) const {
                                 " multiplicities for " + std::to_string(factor_count) + " factors");
   for (int m : multiplicities)
     if (m < 1) throw std::invalid_argument("numeric: multiplicities must be at least 1");
+  if (!never_zero.empty() && never_zero.size() != factor_count)
+    throw std::invalid_argument("numeric: never_zero has " + std::to_string(never_zero.size()) +
+                                " entries for " + std::to_string(factor_count) + " factors");
 }
 
 double product_with_gradient(std::span<const NumericTrigPolynomial> factors,
@@ -317,11 +320,14 @@ AgreementResult check_agreement(const CompiledChain& chain,
   std::vector<double> g(n);
 
   // (a) near-singular samples against the first-order distance to each zero set.
+  std::vector<NumericTrigPolynomial> explaining;
+  for (std::size_t i = 0; i < factors.size(); ++i)
+    if (options.never_zero.empty() || !options.never_zero[i]) explaining.push_back(factors[i]);
   const std::size_t points = samples.near_singular_points.size() / static_cast<std::size_t>(n);
   r.near_singular_checked = points;
   for (std::size_t p = 0; p < points; ++p) {
     const std::span<const double> q(samples.near_singular_points.data() + p * n, static_cast<std::size_t>(n));
-    const double best = first_order_distance(factors, q, g);
+    const double best = first_order_distance(explaining, q, g);
     if (best <= options.explained_distance) {
       r.max_explained_distance = std::max(r.max_explained_distance, best);
     } else {

@@ -30,6 +30,8 @@ struct AgreementOptions {
   int witness_starts = 64;       ///< Gauss-Newton starts (projected points), over all factors
   int witness_iterations = 60;
   std::size_t max_witnesses = 16;
+  /// Per factor (empty: none): proved to have no real zero, so it explains no sample in (a).
+  std::vector<bool> never_zero;
   void validate(std::size_t factor_count) const;
 };
 

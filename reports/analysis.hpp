@@ -92,6 +92,11 @@ struct FactorReport {
   std::string meaning;  ///< one sentence
   std::vector<std::string> components;  ///< irreducible components (half-angle form)
   std::optional<DirectionReport> direction;
+  /// Whether the factor vanishes at a real configuration of the design (joint limits ignored);
+  /// nullopt: not decided (free parameters, or the search gave up). false: never zero, it
+  /// describes no singularity.
+  std::optional<bool> real;
+  std::string real_certificate;  ///< why `real` holds, or why it is undecided
 };
 
 struct DeterminantReport {
@@ -170,6 +175,10 @@ struct NumericReport {
   long long near_singular = 0;
   long long unexplained_near_singular = 0;
   long long spurious_factors = 0;
+  /// Square arms: factors whose zero set the Newton projections and the exact real-zero decision
+  /// do not agree on (no projected point on a factor that is real or undecided, or projected
+  /// points on a factor proved never zero).
+  long long unconfirmed_factors = 0;
   /// Numeric side of genericity: configurations where Gauss-Newton reached det J = 0 and
   /// grad det J = 0 (relative residual <= 1e-9), and how many `generic` verdicts on parts that
   /// cover every joint they contradict (a bug when above zero).

@@ -157,6 +157,8 @@ Json determinant_json(const DeterminantReport& d, const std::vector<std::string>
     factor["meaning"] = f.meaning;
     factor["components"] = strings(f.components);
     if (f.direction) factor["direction"] = direction_json(*f.direction, variables);
+    if (f.real) factor["real"] = *f.real;
+    if (!f.real_certificate.empty()) factor["real_certificate"] = f.real_certificate;
     factors.push_back(factor);
   }
   out["factors"] = factors;
@@ -266,6 +268,7 @@ Json numeric_json(const NumericReport& n, bool timings) {
   out["min_sigma"] = number(n.min_sigma);
   out["unexplained_near_singular"] = n.unexplained_near_singular;
   out["spurious_factors"] = n.spurious_factors;
+  out["unconfirmed_factors"] = n.unconfirmed_factors;
   out["witness_candidates"] = n.witness_candidates;
   out["genericity_disagreements"] = n.genericity_disagreements;
   out["near_singular"] = n.near_singular;
@@ -523,6 +526,8 @@ FactorReport read_factor(const Node& item) {
   f.meaning = item.string_or("meaning");
   f.components = item.strings_or("components");
   if (item.has("direction")) f.direction = read_direction(item.at("direction"));
+  if (item.has("real")) f.real = item.at("real").boolean();
+  f.real_certificate = item.string_or("real_certificate");
   return f;
 }
 
@@ -587,6 +592,7 @@ NumericReport read_numeric(const Node& node) {
   n.min_sigma = node.at("min_sigma").real();
   n.unexplained_near_singular = node.at("unexplained_near_singular").integer();
   n.spurious_factors = node.at("spurious_factors").integer();
+  n.unconfirmed_factors = node.integer_or("unconfirmed_factors", 0);
   n.witness_candidates = node.integer_or("witness_candidates", 0);
   n.genericity_disagreements = node.integer_or("genericity_disagreements", 0);
   n.near_singular = node.integer_or("near_singular", 0);

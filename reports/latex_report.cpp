@@ -320,7 +320,7 @@ void determinant_section(std::string& out, const Analysis& a) {
       std::vector<std::string> joints;
       for (const auto& v : f.variables) joints.push_back("$" + variable_tex(v) + "$");
       const std::string label = detail::factor_label(i);
-      out += tex_row({"$" + label.substr(0, 1) + "_{" + label.substr(1) + "}$", math(f.expression), escape(std::string(to_string(f.klass))),
+      out += tex_row({"$" + label.substr(0, 1) + "_{" + label.substr(1) + "}$", math(f.expression), escape(detail::factor_class_text(f)),
                       join(joints, ", "), std::to_string(f.multiplicity)});
     }
     out += "\\bottomrule\n\\end{tabular}\n\\caption{Singularity functions: $\\det J$ is the constant times their "
@@ -329,7 +329,7 @@ void determinant_section(std::string& out, const Analysis& a) {
   for (std::size_t i = 0; i < d.factors.size(); ++i) {
     const auto& f = d.factors[i];
     const std::string label = detail::factor_label(i);
-    out += "\\subsection*{$" + label.substr(0, 1) + "_{" + label.substr(1) + "}$: " + escape(std::string(to_string(f.klass))) + " singularity}\n";
+    out += "\\subsection*{$" + label.substr(0, 1) + "_{" + label.substr(1) + "}$: " + escape(detail::factor_class_text(f)) + (f.real == false ? "" : " singularity") + "}\n";
     out += "\\begin{equation*}\n" + (f.expression.tex.empty() ? "\\text{" + tt(f.expression.text) + "}" : f.expression.tex) +
            " = 0\n\\end{equation*}\n";
     if (!f.meaning.empty()) out += escape(f.meaning) + "\n";
@@ -470,8 +470,8 @@ void numeric_section(std::string& out, const Analysis& a, const RenderOptions& o
   out += "\\section{Numeric verification}\n";
   if (detail::numeric_disagrees(n)) {
     out += fmt::format("\\begin{{center}}\\fbox{{\\parbox{{0.9\\textwidth}}{{\\textbf{{The numeric check disagrees with "
-                       "the symbolic result:}} {} unexplained near-singular samples, {} spurious factors.}}}}\\end{{center}}\n\n",
-                       n.unexplained_near_singular, n.spurious_factors);
+                       "the symbolic result:}} {} unexplained near-singular samples, {} spurious factors, {} unconfirmed factors.}}}}\\end{{center}}\n\n",
+                       n.unexplained_near_singular, n.spurious_factors, n.unconfirmed_factors);
   }
   for (const auto& note : n.notes) out += "\\textbf{" + escape(note) + "}\n\n";
   out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{lr}\n\\toprule\nquantity & value \\\\\n\\midrule\n";

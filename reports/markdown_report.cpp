@@ -148,13 +148,13 @@ void determinant_section(std::string& out, const Analysis& a, const RenderOption
       const auto& f = d.factors[i];
       std::vector<std::string> joints;
       for (const auto& v : f.variables) joints.push_back(code(v));
-      out += row({detail::factor_label(i), math(f.expression), prose(std::string(to_string(f.klass))), join(joints, ", "), std::to_string(f.multiplicity)});
+      out += row({detail::factor_label(i), math(f.expression), prose(detail::factor_class_text(f)), join(joints, ", "), std::to_string(f.multiplicity)});
     }
     out += "\n";
   }
   for (std::size_t i = 0; i < d.factors.size(); ++i) {
     const auto& f = d.factors[i];
-    out += fmt::format("### {}: {} = 0 ({})\n\n", detail::factor_label(i), math(f.expression), prose(std::string(to_string(f.klass))));
+    out += fmt::format("### {}: {} = 0 ({})\n\n", detail::factor_label(i), math(f.expression), prose(detail::factor_class_text(f)));
     if (!f.meaning.empty()) out += prose(f.meaning) + "\n\n";
     out += "- expression: " + code(f.expression.text) + "\n";
     if (!f.components.empty()) {
@@ -280,8 +280,8 @@ void numeric_section(std::string& out, const Analysis& a, const RenderOptions& o
   out += "## Numeric verification\n\n";
   if (detail::numeric_disagrees(n)) {
     out += fmt::format("> [!WARNING]\n> **The numeric check disagrees with the symbolic result:** {} unexplained "
-                       "near-singular samples, {} spurious factors.\n\n",
-                       n.unexplained_near_singular, n.spurious_factors);
+                       "near-singular samples, {} spurious factors, {} unconfirmed factors.\n\n",
+                       n.unexplained_near_singular, n.spurious_factors, n.unconfirmed_factors);
   }
   for (const auto& note : n.notes) out += "> **" + prose(note) + "**\n\n";
   out += row({"quantity", "value"}) + rule(2);

@@ -80,7 +80,7 @@ void determinant_section(std::string& out, const Analysis& a) {
   std::vector<std::vector<std::string>> rows{{"", "factor", "class", "joints", "mult."}};
   for (std::size_t i = 0; i < d.factors.size(); ++i) {
     const auto& f = d.factors[i];
-    rows.push_back({detail::factor_label(i), f.expression.text, std::string(to_string(f.klass)), join(f.variables, " "), std::to_string(f.multiplicity)});
+    rows.push_back({detail::factor_label(i), f.expression.text, detail::factor_class_text(f), join(f.variables, " "), std::to_string(f.multiplicity)});
   }
   if (!d.factors.empty()) out += detail::aligned_table(rows, "  ");
   for (std::size_t i = 0; i < d.factors.size(); ++i) {
@@ -193,8 +193,8 @@ void numeric_section(std::string& out, const Analysis& a, const RenderOptions& o
                      n.samples, n.seed, format_number(n.near_singular_threshold), format_number(n.distance_tolerance));
   out += fmt::format("  smallest sigma_min/sigma_max {}; {} near-singular samples\n", format_number(n.min_sigma), n.near_singular);
   if (detail::numeric_disagrees(n)) {
-    out += fmt::format("  !! DISAGREEMENT: {} unexplained near-singular samples, {} spurious factors\n",
-                       n.unexplained_near_singular, n.spurious_factors);
+    out += fmt::format("  !! DISAGREEMENT: {} unexplained near-singular samples, {} spurious factors, {} unconfirmed factors\n",
+                       n.unexplained_near_singular, n.spurious_factors, n.unconfirmed_factors);
   } else {
     out += "  agreement: every near-singular sample lies on a factor's zero set, every factor is a rank drop\n";
   }

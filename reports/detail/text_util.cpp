@@ -144,6 +144,10 @@ std::string component_witness_text(const SingularComponentReport& c, const std::
   return join(w, ", ");
 }
 
+std::string factor_class_text(const FactorReport& f) {
+  return f.real == false ? "never zero" : std::string(to_string(f.klass));
+}
+
 std::string component_real_text(const SingularComponentReport& c) {
   if (!c.real) return "not found";
   return *c.real ? "yes" : "no (proved)";
@@ -278,7 +282,7 @@ std::string joint_map_text(const EquivalentDhReport& table, std::size_t i, bool 
 std::string factor_label(std::size_t index) { return "s" + std::to_string(index + 1); }
 
 bool numeric_disagrees(const NumericReport& numeric) {
-  return numeric.unexplained_near_singular > 0 || numeric.spurious_factors > 0;
+  return numeric.unexplained_near_singular > 0 || numeric.spurious_factors > 0 || numeric.unconfirmed_factors > 0;
 }
 
 long long histogram_peak(const NumericReport& numeric) {

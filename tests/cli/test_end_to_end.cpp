@@ -269,3 +269,56 @@ BOOST_AUTO_TEST_CASE(jacobian_and_sample_follow_the_contract) {
   BOOST_TEST(r.status == 2);
   BOOST_TEST(r.err.find("'l' has no value") != std::string::npos, r.err);
 }
+
+BOOST_AUTO_TEST_CASE(a_factor_without_real_zeros_is_reported_never_zero_in_every_format) {
+  ScratchDir dir("singscope-e2e");
+  // RRR, twists pi/2, pi/2, 0: det J has the factor a2 + a3 cos(q3), never zero when a3 < a2.
+  auto arm = [&](const std::string& a3) {
+    const auto path = dir.path() / ("rrr-" + std::to_string(a3.size()) + ".yaml");
+    write_file(path, "name: RRR\nconvention: standard\nparameters:\n  a2: 1\n  a3: " + a3 +
+                         "\njoints:\n  - {type: R, alpha: pi/2}\n  - {type: R, a: a2, alpha: pi/2}\n"
+                         "  - {type: R, a: a3}\ntask: position\n");
+    return quoted(path);
+  };
+  const std::string never = arm("1/2"), real = arm("2");
+  const SplitResult j = run_singscope("analyze " + never + " --format json --samples 4000", dir);
+  BOOST_TEST_REQUIRE(j.status == 0, j.err);
+  const auto report = nlohmann::json::parse(j.out);
+  int never_zero = 0;
+  for (const auto& f : report["determinant"]["factors"]) {
+    BOOST_TEST_CONTEXT(f.dump()) {
+      BOOST_TEST_REQUIRE(f.contains("real"));
+      if (f["expression"] == "a2+a3*cos(q3)") {
+        ++never_zero;
+        BOOST_TEST(f["real"] == false);
+        BOOST_TEST(f["meaning"].get<std::string>().find("never zero (no real configuration)") == 0u);
+        BOOST_TEST(f["real_certificate"].get<std::string>().find("no real root") != std::string::npos);
+        BOOST_TEST(!f.contains("direction"));  // no Newton projection reached it
+      } else {
+        BOOST_TEST(f["real"] == true);
+        BOOST_TEST(f.contains("direction"));  // and numerically: a projected singular point
+      }
+    }
+  }
+  BOOST_TEST(never_zero == 1);
+  BOOST_TEST(report["numeric"]["unconfirmed_factors"] == 0);
+  BOOST_TEST(report["numeric"]["unexplained_near_singular"] == 0);
+  const SplitResult text = run_singscope("analyze " + never + " --no-numeric", dir);
+  BOOST_TEST(text.out.find("never zero (no real configuration): ") != std::string::npos, text.out);
+  BOOST_TEST(text.out.find("a2+a3*cos(q3)  never zero") != std::string::npos, text.out);
+  for (const char* format : {"md", "tex"}) {
+    const SplitResult r = run_singscope("analyze " + never + " --no-numeric --format " + format, dir);
+    BOOST_TEST(r.out.find("never zero") != std::string::npos, r.out);
+  }
+  BOOST_TEST(run_singscope("check " + never + " --samples 4000 --require agreement", dir).status == 0);
+  // The report reads back: its own baseline.
+  const auto baseline = dir.path() / "never.json";
+  write_file(baseline, j.out);
+  const SplitResult same = run_singscope("check " + never + " --no-numeric --baseline " + quoted(baseline), dir);
+  BOOST_TEST(same.status == 0, same.out);
+  // With a3 > a2 the same factor has real zeros and is a singularity again.
+  const SplitResult r = run_singscope("analyze " + real + " --format json --no-numeric", dir);
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  for (const auto& f : nlohmann::json::parse(r.out)["determinant"]["factors"]) BOOST_TEST(f["real"] == true);
+  BOOST_TEST(r.out.find("never zero") == std::string::npos);
+}

@@ -154,6 +154,27 @@ BOOST_AUTO_TEST_CASE(factor_without_real_zeros_is_reported_not_spurious) {
   BOOST_TEST(r.spurious_factors == 0);
 }
 
+BOOST_AUTO_TEST_CASE(factors_proved_never_zero_explain_no_sample) {
+  const sn::CompiledChain c = sn::compile(singscope::test_arms::puma560());
+  const sn::SamplingResult samples = puma_samples();
+  // 1 + 1e-8 -/+ cos(q5) have no real zero but lie within first-order distance 0.3 of every
+  // sample near sin(q5) = 0: in place of the wrist factor they would explain its samples.
+  const NumericTrigPolynomial near0{6, {term(6, 1 + 1e-8, {}), term(6, -1, {{4, 'c', 1}})}};
+  const NumericTrigPolynomial near_pi{6, {term(6, 1 + 1e-8, {}), term(6, 1, {{4, 'c', 1}})}};
+  const std::vector<NumericTrigPolynomial> factors{elbow(), shoulder(), near0, near_pi};
+  const sn::AgreementResult unmarked = sn::check_agreement(c, factors, samples, {});
+  BOOST_TEST(unmarked.unexplained_near_singular == 0u);  // the hole the mask closes
+  sn::AgreementOptions o;
+  o.never_zero = {false, false, true, true};
+  const sn::AgreementResult marked = sn::check_agreement(c, factors, samples, o);
+  BOOST_TEST(marked.unexplained_near_singular > 0u);
+  BOOST_TEST(marked.factors[2].no_real_zeros);
+  BOOST_TEST(marked.factors[3].no_real_zeros);
+  BOOST_TEST(marked.spurious_factors == 0);
+  o.never_zero = {true};
+  BOOST_CHECK_THROW(sn::check_agreement(c, factors, samples, o), std::invalid_argument);
+}
+
 // Planar 3R with a short last link and the 2-row task (vx, vy): J is 2x3, singular where all three
 // 2x2 minors vanish (s3 = 0 and s2 = 0, or folded), a set of codimension 2 about which the
 // short link leaves a thin ill-conditioned slab (s2 ~ 0, any q3), like Panda's stretched elbow.

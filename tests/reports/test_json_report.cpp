@@ -195,3 +195,28 @@ BOOST_AUTO_TEST_CASE(invalid_utf8_is_replaced_not_thrown) {
   BOOST_TEST(json.find("arm \xef\xbf\xbd\xef\xbf\xbd name") != std::string::npos);
   BOOST_TEST(analysis_from_json(json).manipulator.name == "arm \xef\xbf\xbd\xef\xbf\xbd name");
 }
+
+BOOST_AUTO_TEST_CASE(a_never_zero_factor_and_unconfirmed_counts_read_back_and_validate) {
+  Analysis a = puma560();
+  BOOST_REQUIRE(a.determinant.factors.size() >= 2u && a.numeric.has_value());
+  a.determinant.factors[0].real = true;
+  a.determinant.factors[0].real_certificate = "it vanishes at q5 = 0 (exact)";
+  a.determinant.factors[1].real = false;
+  a.determinant.factors[1].real_certificate = "the ideal contains sin(q3)^2+3, which has no real root (Sturm count)";
+  a.numeric->unconfirmed_factors = 2;
+  const std::string json = render_json(a);
+  BOOST_TEST(json.find("\"real\": false") != std::string::npos);
+  const Analysis back = analysis_from_json(json);
+  BOOST_TEST((back.determinant.factors[0].real == std::optional<bool>(true)));
+  BOOST_TEST((back.determinant.factors[1].real == std::optional<bool>(false)));
+  BOOST_TEST(!back.determinant.factors[2].real.has_value());
+  BOOST_TEST(back.determinant.factors[1].real_certificate == a.determinant.factors[1].real_certificate);
+  BOOST_TEST(back.numeric->unconfirmed_factors == 2);
+  BOOST_TEST(render_json(back) == json);
+  const auto r = validate(json);
+  BOOST_TEST(r.status == 0, r.output);
+  // The schema types the keys.
+  std::string wrong = json;
+  wrong.replace(wrong.find("\"real\": false"), 13, "\"real\": \"no\"");
+  BOOST_TEST(validate(wrong).status != 0);
+}
