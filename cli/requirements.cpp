@@ -6,6 +6,7 @@
 
 #include "manipulators/expression.hpp"
 #include "manipulators/symbols.hpp"
+#include "symbolic/expression_text.hpp"
 #include "symbolic/trig_ring.hpp"
 
 namespace singscope::cli {
@@ -118,6 +119,46 @@ bool proportional(const GiNaC::ex& f, const GiNaC::ex& g) {
   return GiNaC::is_a<GiNaC::numeric>(ratio);
 }
 
+/// A parameter's value as text for a message; "no value" when it is symbolic.
+std::string value_text(const std::optional<std::string>& v) { return v ? *v : "no value"; }
+
+/// Parameters of the same name whose values differ exactly (or that have a value on one side
+/// only), as "d4 changed from 0.4318 to 0".
+std::vector<std::string> changed_values(const Chain& chain, const Analysis& baseline) {
+  std::vector<std::string> out;
+  for (const Parameter& p : chain.parameters) {
+    const auto b = std::find_if(baseline.manipulator.parameters.begin(), baseline.manipulator.parameters.end(),
+                                [&](const ParameterReport& q) { return q.name == p.name; });
+    if (b == baseline.manipulator.parameters.end()) continue;
+    const std::optional<std::string> ours = p.value ? std::optional<std::string>(symbolic::to_text(*p.value)) : std::nullopt;
+    bool same = ours.has_value() == b->value.has_value();
+    if (same && ours) {
+      try {
+        same = GiNaC::normal(*p.value - parse_expression(*b->value, {})).is_zero();
+      } catch (const std::exception&) {
+        same = *ours == *b->value;
+      }
+    }
+    if (!same) out.push_back("parameter " + p.name + " changed from " + value_text(b->value) + " to " + value_text(ours));
+  }
+  return out;
+}
+
+/// Factors present on one side only once each side's parameter values are substituted.
+std::vector<std::string> design_factor_changes(const std::vector<GiNaC::ex>& mine, const std::vector<GiNaC::ex>& theirs) {
+  std::vector<std::string> out;
+  std::vector<bool> matched(theirs.size(), false);
+  for (const GiNaC::ex& f : mine) {
+    bool found = false;
+    for (std::size_t j = 0; j < theirs.size() && !found; ++j)
+      if (!matched[j] && proportional(f, theirs[j])) found = matched[j] = true;
+    if (!found) out.push_back("with the parameter values, factor " + symbolic::to_text(f) + " appeared");
+  }
+  for (std::size_t j = 0; j < theirs.size(); ++j)
+    if (!matched[j]) out.push_back("with the parameter values, factor " + symbolic::to_text(theirs[j]) + " vanished");
+  return out;
+}
+
 }  // namespace
 
 RequirementResult compare_with_baseline(const Analysis& a, const Chain& chain, const Analysis& baseline) {
@@ -166,6 +207,9 @@ RequirementResult compare_with_baseline(const Analysis& a, const Chain& chain, c
       notes.push_back("compared with every parameter replaced by its value, since the arm and the baseline name different "
                       "parameters (" + listed(ours_params) + " against " + listed(theirs_params) + ")");
   }
+  const bool same_names = std::set<std::string>(ours_params.begin(), ours_params.end()) ==
+                          std::set<std::string>(theirs_params.begin(), theirs_params.end());
+  const std::vector<std::string> value_changes = same_names ? changed_values(chain, baseline) : std::vector<std::string>{};
   names = variables;
   names.insert(names.end(), ours_params.begin(), ours_params.end());
   std::vector<std::string> their_names = names;
@@ -207,6 +251,31 @@ RequirementResult compare_with_baseline(const Analysis& a, const Chain& chain, c
       r.holds = false;
       r.reasons.push_back("factor " + baseline.determinant.factors[j].expression.text + " vanished");
     }
+  // The design: the same names must carry the same values, and the factors with the values in.
+  if (!value_changes.empty()) {
+    r.holds = false;
+    r.reasons.insert(r.reasons.end(), value_changes.begin(), value_changes.end());
+    GiNaC::exmap values_mine = subs_mine, values_theirs = subs_theirs;
+    bool all_values = true;
+    for (const Parameter& p : chain.parameters) {
+      if (p.value) values_mine[symbol_named(p.name)] = *p.value;
+      else all_values = false;
+    }
+    for (const ParameterReport& p : baseline.manipulator.parameters) {
+      try {
+        if (!p.value) throw std::invalid_argument("no value");
+        values_theirs[symbol_named(p.name)] = parse_expression(*p.value, {});
+      } catch (const std::exception&) {
+        all_values = false;
+      }
+    }
+    if (all_values) {
+      std::vector<std::string> ignored;
+      const auto changes = design_factor_changes(factors_in(a, names, values_mine, ring, ignored, "this arm"),
+                                                 factors_in(baseline, their_names, values_theirs, ring, ignored, "the baseline"));
+      r.reasons.insert(r.reasons.end(), changes.begin(), changes.end());
+    }
+  }
   auto ours = [&](std::vector<std::string> joints) {
     for (std::string& j : joints)
       if (auto it = renamed.find(j); it != renamed.end()) j = it->second;

@@ -239,7 +239,22 @@ BOOST_AUTO_TEST_CASE(baseline_accepts_its_own_report_and_names_a_change) {
   const auto changed = dir.path() / "changed.yaml";
   write_file(changed, yaml);
   const SplitResult diff = run_singscope("check " + quoted(changed) + " --no-numeric --baseline " + quoted(baseline), dir);
-  BOOST_TEST(diff.status == 0, "with d4 symbolic the structure is the same: " << diff.out);
+  // The symbolic structure is the same, the design is not: the value and the factor it changes are named.
+  BOOST_TEST(diff.status == 1, diff.out);
+  BOOST_TEST(diff.out.find("parameter d4 changed from 2159/5000 to 0") != std::string::npos, diff.out);
+  BOOST_TEST(diff.out.find("factor 203/10000*sin(q3) appeared") != std::string::npos, diff.out);
+  BOOST_TEST(diff.out.find("factor 2159/5000*cos(q3)+203/10000*sin(q3) vanished") != std::string::npos, diff.out);
+  // A value made symbolic is a change too.
+  yaml.replace(at, 5, "d4: ~");
+  write_file(changed, yaml);
+  const SplitResult symbolic = run_singscope("check " + quoted(changed) + " --no-numeric --baseline " + quoted(baseline), dir);
+  BOOST_TEST(symbolic.status == 1, symbolic.out);
+  BOOST_TEST(symbolic.out.find("parameter d4 changed from 2159/5000 to no value") != std::string::npos, symbolic.out);
+  // The same value written differently is no change.
+  yaml.replace(at, 5, "d4: 4318/10000");
+  write_file(changed, yaml);
+  const SplitResult same_value = run_singscope("check " + quoted(changed) + " --no-numeric --baseline " + quoted(baseline), dir);
+  BOOST_TEST(same_value.status == 0, same_value.out);
   const SplitResult other = run_singscope("check ur5 --no-numeric --baseline " + quoted(baseline), dir);
   BOOST_TEST(other.status == 1);
   BOOST_TEST(other.out.find("FAIL baseline") != std::string::npos, other.out);
