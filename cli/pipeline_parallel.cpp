@@ -25,6 +25,9 @@ namespace {
 
 using Poly = NumericTrigPolynomial;
 
+/// Each sample closes the loop by Newton's method: at most this many are drawn.
+constexpr std::uint64_t kMaxParallelSamples = 20000;
+
 struct NumericParallel {
   std::vector<Poly> f;                      ///< constraints
   std::vector<std::vector<Poly>> jx, jq;    ///< entries
@@ -134,7 +137,8 @@ ParallelNumericReport verify(const symbolic::ParallelAnalysis& s, const Parallel
   std::vector<double> scale_f;
   double f_scale = 0;
   for (const Poly& p : np.f) f_scale = std::max(f_scale, numeric::coefficient_scale(p));
-  const std::uint64_t samples = std::min<std::uint64_t>(options.samples, 20000);
+  const std::uint64_t samples = std::min<std::uint64_t>(options.samples, kMaxParallelSamples);
+  r.requested = static_cast<long long>(options.samples);
   std::vector<std::vector<double>> assembled;
   std::vector<Poly> inverse_or_combined = np.inverse, direct_or_combined = np.direct;
   for (std::uint64_t k = 0; k < samples; ++k) {
@@ -230,7 +234,18 @@ Analysis analyze_parallel(const ParallelMechanism& m, const AnalyzeOptions& opti
   a.notes.push_back("Pai & Leu's genericity test is for serial arms; a parallel mechanism gets none");
 
   const bool valued = std::all_of(m.parameters.begin(), m.parameters.end(), [](const Parameter& q) { return q.value.has_value(); });
-  if (options.numeric && valued && !a.determinant.degenerate) p.numeric = verify(s, m, *s.variables_chain, options);
+  if (options.numeric && valued && !a.determinant.degenerate) {
+    p.numeric = verify(s, m, *s.variables_chain, options);
+    const ParallelNumericReport& n = *p.numeric;
+    if (n.requested > n.samples)
+      a.notes.push_back("numeric verification drew " + std::to_string(n.samples) + " of the " + std::to_string(n.requested) +
+                        " requested actuator samples (at most " + std::to_string(kMaxParallelSamples) +
+                        ": each closes the loop by Newton's method)");
+    if (n.near_singular_inverse + n.near_singular_direct == 0)
+      a.notes.push_back("none of the " + std::to_string(n.assembled) +
+                        " assembled samples was near-singular, so the samples tested no factor; only the projections "
+                        "onto each factor's zero set did");
+  }
   else if (options.numeric && !valued) a.notes.push_back("numeric verification skipped: some parameters have no value");
   a.parallel = std::move(p);
   return a;

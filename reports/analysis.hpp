@@ -218,6 +218,7 @@ struct ConstraintDeterminantReport {
 /// found by Newton on f(x, q) = 0, the conditioning of Jq and Jx compared with the factors.
 struct ParallelNumericReport {
   long long samples = 0, assembled = 0;   ///< samples drawn; those where the loop closed
+  long long requested = 0;                ///< samples asked for (more than `samples` when capped)
   unsigned long long seed = 1;
   double threshold = 0;                    ///< normalised sigma_min below this is near-singular
   long long near_singular_inverse = 0, near_singular_direct = 0;

@@ -207,7 +207,7 @@ Json parallel_json(const ParallelReport& p) {
   out["direct"] = det(p.direct);
   if (p.numeric) {
     const ParallelNumericReport& n = *p.numeric;
-    out["numeric"] = Json{{"samples", n.samples}, {"assembled", n.assembled}, {"seed", n.seed},
+    out["numeric"] = Json{{"samples", n.samples}, {"samples_requested", n.requested}, {"assembled", n.assembled}, {"seed", n.seed},
                           {"threshold", number(n.threshold)}, {"near_singular_inverse", n.near_singular_inverse},
                           {"near_singular_direct", n.near_singular_direct},
                           {"unexplained_near_singular", n.unexplained_near_singular},
@@ -648,6 +648,7 @@ ParallelReport read_parallel(const Node& node) {
     ParallelNumericReport r;
     r.samples = n.integer_or("samples", 0);
     r.assembled = n.integer_or("assembled", 0);
+    r.requested = n.integer_or("samples_requested", r.samples);
     r.seed = static_cast<unsigned long long>(n.integer_or("seed", 1));
     r.threshold = n.real_or("threshold", 0);
     r.near_singular_inverse = n.integer_or("near_singular_inverse", 0);
