@@ -6,12 +6,14 @@
 #include <sstream>
 
 #include "cli/analysis_options.hpp"
+#include "cli/parallel_input.hpp"
 #include "cli/requirements.hpp"
 #include "cli/robot_input.hpp"
 #include "cli/verbs.hpp"
 #include "cli/watchdog.hpp"
 #include "manipulators/errors.hpp"
 #include "reports/json_report.hpp"
+#include "symbolic/parallel_jacobians.hpp"
 
 namespace singscope::cli {
 
@@ -50,13 +52,23 @@ Verb add_check_verb(CLI::App& app) {
               throw InputError("check needs at least one --require or --baseline; requirements: generic, "
                                "not-degenerate, agreement, generic-within-limits");
             Watchdog watchdog(opts->timeout);
-            const Chain chain = load_robot(*robot);
+            const auto mechanism = load_parallel(robot->robot);
+            if (mechanism)
+              for (const std::string& r : *require)
+                if (r == "generic" || r == "generic-within-limits")
+                  throw InputError("--require " + r + " does not apply to the parallel mechanism " + mechanism->name +
+                                   ": Pai & Leu's genericity test is for serial arms, so there is no verdict to require; "
+                                   "require not-degenerate or agreement");
+            // A parallel mechanism is compared in the ring of its actuated and platform variables.
+            const std::unique_ptr<symbolic::ParallelAnalysis> parallel =
+                mechanism ? std::make_unique<symbolic::ParallelAnalysis>(symbolic::analyze_parallel(*mechanism)) : nullptr;
+            const Chain chain = parallel ? *parallel->variables_chain : load_robot(*robot);
             std::optional<Analysis> stored;
             if (!baseline->empty()) stored = read_baseline(*baseline);
             pipeline::AnalyzeOptions options = to_pipeline_options(*opts);
             const bool wants_agreement = std::find(require->begin(), require->end(), "agreement") != require->end();
             options.numeric = !opts->no_numeric || wants_agreement;
-            const Analysis analysis = pipeline::analyze(chain, options);
+            const Analysis analysis = mechanism ? pipeline::analyze(*mechanism, options) : pipeline::analyze(chain, options);
             watchdog.disarm();
             if (!opts->output.empty()) emit_report(analysis, parse_format(opts->format, {Format::text, Format::md, Format::tex, Format::json}), *opts);
             std::vector<RequirementResult> results;

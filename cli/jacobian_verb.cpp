@@ -4,11 +4,16 @@
 
 #include <algorithm>
 #include <iostream>
+#include <tuple>
 
 #include "cli/analysis_options.hpp"
+#include "cli/parallel_input.hpp"
 #include "cli/pipeline.hpp"
 #include "cli/robot_input.hpp"
 #include "cli/verbs.hpp"
+#include "manipulators/errors.hpp"
+#include "symbolic/expression_text.hpp"
+#include "symbolic/parallel_jacobians.hpp"
 
 namespace singscope::cli {
 
@@ -56,6 +61,54 @@ std::string render_jacobian(const pipeline::JacobianView& v, Format format) {
   return out;
 }
 
+/// Jx = df/dx and Jq = -df/dq of a parallel mechanism (loop constraints f(x, q) = 0).
+std::string render_parallel_jacobians(const symbolic::ParallelAnalysis& s, Format format) {
+  auto texts = [](const symbolic::ExMatrix& m, bool tex) {
+    std::vector<std::vector<std::string>> out;
+    for (const auto& row : m) {
+      out.emplace_back();
+      for (const GiNaC::ex& e : row) out.back().push_back(tex ? symbolic::to_tex(e) : symbolic::to_text(e));
+    }
+    return out;
+  };
+  if (format == Format::json) {
+    nlohmann::ordered_json j;
+    j["schema"] = "singscope.jacobian/1";
+    j["kind"] = "parallel";
+    j["actuated"] = s.q_variables;
+    j["platform_variables"] = s.x_variables;
+    j["jx"] = texts(s.Jx, false);
+    j["jq"] = texts(s.Jq, false);
+    return j.dump(2) + "\n";
+  }
+  std::string out;
+  for (const auto& [name, m, columns] : {std::tuple{"Jx = df/dx", &s.Jx, &s.x_variables},
+                                         std::tuple{"Jq = -df/dq", &s.Jq, &s.q_variables}}) {
+    if (format == Format::tex) {
+      out += std::string("% ") + name + "\n\\begin{pmatrix}\n";
+      for (const auto& row : texts(*m, true)) {
+        for (std::size_t c = 0; c < row.size(); ++c) out += (c ? " & " : "  ") + row[c];
+        out += " \\\\\n";
+      }
+      out += "\\end{pmatrix}\n";
+      continue;
+    }
+    out += std::string(name) + " (rows: loop constraints f1 ...; columns: ";
+    for (std::size_t c = 0; c < columns->size(); ++c) out += (c ? ", " : "") + (*columns)[c];
+    out += ")\n";
+    const auto rows = texts(*m, false);
+    std::size_t width = 1;
+    for (const auto& row : rows)
+      for (const auto& e : row) width = std::max(width, e.size());
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      out += "f" + std::to_string(r + 1) + " |";
+      for (const auto& e : rows[r]) out += "  " + e + std::string(width - e.size(), ' ');
+      out += "\n";
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 Verb add_jacobian_verb(CLI::App& app) {
@@ -68,6 +121,14 @@ Verb add_jacobian_verb(CLI::App& app) {
   command->add_option("--format", *format, "text, tex or json")->capture_default_str();
   return {command, [robot, frame, format] {
             const Format f = parse_format(*format, {Format::text, Format::tex, Format::json});
+            if (const auto mechanism = load_parallel(robot->robot)) {
+              if (*frame != 0)
+                throw InputError("--frame does not apply to the parallel mechanism " + mechanism->name +
+                                 ": its Jacobians Jx = df/dx and Jq = -df/dq come from the loop constraints, not from a "
+                                 "chain of frames");
+              std::cout << render_parallel_jacobians(symbolic::analyze_parallel(*mechanism), f);
+              return 0;
+            }
             std::cout << render_jacobian(pipeline::jacobian_view(load_robot(*robot), *frame), f);
             return 0;
           }};

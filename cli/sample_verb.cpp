@@ -6,6 +6,8 @@
 #include <iostream>
 
 #include "cli/analysis_options.hpp"
+#include "cli/parallel_input.hpp"
+#include "cli/pipeline.hpp"
 #include "cli/robot_input.hpp"
 #include "cli/verbs.hpp"
 #include "manipulators/errors.hpp"
@@ -55,6 +57,41 @@ std::string render_sample(const numeric::SamplingResult& s, const std::string& n
   return out;
 }
 
+/// A parallel mechanism's sampling: actuator samples, loop closure, Jq and Jx conditioning.
+std::string render_parallel_sample(const Analysis& a, Format format) {
+  const ParallelNumericReport& n = *a.parallel->numeric;
+  if (format == Format::json) {
+    nlohmann::ordered_json j;
+    j["schema"] = "singscope.sample/1";
+    j["manipulator"] = a.manipulator.name;
+    j["kind"] = "parallel";
+    j["samples"] = n.samples;
+    j["samples_requested"] = n.requested;
+    j["assembled"] = n.assembled;
+    j["seed"] = n.seed;
+    j["threshold"] = n.threshold;
+    j["near_singular_inverse"] = n.near_singular_inverse;
+    j["near_singular_direct"] = n.near_singular_direct;
+    j["min_sigma_inverse"] = n.min_sigma_inverse;
+    j["min_sigma_direct"] = n.min_sigma_direct;
+    j["unexplained_near_singular"] = n.unexplained_near_singular;
+    j["spurious_factors"] = n.spurious_factors;
+    nlohmann::ordered_json notes = nlohmann::ordered_json::array();
+    for (const std::string& note : a.notes)
+      if (note.rfind("Pai & Leu", 0) != 0) notes.push_back(note);
+    j["notes"] = notes;
+    return j.dump(2) + "\n";
+  }
+  std::string out = fmt::format("{}: {} actuator samples (seed {}, {} requested), {} closed the loop\n", a.manipulator.name,
+                                n.samples, n.seed, n.requested, n.assembled);
+  out += fmt::format("  smallest sigma_min/sigma_max: Jq {:.3e}, Jx {:.3e}\n", n.min_sigma_inverse, n.min_sigma_direct);
+  out += fmt::format("  near-singular (sigma_min/sigma_max < {:g}): Jq {}, Jx {} samples\n", n.threshold,
+                     n.near_singular_inverse, n.near_singular_direct);
+  for (const std::string& note : a.notes)
+    if (note.rfind("Pai & Leu", 0) != 0) out += "  note: " + note + "\n";  // genericity is not sampling
+  return out;
+}
+
 }  // namespace
 
 Verb add_sample_verb(CLI::App& app) {
@@ -68,6 +105,18 @@ Verb add_sample_verb(CLI::App& app) {
   command->add_option("--format", opts->format, "text or json")->capture_default_str();
   return {command, [robot, opts] {
             const Format format = parse_format(opts->format, {Format::text, Format::json});
+            if (const auto mechanism = load_parallel(robot->robot)) {
+              pipeline::AnalyzeOptions options;
+              options.samples = opts->samples;
+              options.seed = opts->seed;
+              options.threads = opts->threads;
+              const Analysis a = pipeline::analyze(*mechanism, options);
+              if (!a.parallel || !a.parallel->numeric)
+                throw InputError("cannot sample the parallel mechanism " + mechanism->name +
+                                 ": some parameters have no value, or det Jq or det Jx is identically zero");
+              std::cout << render_parallel_sample(a, format);
+              return 0;
+            }
             const Chain chain = load_robot(*robot);
             symbolic::TrigRing ring(chain);
             symbolic::Kinematics kin(chain, ring);

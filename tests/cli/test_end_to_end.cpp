@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "manipulators/catalogue.hpp"
+#include "manipulators/parallel.hpp"
 #include "tests/support/test_support.hpp"
 
 using namespace singscope::test;
@@ -336,4 +337,73 @@ BOOST_AUTO_TEST_CASE(a_factor_without_real_zeros_is_reported_never_zero_in_every
   BOOST_TEST_REQUIRE(r.status == 0, r.err);
   for (const auto& f : nlohmann::json::parse(r.out)["determinant"]["factors"]) BOOST_TEST(f["real"] == true);
   BOOST_TEST(r.out.find("never zero") == std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(parallel_mechanisms_work_in_check_sample_and_jacobian) {
+  ScratchDir dir("singscope-e2e");
+  for (const std::string name : {"delta", "rpr3"}) {
+    BOOST_TEST_CONTEXT(name) {
+      const SplitResult a = run_singscope("analyze " + name + " --format json --samples 3000", dir);
+      BOOST_TEST_REQUIRE(a.status == 0, a.err);
+      const auto report = nlohmann::json::parse(a.out);
+      // jacobian: the matrices the analysis used; --frame has no meaning and says why.
+      const SplitResult jac = run_singscope("jacobian " + name + " --format json", dir);
+      BOOST_TEST_REQUIRE(jac.status == 0, jac.err);
+      const auto j = nlohmann::json::parse(jac.out);
+      BOOST_TEST(j["jx"] == report["parallel"]["jx"]);
+      BOOST_TEST(j["jq"] == report["parallel"]["jq"]);
+      BOOST_TEST(j["actuated"] == report["parallel"]["actuated"]);
+      const SplitResult text = run_singscope("jacobian " + name, dir);
+      BOOST_TEST(text.status == 0);
+      BOOST_TEST(text.out.find("Jx = df/dx") != std::string::npos, text.out);
+      BOOST_TEST(text.out.find("Jq = -df/dq") != std::string::npos, text.out);
+      const SplitResult frame = run_singscope("jacobian " + name + " --frame 1", dir);
+      BOOST_TEST(frame.status == 2);
+      BOOST_TEST(frame.err.find("--frame does not apply to the parallel mechanism") != std::string::npos, frame.err);
+      // sample: the same sampler as analyze (same seed, same counts), and the cap is reported.
+      const SplitResult s = run_singscope("sample " + name + " --format json --samples 3000", dir);
+      BOOST_TEST_REQUIRE(s.status == 0, s.err);
+      const auto sj = nlohmann::json::parse(s.out);
+      const auto& n = report["parallel"]["numeric"];
+      BOOST_TEST(sj["samples"] == 3000);
+      BOOST_TEST(n["samples"] == 3000);
+      BOOST_TEST(n["samples_requested"] == 3000);
+      BOOST_TEST(sj["assembled"] == n["assembled"]);
+      BOOST_TEST(sj["near_singular_inverse"] == n["near_singular_inverse"]);
+      BOOST_TEST(sj["near_singular_direct"] == n["near_singular_direct"]);
+      BOOST_TEST(sj["assembled"].get<long>() > 0);
+      const SplitResult capped = run_singscope("sample " + name + " --samples 30000", dir);
+      BOOST_TEST(capped.status == 0, capped.err);
+      BOOST_TEST(capped.out.find("20000 actuator samples (seed 1, 30000 requested)") != std::string::npos, capped.out);
+      BOOST_TEST(capped.out.find("drew 20000 of the 30000 requested") != std::string::npos, capped.out);
+      // check: agreement and not-degenerate hold and say how much was seen; generic does not apply.
+      const SplitResult c = run_singscope("check " + name + " --samples 3000 --require agreement --require not-degenerate --verbose", dir);
+      BOOST_TEST(c.status == 0, c.out << c.err);
+      BOOST_TEST(c.out.find("PASS agreement: 0 unexplained near-singular samples, 0 spurious factors in 3000 actuator samples") !=
+                     std::string::npos,
+                 c.out);
+      BOOST_TEST(c.out.find("PASS not-degenerate") != std::string::npos, c.out);
+      const SplitResult g = run_singscope("check " + name + " --require generic", dir);
+      BOOST_TEST(g.status == 2);
+      BOOST_TEST(g.err.find("genericity test is for serial arms") != std::string::npos, g.err);
+      // check --baseline: its own report passes.
+      const auto baseline = dir.path() / (name + ".json");
+      write_file(baseline, a.out);
+      const SplitResult same = run_singscope("check " + name + " --no-numeric --baseline " + quoted(baseline), dir);
+      BOOST_TEST(same.status == 0, same.out << same.err);
+    }
+  }
+  // A changed design of the delta fails against the delta's baseline, naming the value.
+  const singscope::ParallelEntry* delta = singscope::find_parallel_builtin("delta");
+  BOOST_TEST_REQUIRE(delta != nullptr);
+  std::string yaml(delta->yaml);
+  const auto at = yaml.find("b: 0.8");
+  BOOST_TEST_REQUIRE(at != std::string::npos);
+  yaml.replace(at, 6, "b: 0.7");
+  const auto changed = dir.path() / "delta-b.yaml";
+  write_file(changed, yaml);
+  const SplitResult diff =
+      run_singscope("check " + quoted(changed) + " --no-numeric --baseline " + quoted(dir.path() / "delta.json"), dir);
+  BOOST_TEST(diff.status == 1, diff.out << diff.err);
+  BOOST_TEST(diff.out.find("parameter b changed from 4/5 to 7/10") != std::string::npos, diff.out);
 }
