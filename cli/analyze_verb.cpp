@@ -8,6 +8,7 @@
 #include "cli/robot_input.hpp"
 #include "cli/verbs.hpp"
 #include "cli/watchdog.hpp"
+#include "reports/atomic_write.hpp"
 #include "reports/render.hpp"
 
 namespace singscope::cli {
@@ -21,6 +22,7 @@ Verb add_analyze_verb(CLI::App& app) {
   add_robot_options(*command, *robot);
   add_analysis_options(*command, *opts);
   return {command, [robot, opts] {
+            if (!opts->output.empty()) check_output_path(opts->output);  // before the work, not after
             Watchdog watchdog(opts->timeout);
             const Format format = parse_format(opts->format, {Format::text, Format::md, Format::tex, Format::json});
             pipeline::AnalyzeOptions options = to_pipeline_options(*opts);

@@ -12,6 +12,7 @@
 #include "cli/verbs.hpp"
 #include "cli/watchdog.hpp"
 #include "manipulators/errors.hpp"
+#include "reports/atomic_write.hpp"
 #include "reports/json_report.hpp"
 #include "symbolic/parallel_jacobians.hpp"
 
@@ -51,6 +52,7 @@ Verb add_check_verb(CLI::App& app) {
             if (require->empty() && baseline->empty())
               throw InputError("check needs at least one --require or --baseline; requirements: generic, "
                                "not-degenerate, agreement, generic-within-limits");
+            if (!opts->output.empty()) check_output_path(opts->output);
             Watchdog watchdog(opts->timeout);
             const auto mechanism = load_parallel(robot->robot);
             if (mechanism)

@@ -85,7 +85,10 @@ Verb add_codegen_verb(CLI::App& app) {
                       "write the header here (atomically); default: standard output");
   command->add_option("--namespace", opts->name,
                       "C++ namespace or C prefix (default: the arm's name, sanitised)");
-  return {command, [robot, opts] { return run_codegen(*robot, *opts); }};
+  return {command, [robot, opts] {
+            if (!opts->output.empty()) check_output_path(opts->output);
+            return run_codegen(*robot, *opts);
+          }};
 }
 
 }  // namespace singscope::cli

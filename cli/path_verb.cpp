@@ -344,7 +344,11 @@ Verb add_path_verb(CLI::App& app) {
   command->add_option("--svg", opts->svg,
                       "write the picture (sigma ratio and distances along the path) here");
   command->add_flag("--timings", opts->timings, "print the time of each phase on stderr");
-  return {command, [robot, opts] { return run_path(*robot, *opts); }};
+  return {command, [robot, opts] {
+            for (const std::string& file : {opts->output, opts->svg})
+              if (!file.empty()) check_output_path(file);
+            return run_path(*robot, *opts);
+          }};
 }
 
 }  // namespace singscope::cli

@@ -354,7 +354,11 @@ Verb add_sweep_verb(CLI::App& app) {
       "--map", o->map,
       "--merge: draw a two-parameter sweep as an SVG map (verdict per cell) to FILE");
   command->add_flag("--quiet", o->quiet, "no progress on stderr");
-  return {command, [o] { return o->merge.empty() ? run_sweep(*o) : run_merge(*o); }};
+  return {command, [o] {
+    for (const std::string& file : {o->output, o->map})
+      if (!file.empty()) check_output_path(file);
+    return o->merge.empty() ? run_sweep(*o) : run_merge(*o);
+  }};
 }
 
 }  // namespace singscope::cli

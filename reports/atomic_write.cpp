@@ -47,14 +47,30 @@ class TemporaryFile {
 
 }  // namespace
 
-void write_atomically(const std::filesystem::path& path, std::string_view content) {
+void check_output_path(const std::filesystem::path& path) {
   if (path.empty()) throw OutputError("cannot write a file with an empty name");
+  const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  // The usual mistakes, said plainly before the system calls would say them obscurely.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw OutputError("cannot write " + path.string() + ": it is a directory; give a file name");
+  if (!std::filesystem::exists(directory, ec))
+    fail("the directory " + directory.string() + " does not exist", path, ENOENT);
+  if (!std::filesystem::is_directory(directory, ec))
+    fail(directory.string() + " is not a directory", path, ENOTDIR);
+  struct stat target {};
+  if (::stat(path.c_str(), &target) == 0 && (target.st_mode & 0222) == 0)
+    throw OutputError("cannot write " + path.string() + ": the file is read-only; make it writable or choose another name");
+}
+
+void write_atomically(const std::filesystem::path& path, std::string_view content) {
+  check_output_path(path);
   const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   std::string pattern = (directory / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
   std::vector<char> buffer(pattern.begin(), pattern.end());
   buffer.push_back('\0');
   const int fd = ::mkstemp(buffer.data());
-  if (fd < 0) fail("cannot create a temporary file in " + directory.string(), path, errno);
+  if (fd < 0) fail("cannot create a file in " + directory.string() + " (to replace the target atomically)", path, errno);
   TemporaryFile temporary(fd, std::string(buffer.data()));
 
   const char* data = content.data();

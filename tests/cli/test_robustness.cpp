@@ -7,7 +7,10 @@
 #define BOOST_TEST_MODULE robustness
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <iterator>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -147,4 +150,58 @@ BOOST_AUTO_TEST_CASE(an_output_that_cannot_be_written_is_exit_2_with_the_reason)
     BOOST_TEST(r.err.find("internal error") == std::string::npos, r.err);
   }
   BOOST_TEST(!std::filesystem::exists(dir.path() / "no-such-dir"));
+}
+
+// Every verb that writes -o refuses a path the user got wrong with exit 2 and the reason, before
+// it does the work, and leaves the file system as it was.
+BOOST_AUTO_TEST_CASE(every_verb_that_writes_o_gives_exit_2_and_the_reason_for_each_io_failure) {
+  ScratchDir dir("singscope-robust-io"), capture("singscope-robust-io-capture");
+  const auto trajectory = dir.path() / "path.csv";
+  write_file(trajectory, "q1,q2\n0,0.1\n0.5,0.7\n");
+  const auto sweep = dir.path() / "sweep.yaml";
+  write_file(sweep, "robot: planar2r\nparameters:\n  a1: {values: [1, 2]}\noptions:\n  numeric: false\n");
+  const auto read_only = dir.path() / "read-only.txt";
+  write_file(read_only, "keep me\n");
+  std::filesystem::permissions(read_only, std::filesystem::perms::owner_read | std::filesystem::perms::group_read |
+                                              std::filesystem::perms::others_read);
+  const auto a_directory = dir.path() / "a-directory";
+  std::filesystem::create_directory(a_directory);
+  const std::vector<std::string> verbs{"analyze planar2r --no-numeric --format md",
+                                       "check planar2r --no-numeric --require not-degenerate",
+                                       "codegen planar2r",
+                                       "path planar2r " + singscope::test::quoted(trajectory),
+                                       "sweep " + singscope::test::quoted(sweep)};
+  struct Case {
+    std::string target, reason;
+  };
+  std::vector<Case> cases{{(dir.path() / "no-such-dir" / "r.out").string(), "does not exist"},
+                          {a_directory.string(), "it is a directory"},
+                          {read_only.string(), "the file is read-only"},
+                          {(read_only / "r.out").string(), "is not a directory"}};
+  if (std::filesystem::exists("/proc/version")) cases.push_back({"/proc/version", "the file is read-only"});
+  cases.push_back({"/", "it is a directory"});
+  auto listing = [&] {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir.path())) names.push_back(e.path().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const auto before = listing();
+  for (const std::string& verb : verbs)
+    for (const Case& c : cases) {
+      const SplitResult r = run_split("cd " + singscope::test::quoted(dir.path()) + " && " + exe + " " + verb + " -o " +
+                                          singscope::test::quoted(c.target),
+                                      capture.path());
+      BOOST_TEST_CONTEXT(verb << " -o " << c.target << ": " << r.err) {
+        BOOST_TEST(r.status == 2);
+        BOOST_TEST(r.err.find("error: cannot write " + c.target + ": ") != std::string::npos);
+        BOOST_TEST(r.err.find(c.reason) != std::string::npos);
+        BOOST_TEST(r.err.find("internal error") == std::string::npos);
+        BOOST_TEST(r.out.empty());
+      }
+    }
+  BOOST_TEST(listing() == before);
+  std::ifstream in(read_only);
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  BOOST_TEST(content == "keep me\n");
 }
