@@ -139,7 +139,7 @@ Analysis analyze(const Chain& input, const AnalyzeOptions& options) {
   if (options.timeout_seconds > 0)
     deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                         std::chrono::duration<double>(options.timeout_seconds));
-  if (det.square && !det.degenerate) add_real_zeros(a.determinant, det, chain, ring, deadline);
+  if (!det.degenerate) add_real_zeros(a.determinant, det, chain, ring, deadline);
   const symbolic::GenericityAnalysis genericity = detail::add_genericity(a, chain, ring, kin, det, deadline);
   symbolic::set_stage("the singular set");
   detail::add_singular_set(a, chain, ring, kin, det, deadline);

@@ -111,7 +111,7 @@ void add_numeric_genericity(const Analysis& a, NumericReport& r, const numeric::
   }
 }
 
-/// Square arms: each factor's Newton projections against its exact real-zero decision.
+/// Each factor's Newton projections against its exact real-zero decision.
 void confirm_real_zeros(const Analysis& a, NumericReport& r, const numeric::AgreementResult& agree, int starts) {
   for (std::size_t i = 0; i < agree.factors.size() && i < a.determinant.factors.size(); ++i) {
     const FactorReport& f = a.determinant.factors[i];
@@ -192,7 +192,7 @@ void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring
   if (r.spurious_factors > 0)
     r.notes.push_back(std::to_string(r.spurious_factors) +
                       " singularity function(s) show no rank drop on their zero set (a bug; please report it)");
-  if (det.square) confirm_real_zeros(a, r, agree, ao.projection_starts);
+  confirm_real_zeros(a, r, agree, ao.projection_starts);
   add_numeric_genericity(a, r, agree, chain);
   for (std::size_t i = 0; i < agree.factors.size() && i < a.determinant.factors.size(); ++i) {
     const numeric::FactorCheck& fc = agree.factors[i];

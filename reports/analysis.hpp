@@ -175,7 +175,7 @@ struct NumericReport {
   long long near_singular = 0;
   long long unexplained_near_singular = 0;
   long long spurious_factors = 0;
-  /// Square arms: factors whose zero set the Newton projections and the exact real-zero decision
+  /// Factors whose zero set the Newton projections and the exact real-zero decision
   /// do not agree on (no projected point on a factor that is real or undecided, or projected
   /// points on a factor proved never zero).
   long long unconfirmed_factors = 0;

@@ -407,3 +407,32 @@ BOOST_AUTO_TEST_CASE(parallel_mechanisms_work_in_check_sample_and_jacobian) {
   BOOST_TEST(diff.status == 1, diff.out << diff.err);
   BOOST_TEST(diff.out.find("parameter b changed from 4/5 to 7/10") != std::string::npos, diff.out);
 }
+
+BOOST_AUTO_TEST_CASE(every_catalogue_factor_is_decided_real_and_the_projections_agree) {
+  ScratchDir dir("singscope-e2e");
+  std::vector<std::string> arms;
+  for (const singscope::CatalogueEntry& e : singscope::catalogue()) arms.push_back(e.name);
+  arms.push_back(quoted(source_dir() / "tests/cli/arms/youbot-arm.yaml"));
+  int never = 0;
+  for (const std::string& arm : arms) {
+    const SplitResult r = run_singscope("analyze " + arm + " --format json --samples 2000 --threads 1", dir);
+    BOOST_TEST_CONTEXT(arm << ": " << r.err) {
+      BOOST_TEST_REQUIRE(r.status == 0);
+      const auto j = nlohmann::json::parse(r.out);
+      if (j.contains("parallel")) continue;
+      for (const auto& f : j["determinant"]["factors"]) {
+        BOOST_TEST_CONTEXT(f["expression"] << ": " << f.value("real_certificate", "")) {
+          BOOST_TEST_REQUIRE(f.contains("real"));
+          // Independent of the exact decision: a Newton projection onto the zero set reached a
+          // configuration of rank drop exactly when the factor is real.
+          const bool projected = f.contains("direction") && f["direction"].contains("sigma_min");
+          BOOST_TEST(f["real"].get<bool>() == projected);
+          if (projected) BOOST_TEST(f["direction"]["sigma_min"].get<double>() < 1e-8);
+          never += f["real"] == false;
+        }
+      }
+      if (j.contains("numeric")) BOOST_TEST(j["numeric"]["unconfirmed_factors"] == 0);
+    }
+  }
+  BOOST_TEST(never == 1);  // orthogonal3r: a2 + a3 cos(q3) with a2 = 2 > a3 = 3/2
+}
