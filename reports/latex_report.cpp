@@ -331,7 +331,7 @@ void determinant_section(std::string& out, const Analysis& a) {
     const std::string label = detail::factor_label(i);
     out += "\\subsection*{$" + label.substr(0, 1) + "_{" + label.substr(1) + "}$: " + escape(detail::factor_class_text(f)) + (f.real == false ? "" : " singularity") + "}\n";
     out += "\\begin{equation*}\n" + (f.expression.tex.empty() ? "\\text{" + tt(f.expression.text) + "}" : f.expression.tex) +
-           " = 0\n\\end{equation*}\n";
+           (f.real == false ? " \\neq 0" : " = 0") + "\n\\end{equation*}\n";
     if (!f.meaning.empty()) out += escape(f.meaning) + "\n";
     out += "\\begin{itemize}\n";
     out += "\\item expression: " + tt(f.expression.text) + "\n";

@@ -154,7 +154,8 @@ void determinant_section(std::string& out, const Analysis& a, const RenderOption
   }
   for (std::size_t i = 0; i < d.factors.size(); ++i) {
     const auto& f = d.factors[i];
-    out += fmt::format("### {}: {} = 0 ({})\n\n", detail::factor_label(i), math(f.expression), prose(detail::factor_class_text(f)));
+    out += fmt::format("### {}: {} {} ({})\n\n", detail::factor_label(i), math(f.expression), f.real == false ? "≠ 0" : "= 0",
+                       prose(detail::factor_class_text(f)));
     if (!f.meaning.empty()) out += prose(f.meaning) + "\n\n";
     out += "- expression: " + code(f.expression.text) + "\n";
     if (!f.components.empty()) {

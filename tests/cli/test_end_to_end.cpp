@@ -322,10 +322,12 @@ BOOST_AUTO_TEST_CASE(a_factor_without_real_zeros_is_reported_never_zero_in_every
   const SplitResult text = run_singscope("analyze " + never + " --no-numeric", dir);
   BOOST_TEST(text.out.find("never zero (no real configuration): ") != std::string::npos, text.out);
   BOOST_TEST(text.out.find("a2+a3*cos(q3)  never zero") != std::string::npos, text.out);
-  for (const char* format : {"md", "tex"}) {
-    const SplitResult r = run_singscope("analyze " + never + " --no-numeric --format " + format, dir);
-    BOOST_TEST(r.out.find("never zero") != std::string::npos, r.out);
-  }
+  const SplitResult md = run_singscope("analyze " + never + " --no-numeric --format md", dir);
+  BOOST_TEST(md.out.find("$ ≠ 0 (never zero)") != std::string::npos, md.out);
+  BOOST_TEST(md.out.find("never zero (no real configuration): ") != std::string::npos, md.out);
+  const SplitResult tex = run_singscope("analyze " + never + " --no-numeric --format tex", dir);
+  BOOST_TEST(tex.out.find("\\subsection*{$s_{1}$: never zero}") != std::string::npos, tex.out);
+  BOOST_TEST(tex.out.find(" \\neq 0") != std::string::npos, tex.out);
   BOOST_TEST(run_singscope("check " + never + " --samples 4000 --require agreement", dir).status == 0);
   // The report reads back: its own baseline.
   const auto baseline = dir.path() / "never.json";
