@@ -59,6 +59,9 @@ void check_output_path(const std::filesystem::path& path) {
   if (!std::filesystem::is_directory(directory, ec))
     fail(directory.string() + " is not a directory", path, ENOTDIR);
   struct stat target {};
+  if (::lstat(path.c_str(), &target) == 0 && !S_ISREG(target.st_mode))
+    throw OutputError("cannot write " + path.string() +
+                      ": it is not a regular file (a device, pipe, socket or link), which replacing would destroy; give a file name");
   if (::stat(path.c_str(), &target) == 0 && (target.st_mode & 0222) == 0)
     throw OutputError("cannot write " + path.string() + ": the file is read-only; make it writable or choose another name");
 }

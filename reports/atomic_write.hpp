@@ -22,8 +22,9 @@ class OutputError : public std::runtime_error {
 void write_atomically(const std::filesystem::path& path, std::string_view content);
 
 /// Throws the OutputError write_atomically would give for the plain mistakes (the path is a
-/// directory, its directory does not exist or is a file, the file is read-only), so that a verb
-/// can refuse before it works.
+/// directory, its directory does not exist or is a file, the file is read-only, or it is not a
+/// regular file: renaming over a device or link would replace it), so that a verb can refuse
+/// before it works.
 void check_output_path(const std::filesystem::path& path);
 
 }  // namespace singscope

@@ -17,6 +17,8 @@
 #include <vector>
 #include <random>
 
+#include <sys/stat.h>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/support/test_support.hpp"
@@ -166,6 +168,10 @@ BOOST_AUTO_TEST_CASE(every_verb_that_writes_o_gives_exit_2_and_the_reason_for_ea
                                               std::filesystem::perms::others_read);
   const auto a_directory = dir.path() / "a-directory";
   std::filesystem::create_directory(a_directory);
+  const auto fifo = dir.path() / "a-fifo";
+  BOOST_TEST_REQUIRE(::mkfifo(fifo.c_str(), 0644) == 0);
+  const auto link = dir.path() / "a-link";
+  std::filesystem::create_symlink(dir.path() / "elsewhere.txt", link);
   const std::vector<std::string> verbs{"analyze planar2r --no-numeric --format md",
                                        "check planar2r --no-numeric --require not-degenerate",
                                        "codegen planar2r",
@@ -177,7 +183,9 @@ BOOST_AUTO_TEST_CASE(every_verb_that_writes_o_gives_exit_2_and_the_reason_for_ea
   std::vector<Case> cases{{(dir.path() / "no-such-dir" / "r.out").string(), "does not exist"},
                           {a_directory.string(), "it is a directory"},
                           {read_only.string(), "the file is read-only"},
-                          {(read_only / "r.out").string(), "is not a directory"}};
+                          {(read_only / "r.out").string(), "is not a directory"},
+                          {fifo.string(), "it is not a regular file"},
+                          {link.string(), "it is not a regular file"}};
   if (std::filesystem::exists("/proc/version")) cases.push_back({"/proc/version", "the file is read-only"});
   cases.push_back({"/", "it is a directory"});
   auto listing = [&] {
