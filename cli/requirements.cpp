@@ -6,6 +6,7 @@
 
 #include "manipulators/expression.hpp"
 #include "manipulators/symbols.hpp"
+#include "symbolic/expression_text.hpp"
 #include "symbolic/trig_ring.hpp"
 
 namespace singscope::cli {
@@ -62,13 +63,27 @@ RequirementResult judge(const std::string& requirement, const Analysis& a) {
                                 : std::string(a.determinant.square ? "det J" : "every maximal minor of J") +
                                       " is identically zero for the task " + a.task_name);
   } else if (requirement == "agreement") {
-    if (!a.numeric) {
+    if (a.parallel && a.parallel->numeric) {
+      const ParallelNumericReport& n = *a.parallel->numeric;
+      r.holds = n.unexplained_near_singular == 0 && n.spurious_factors == 0;
+      r.reasons.push_back(std::to_string(n.unexplained_near_singular) + " unexplained near-singular samples, " +
+                          std::to_string(n.spurious_factors) + " spurious factors in " + std::to_string(n.samples) +
+                          " actuator samples (" + std::to_string(n.requested) + " requested, " + std::to_string(n.assembled) +
+                          " assembled); near-singular Jq " + std::to_string(n.near_singular_inverse) + ", Jx " +
+                          std::to_string(n.near_singular_direct) +
+                          (n.near_singular_inverse + n.near_singular_direct == 0 ? " (the samples tested no factor)" : ""));
+    } else if (a.parallel) {
+      r.holds = false;
+      r.reasons.push_back("no numeric verification was run (it needs every parameter to have a value)");
+    } else if (!a.numeric) {
       r.holds = false;
       r.reasons.push_back("no numeric verification was run (it needs every parameter to have a value; do not pass --no-numeric)");
     } else {
-      r.holds = a.numeric->unexplained_near_singular == 0 && a.numeric->spurious_factors == 0;
+      r.holds = a.numeric->unexplained_near_singular == 0 && a.numeric->spurious_factors == 0 &&
+                a.numeric->unconfirmed_factors == 0;
       r.reasons.push_back(std::to_string(a.numeric->unexplained_near_singular) + " unexplained near-singular samples, " +
-                          std::to_string(a.numeric->spurious_factors) + " spurious factors in " +
+                          std::to_string(a.numeric->spurious_factors) + " spurious factors, " +
+                          std::to_string(a.numeric->unconfirmed_factors) + " factors whose real zeros were not confirmed in " +
                           std::to_string(a.numeric->samples) + " samples");
     }
   } else if (requirement == "generic-within-limits") {
@@ -114,6 +129,46 @@ bool proportional(const GiNaC::ex& f, const GiNaC::ex& g) {
   if (f.is_zero() || g.is_zero()) return false;
   const GiNaC::ex ratio = GiNaC::normal(f / g);
   return GiNaC::is_a<GiNaC::numeric>(ratio);
+}
+
+/// A parameter's value as text for a message; "no value" when it is symbolic.
+std::string value_text(const std::optional<std::string>& v) { return v ? *v : "no value"; }
+
+/// Parameters of the same name whose values differ exactly (or that have a value on one side
+/// only), as "d4 changed from 0.4318 to 0".
+std::vector<std::string> changed_values(const Chain& chain, const Analysis& baseline) {
+  std::vector<std::string> out;
+  for (const Parameter& p : chain.parameters) {
+    const auto b = std::find_if(baseline.manipulator.parameters.begin(), baseline.manipulator.parameters.end(),
+                                [&](const ParameterReport& q) { return q.name == p.name; });
+    if (b == baseline.manipulator.parameters.end()) continue;
+    const std::optional<std::string> ours = p.value ? std::optional<std::string>(symbolic::to_text(*p.value)) : std::nullopt;
+    bool same = ours.has_value() == b->value.has_value();
+    if (same && ours) {
+      try {
+        same = GiNaC::normal(*p.value - parse_expression(*b->value, {})).is_zero();
+      } catch (const std::exception&) {
+        same = *ours == *b->value;
+      }
+    }
+    if (!same) out.push_back("parameter " + p.name + " changed from " + value_text(b->value) + " to " + value_text(ours));
+  }
+  return out;
+}
+
+/// Factors present on one side only once each side's parameter values are substituted.
+std::vector<std::string> design_factor_changes(const std::vector<GiNaC::ex>& mine, const std::vector<GiNaC::ex>& theirs) {
+  std::vector<std::string> out;
+  std::vector<bool> matched(theirs.size(), false);
+  for (const GiNaC::ex& f : mine) {
+    bool found = false;
+    for (std::size_t j = 0; j < theirs.size() && !found; ++j)
+      if (!matched[j] && proportional(f, theirs[j])) found = matched[j] = true;
+    if (!found) out.push_back("with the parameter values, factor " + symbolic::to_text(f) + " appeared");
+  }
+  for (std::size_t j = 0; j < theirs.size(); ++j)
+    if (!matched[j]) out.push_back("with the parameter values, factor " + symbolic::to_text(theirs[j]) + " vanished");
+  return out;
 }
 
 }  // namespace
@@ -164,6 +219,9 @@ RequirementResult compare_with_baseline(const Analysis& a, const Chain& chain, c
       notes.push_back("compared with every parameter replaced by its value, since the arm and the baseline name different "
                       "parameters (" + listed(ours_params) + " against " + listed(theirs_params) + ")");
   }
+  const bool same_names = std::set<std::string>(ours_params.begin(), ours_params.end()) ==
+                          std::set<std::string>(theirs_params.begin(), theirs_params.end());
+  const std::vector<std::string> value_changes = same_names ? changed_values(chain, baseline) : std::vector<std::string>{};
   names = variables;
   names.insert(names.end(), ours_params.begin(), ours_params.end());
   std::vector<std::string> their_names = names;
@@ -205,6 +263,31 @@ RequirementResult compare_with_baseline(const Analysis& a, const Chain& chain, c
       r.holds = false;
       r.reasons.push_back("factor " + baseline.determinant.factors[j].expression.text + " vanished");
     }
+  // The design: the same names must carry the same values, and the factors with the values in.
+  if (!value_changes.empty()) {
+    r.holds = false;
+    r.reasons.insert(r.reasons.end(), value_changes.begin(), value_changes.end());
+    GiNaC::exmap values_mine = subs_mine, values_theirs = subs_theirs;
+    bool all_values = true;
+    for (const Parameter& p : chain.parameters) {
+      if (p.value) values_mine[symbol_named(p.name)] = *p.value;
+      else all_values = false;
+    }
+    for (const ParameterReport& p : baseline.manipulator.parameters) {
+      try {
+        if (!p.value) throw std::invalid_argument("no value");
+        values_theirs[symbol_named(p.name)] = parse_expression(*p.value, {});
+      } catch (const std::exception&) {
+        all_values = false;
+      }
+    }
+    if (all_values) {
+      std::vector<std::string> ignored;
+      const auto changes = design_factor_changes(factors_in(a, names, values_mine, ring, ignored, "this arm"),
+                                                 factors_in(baseline, their_names, values_theirs, ring, ignored, "the baseline"));
+      r.reasons.insert(r.reasons.end(), changes.begin(), changes.end());
+    }
+  }
   auto ours = [&](std::vector<std::string> joints) {
     for (std::string& j : joints)
       if (auto it = renamed.find(j); it != renamed.end()) j = it->second;

@@ -92,6 +92,11 @@ struct FactorReport {
   std::string meaning;  ///< one sentence
   std::vector<std::string> components;  ///< irreducible components (half-angle form)
   std::optional<DirectionReport> direction;
+  /// Whether the factor vanishes at a real configuration of the design (joint limits ignored);
+  /// nullopt: not decided (free parameters, or the search gave up). false: never zero, it
+  /// describes no singularity.
+  std::optional<bool> real;
+  std::string real_certificate;  ///< why `real` holds, or why it is undecided
 };
 
 struct DeterminantReport {
@@ -173,6 +178,10 @@ struct NumericReport {
   long long near_singular = 0;
   long long unexplained_near_singular = 0;
   long long spurious_factors = 0;
+  /// Factors whose zero set the Newton projections and the exact real-zero decision
+  /// do not agree on (no projected point on a factor that is real or undecided, or projected
+  /// points on a factor proved never zero).
+  long long unconfirmed_factors = 0;
   /// Numeric side of genericity: configurations where Gauss-Newton reached det J = 0 and
   /// grad det J = 0 (relative residual <= 1e-9), and how many `generic` verdicts on parts that
   /// cover every joint they contradict (a bug when above zero).
@@ -212,6 +221,7 @@ struct ConstraintDeterminantReport {
 /// found by Newton on f(x, q) = 0, the conditioning of Jq and Jx compared with the factors.
 struct ParallelNumericReport {
   long long samples = 0, assembled = 0;   ///< samples drawn; those where the loop closed
+  long long requested = 0;                ///< samples asked for (more than `samples` when capped)
   unsigned long long seed = 1;
   double threshold = 0;                    ///< normalised sigma_min below this is near-singular
   long long near_singular_inverse = 0, near_singular_direct = 0;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "manipulators/catalogue.hpp"
+#include "manipulators/parallel.hpp"
 #include "tests/support/test_support.hpp"
 
 using namespace singscope::test;
@@ -239,7 +240,22 @@ BOOST_AUTO_TEST_CASE(baseline_accepts_its_own_report_and_names_a_change) {
   const auto changed = dir.path() / "changed.yaml";
   write_file(changed, yaml);
   const SplitResult diff = run_singscope("check " + quoted(changed) + " --no-numeric --baseline " + quoted(baseline), dir);
-  BOOST_TEST(diff.status == 0, "with d4 symbolic the structure is the same: " << diff.out);
+  // The symbolic structure is the same, the design is not: the value and the factor it changes are named.
+  BOOST_TEST(diff.status == 1, diff.out);
+  BOOST_TEST(diff.out.find("parameter d4 changed from 2159/5000 to 0") != std::string::npos, diff.out);
+  BOOST_TEST(diff.out.find("factor 203/10000*sin(q3) appeared") != std::string::npos, diff.out);
+  BOOST_TEST(diff.out.find("factor 2159/5000*cos(q3)+203/10000*sin(q3) vanished") != std::string::npos, diff.out);
+  // A value made symbolic is a change too.
+  yaml.replace(at, 5, "d4: ~");
+  write_file(changed, yaml);
+  const SplitResult symbolic = run_singscope("check " + quoted(changed) + " --no-numeric --baseline " + quoted(baseline), dir);
+  BOOST_TEST(symbolic.status == 1, symbolic.out);
+  BOOST_TEST(symbolic.out.find("parameter d4 changed from 2159/5000 to no value") != std::string::npos, symbolic.out);
+  // The same value written differently is no change.
+  yaml.replace(at, 5, "d4: 4318/10000");
+  write_file(changed, yaml);
+  const SplitResult same_value = run_singscope("check " + quoted(changed) + " --no-numeric --baseline " + quoted(baseline), dir);
+  BOOST_TEST(same_value.status == 0, same_value.out);
   const SplitResult other = run_singscope("check ur5 --no-numeric --baseline " + quoted(baseline), dir);
   BOOST_TEST(other.status == 1);
   BOOST_TEST(other.out.find("FAIL baseline") != std::string::npos, other.out);
@@ -268,4 +284,157 @@ BOOST_AUTO_TEST_CASE(jacobian_and_sample_follow_the_contract) {
   const SplitResult r = run_singscope("sample " + quoted(free), dir);
   BOOST_TEST(r.status == 2);
   BOOST_TEST(r.err.find("'l' has no value") != std::string::npos, r.err);
+}
+
+BOOST_AUTO_TEST_CASE(a_factor_without_real_zeros_is_reported_never_zero_in_every_format) {
+  ScratchDir dir("singscope-e2e");
+  // RRR, twists pi/2, pi/2, 0: det J has the factor a2 + a3 cos(q3), never zero when a3 < a2.
+  auto arm = [&](const std::string& a3) {
+    const auto path = dir.path() / ("rrr-" + std::to_string(a3.size()) + ".yaml");
+    write_file(path, "name: RRR\nconvention: standard\nparameters:\n  a2: 1\n  a3: " + a3 +
+                         "\njoints:\n  - {type: R, alpha: pi/2}\n  - {type: R, a: a2, alpha: pi/2}\n"
+                         "  - {type: R, a: a3}\ntask: position\n");
+    return quoted(path);
+  };
+  const std::string never = arm("1/2"), real = arm("2");
+  const SplitResult j = run_singscope("analyze " + never + " --format json --samples 4000", dir);
+  BOOST_TEST_REQUIRE(j.status == 0, j.err);
+  const auto report = nlohmann::json::parse(j.out);
+  int never_zero = 0;
+  for (const auto& f : report["determinant"]["factors"]) {
+    BOOST_TEST_CONTEXT(f.dump()) {
+      BOOST_TEST_REQUIRE(f.contains("real"));
+      if (f["expression"] == "a2+a3*cos(q3)") {
+        ++never_zero;
+        BOOST_TEST(f["real"] == false);
+        BOOST_TEST(f["meaning"].get<std::string>().find("never zero (no real configuration)") == 0u);
+        BOOST_TEST(f["real_certificate"].get<std::string>().find("no real root") != std::string::npos);
+        BOOST_TEST(!f.contains("direction"));  // no Newton projection reached it
+      } else {
+        BOOST_TEST(f["real"] == true);
+        BOOST_TEST(f.contains("direction"));  // and numerically: a projected singular point
+      }
+    }
+  }
+  BOOST_TEST(never_zero == 1);
+  BOOST_TEST(report["numeric"]["unconfirmed_factors"] == 0);
+  BOOST_TEST(report["numeric"]["unexplained_near_singular"] == 0);
+  const SplitResult text = run_singscope("analyze " + never + " --no-numeric", dir);
+  BOOST_TEST(text.out.find("never zero (no real configuration): ") != std::string::npos, text.out);
+  BOOST_TEST(text.out.find("a2+a3*cos(q3)  never zero") != std::string::npos, text.out);
+  const SplitResult md = run_singscope("analyze " + never + " --no-numeric --format md", dir);
+  BOOST_TEST(md.out.find("$ ≠ 0 (never zero)") != std::string::npos, md.out);
+  BOOST_TEST(md.out.find("never zero (no real configuration): ") != std::string::npos, md.out);
+  const SplitResult tex = run_singscope("analyze " + never + " --no-numeric --format tex", dir);
+  BOOST_TEST(tex.out.find("\\subsection*{$s_{1}$: never zero}") != std::string::npos, tex.out);
+  BOOST_TEST(tex.out.find(" \\neq 0") != std::string::npos, tex.out);
+  BOOST_TEST(run_singscope("check " + never + " --samples 4000 --require agreement", dir).status == 0);
+  // The report reads back: its own baseline.
+  const auto baseline = dir.path() / "never.json";
+  write_file(baseline, j.out);
+  const SplitResult same = run_singscope("check " + never + " --no-numeric --baseline " + quoted(baseline), dir);
+  BOOST_TEST(same.status == 0, same.out);
+  // With a3 > a2 the same factor has real zeros and is a singularity again.
+  const SplitResult r = run_singscope("analyze " + real + " --format json --no-numeric", dir);
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  for (const auto& f : nlohmann::json::parse(r.out)["determinant"]["factors"]) BOOST_TEST(f["real"] == true);
+  BOOST_TEST(r.out.find("never zero") == std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(parallel_mechanisms_work_in_check_sample_and_jacobian) {
+  ScratchDir dir("singscope-e2e");
+  for (const std::string name : {"delta", "rpr3"}) {
+    BOOST_TEST_CONTEXT(name) {
+      const SplitResult a = run_singscope("analyze " + name + " --format json --samples 3000", dir);
+      BOOST_TEST_REQUIRE(a.status == 0, a.err);
+      const auto report = nlohmann::json::parse(a.out);
+      // jacobian: the matrices the analysis used; --frame has no meaning and says why.
+      const SplitResult jac = run_singscope("jacobian " + name + " --format json", dir);
+      BOOST_TEST_REQUIRE(jac.status == 0, jac.err);
+      const auto j = nlohmann::json::parse(jac.out);
+      BOOST_TEST(j["jx"] == report["parallel"]["jx"]);
+      BOOST_TEST(j["jq"] == report["parallel"]["jq"]);
+      BOOST_TEST(j["actuated"] == report["parallel"]["actuated"]);
+      const SplitResult text = run_singscope("jacobian " + name, dir);
+      BOOST_TEST(text.status == 0);
+      BOOST_TEST(text.out.find("Jx = df/dx") != std::string::npos, text.out);
+      BOOST_TEST(text.out.find("Jq = -df/dq") != std::string::npos, text.out);
+      const SplitResult frame = run_singscope("jacobian " + name + " --frame 1", dir);
+      BOOST_TEST(frame.status == 2);
+      BOOST_TEST(frame.err.find("--frame does not apply to the parallel mechanism") != std::string::npos, frame.err);
+      // sample: the same sampler as analyze (same seed, same counts), and the cap is reported.
+      const SplitResult s = run_singscope("sample " + name + " --format json --samples 3000", dir);
+      BOOST_TEST_REQUIRE(s.status == 0, s.err);
+      const auto sj = nlohmann::json::parse(s.out);
+      const auto& n = report["parallel"]["numeric"];
+      BOOST_TEST(sj["samples"] == 3000);
+      BOOST_TEST(n["samples"] == 3000);
+      BOOST_TEST(n["samples_requested"] == 3000);
+      BOOST_TEST(sj["assembled"] == n["assembled"]);
+      BOOST_TEST(sj["near_singular_inverse"] == n["near_singular_inverse"]);
+      BOOST_TEST(sj["near_singular_direct"] == n["near_singular_direct"]);
+      BOOST_TEST(sj["assembled"].get<long>() > 0);
+      const SplitResult capped = run_singscope("sample " + name + " --samples 30000", dir);
+      BOOST_TEST(capped.status == 0, capped.err);
+      BOOST_TEST(capped.out.find("20000 actuator samples (seed 1, 30000 requested)") != std::string::npos, capped.out);
+      BOOST_TEST(capped.out.find("drew 20000 of the 30000 requested") != std::string::npos, capped.out);
+      // check: agreement and not-degenerate hold and say how much was seen; generic does not apply.
+      const SplitResult c = run_singscope("check " + name + " --samples 3000 --require agreement --require not-degenerate --verbose", dir);
+      BOOST_TEST(c.status == 0, c.out << c.err);
+      BOOST_TEST(c.out.find("PASS agreement: 0 unexplained near-singular samples, 0 spurious factors in 3000 actuator samples") !=
+                     std::string::npos,
+                 c.out);
+      BOOST_TEST(c.out.find("PASS not-degenerate") != std::string::npos, c.out);
+      const SplitResult g = run_singscope("check " + name + " --require generic", dir);
+      BOOST_TEST(g.status == 2);
+      BOOST_TEST(g.err.find("genericity test is for serial arms") != std::string::npos, g.err);
+      // check --baseline: its own report passes.
+      const auto baseline = dir.path() / (name + ".json");
+      write_file(baseline, a.out);
+      const SplitResult same = run_singscope("check " + name + " --no-numeric --baseline " + quoted(baseline), dir);
+      BOOST_TEST(same.status == 0, same.out << same.err);
+    }
+  }
+  // A changed design of the delta fails against the delta's baseline, naming the value.
+  const singscope::ParallelEntry* delta = singscope::find_parallel_builtin("delta");
+  BOOST_TEST_REQUIRE(delta != nullptr);
+  std::string yaml(delta->yaml);
+  const auto at = yaml.find("b: 0.8");
+  BOOST_TEST_REQUIRE(at != std::string::npos);
+  yaml.replace(at, 6, "b: 0.7");
+  const auto changed = dir.path() / "delta-b.yaml";
+  write_file(changed, yaml);
+  const SplitResult diff =
+      run_singscope("check " + quoted(changed) + " --no-numeric --baseline " + quoted(dir.path() / "delta.json"), dir);
+  BOOST_TEST(diff.status == 1, diff.out << diff.err);
+  BOOST_TEST(diff.out.find("parameter b changed from 4/5 to 7/10") != std::string::npos, diff.out);
+}
+
+BOOST_AUTO_TEST_CASE(every_catalogue_factor_is_decided_real_and_the_projections_agree) {
+  ScratchDir dir("singscope-e2e");
+  std::vector<std::string> arms;
+  for (const singscope::CatalogueEntry& e : singscope::catalogue()) arms.push_back(e.name);
+  arms.push_back(quoted(source_dir() / "tests/cli/arms/youbot-arm.yaml"));
+  int never = 0;
+  for (const std::string& arm : arms) {
+    const SplitResult r = run_singscope("analyze " + arm + " --format json --samples 2000 --threads 1", dir);
+    BOOST_TEST_CONTEXT(arm << ": " << r.err) {
+      BOOST_TEST_REQUIRE(r.status == 0);
+      const auto j = nlohmann::json::parse(r.out);
+      if (j.contains("parallel")) continue;
+      for (const auto& f : j["determinant"]["factors"]) {
+        BOOST_TEST_CONTEXT(f["expression"] << ": " << f.value("real_certificate", "")) {
+          BOOST_TEST_REQUIRE(f.contains("real"));
+          // Independent of the exact decision: a Newton projection onto the zero set reached a
+          // configuration of rank drop exactly when the factor is real.
+          const bool projected = f.contains("direction") && f["direction"].contains("sigma_min");
+          BOOST_TEST(f["real"].get<bool>() == projected);
+          if (projected) BOOST_TEST(f["direction"]["sigma_min"].get<double>() < 1e-8);
+          never += f["real"] == false;
+        }
+      }
+      if (j.contains("numeric")) BOOST_TEST(j["numeric"]["unconfirmed_factors"] == 0);
+    }
+  }
+  BOOST_TEST(never == 1);  // orthogonal3r: a2 + a3 cos(q3) with a2 = 2 > a3 = 3/2
 }

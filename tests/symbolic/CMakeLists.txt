@@ -42,4 +42,6 @@ if(TARGET singscope::symbolic)
 endif()
 if(TARGET singscope::symbolic)
   singscope_add_test(number_field SOURCES test_number_field.cpp LIBS singscope::symbolic)
+  singscope_add_test(factor_real_zeros SOURCES test_factor_real_zeros.cpp
+                     LIBS singscope::symbolic singscope::manipulators)
 endif()
