@@ -151,3 +151,40 @@ BOOST_AUTO_TEST_CASE(baseline_between_the_urdf_and_the_dh_report_of_one_arm) {
   BOOST_TEST(d.status == 1, d.out << d.err);
   BOOST_TEST(contains(d.out, "a2 (the baseline) have no value to compare by"), d.out);
 }
+
+BOOST_AUTO_TEST_CASE(truncated_angles_give_the_analysis_of_the_exact_ones) {
+  // A 7-joint S-R-S arm written as published descriptions write it (1.5708, 3.14159): snapped,
+  // its analysis is the one of the same file with full double-precision angles, and every snap
+  // is listed; as written, the angles stay the file's rationals.
+  ScratchDir dir("singscope-urdf-snap");
+  const auto truncated = source_dir() / "tests/cli/arms/srs7-truncated.urdf";
+  std::string digits = read_file(truncated);
+  for (auto [from, to] : {std::pair<std::string, std::string>{"1.5708", "1.5707963267948966"},
+                          std::pair<std::string, std::string>{"3.14159", "3.141592653589793"}})
+    for (std::size_t at = digits.find(from); at != std::string::npos; at = digits.find(from, at + to.size()))
+      digits.replace(at, from.size(), to);
+  write_file(dir.path() / "srs7-digits.urdf", digits);
+  auto report = [&](const std::string& file, const std::string& options) {
+    const SplitResult r = run_in(dir, exe() + " analyze " + file + " --no-numeric --format json " + options);
+    BOOST_TEST_REQUIRE(r.status == 0, r.err);
+    auto json = nlohmann::json::parse(r.out);
+    json.erase("timings");
+    return json;
+  };
+  auto a = report(quoted(truncated), ""), b = report("srs7-digits.urdf", "");
+  const auto assumptions = a["manipulator"]["assumptions"];
+  BOOST_TEST(assumptions.size() == 10u);
+  BOOST_TEST(contains(assumptions[0].get<std::string>(), "rpy roll 1.5708 taken as pi/2 exactly (difference 3.7e-06 rad"));
+  for (auto* j : {&a, &b}) {
+    (*j)["manipulator"].erase("assumptions");
+    (*j)["manipulator"].erase("source");
+    (*j)["manipulator"].erase("name");
+  }
+  BOOST_TEST(a.dump() == b.dump());
+  BOOST_TEST(a["determinant"]["factors"][0]["expression"] == "sin(q4)");  // the stretched elbow
+  // As written on a small chain of the same file (the whole arm's det J then has too many terms):
+  // no assumption, and the written pitch 3.14159 survives as the rational 314159/100000.
+  const auto w = report(quoted(truncated), "--angles as-written --tip l3");
+  BOOST_TEST(!w["manipulator"].contains("assumptions"));
+  BOOST_TEST(contains(w.dump(), "314159/100000"), w.dump().substr(0, 400));
+}
