@@ -1,8 +1,11 @@
 #include "cli/pipeline.hpp"
 
+#include "manipulators/angle_snapping.hpp"
+
 #include <chrono>
 
 #include "cli/pipeline_detail.hpp"
+#include "manipulators/angle_snapping.hpp"
 #include "manipulators/errors.hpp"
 #include "manipulators/to_numeric.hpp"
 #include "symbolic/expression_text.hpp"
@@ -60,6 +63,7 @@ ManipulatorReport manipulator_report(const Chain& chain) {
                          chain.tool_origin->fixed_before.size(), "", ""});
   if (urdf) detail::add_equivalent_dh(m, chain);
   m.assumptions = chain.assumptions;
+  if (const auto bound = snap_change_bound(chain)) m.assumptions.push_back(to_sentence(*bound));
   if (chain.tool)
     m.tool = JointReport{"", "", text_of(chain.tool->a), text_of(chain.tool->alpha), text_of(chain.tool->d),
                          text_of(chain.tool->theta), "", ""};

@@ -1,7 +1,11 @@
 #include "manipulators/angle_snapping.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "manipulators/chain.hpp"
+#include "manipulators/to_numeric.hpp"
 
 namespace singscope {
 
@@ -38,6 +42,50 @@ std::string snap_assumption(const std::string& what, const std::string& text, co
   os.precision(2);
   os << what << " " << text << " taken as " << s.text << " exactly (difference " << s.difference
      << " rad; --angles as-written keeps it)";
+  return os.str();
+}
+
+namespace {
+
+double length(const Vec3& v, const Chain& chain) {
+  double s = 0;
+  for (const auto& x : v) s += std::pow(to_double(x, chain), 2);
+  return std::sqrt(s);
+}
+
+double origin_reach(const OriginAxis& g, const Chain& chain) {
+  double r = length(g.xyz, chain);
+  for (const auto& f : g.fixed_before) r += length(f[0], chain);
+  return r;
+}
+
+}  // namespace
+
+std::optional<SnapBound> snap_change_bound(const Chain& chain) {
+  if (chain.snapped_angles.empty()) return std::nullopt;
+  double total = 0, reach = 0;
+  for (double d : chain.snapped_angles) total += d;
+  try {
+    for (const Joint& j : chain.joints) {
+      reach += j.origin_axis ? origin_reach(*j.origin_axis, chain)
+                             : std::abs(to_double(j.dh.a, chain)) + std::abs(to_double(j.dh.d, chain));
+      if (j.type == JointType::prismatic)
+        reach += std::max(std::abs(to_double(j.limits.lo, chain)), std::abs(to_double(j.limits.hi, chain)));
+    }
+    if (chain.tool) reach += std::abs(to_double(chain.tool->a, chain)) + std::abs(to_double(chain.tool->d, chain));
+    if (chain.tool_origin) reach += origin_reach(*chain.tool_origin, chain);
+  } catch (const std::exception&) {
+    return std::nullopt;  // a length without a value
+  }
+  return SnapBound{chain.snapped_angles.size(), total, total * reach, reach};
+}
+
+std::string to_sentence(const SnapBound& b) {
+  std::ostringstream os;
+  os.precision(2);
+  os << "the " << b.count << " snapped angle(s) (" << b.angular << " rad together) change J by at most "
+     << b.angular << " in an angular entry and " << b.linear
+     << " (length units) in a linear one, anywhere in the joint space (reach " << b.reach << ")";
   return os.str();
 }
 

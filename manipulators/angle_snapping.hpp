@@ -32,4 +32,20 @@ std::optional<SnappedAngle> snap_angle(const GiNaC::ex& written, const AngleRead
 /// The sentence a reader records: "<what> <text> taken as pi/2 exactly (difference 3.7e-06 rad)".
 std::string snap_assumption(const std::string& what, const std::string& text, const SnappedAngle& s);
 
+struct Chain;
+/// How much the snaps of chain.snapped_angles change J, anywhere in the joint space: turning one
+/// constant rotation by d turns everything after it rigidly by d, so an angular entry of J moves
+/// by at most |d| and a linear one by at most |d| R, R the reach (the sum of the link lengths,
+/// offsets and prismatic strokes); the snaps add up. nullopt when nothing was snapped or a length
+/// has no value.
+struct SnapBound {
+  std::size_t count = 0;
+  double angular = 0;  ///< bound on |change| of an angular entry of J (sum of the differences)
+  double linear = 0;   ///< bound on |change| of a linear entry (length units): angular * reach
+  double reach = 0;
+};
+std::optional<SnapBound> snap_change_bound(const Chain& chain);
+/// The bound as one sentence for the report's assumptions.
+std::string to_sentence(const SnapBound& b);
+
 }  // namespace singscope

@@ -77,6 +77,9 @@ struct Chain {
   /// What was assumed while reading the input (e.g. an rpy angle snapped to pi/2), one sentence
   /// each, for the report.
   std::vector<std::string> assumptions;
+  /// |written - taken| in radians of each decimal angle snapped to a multiple of pi/4 while
+  /// reading (angle_snapping.hpp), for the bound on the change of J (snap_change_bound).
+  std::vector<double> snapped_angles;
   std::optional<std::vector<TaskRow>> task;  ///< explicit task rows; nullopt: CONTRACT 4.3 default rule
 
   std::size_t size() const { return joints.size(); }

@@ -219,6 +219,7 @@ class DhReader {
 
     if (auto it = top.find("task"); it != top.end()) chain.task = read_task(it->second);
     chain.assumptions.insert(chain.assumptions.end(), snapped_.begin(), snapped_.end());
+    chain.snapped_angles = snapped_differences_;
     return chain;
   }
 
@@ -277,6 +278,7 @@ class DhReader {
         if (std::string(key) == "alpha" || std::string(key) == "theta") {
           if (const auto s = snap_angle(*v, angles_)) {
             *slot = s->exact;
+            snapped_differences_.push_back(s->difference);
             const SourceLocation at = where(anchor(it->second));
             snapped_.push_back(at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": " +
                                snap_assumption(what + " " + key, it->second.value.Scalar(), *s));
@@ -421,6 +423,7 @@ class DhReader {
   const std::string& file_;
   AngleReading angles_;
   std::vector<std::string> snapped_;  ///< assumptions: decimal angles taken as multiples of pi/4
+  std::vector<double> snapped_differences_;
   std::vector<Diagnostic> diagnostics_;
 };
 

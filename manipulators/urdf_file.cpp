@@ -159,7 +159,7 @@ std::optional<ex> number(const TiXmlElement* e, const char* attr, const std::str
 /// rpy angles near k pi/4 become k pi/4 (angle_snapping.hpp); each such change is an assumption
 /// that quotes the attribute's own text (`text`, may be null).
 Vec3 snap_rpy(const Vec3& rpy, const char* text, const std::string& what, const AngleReading& angles,
-              std::vector<std::string>& assumptions) {
+              std::vector<std::string>& assumptions, std::vector<double>& differences) {
   static const char* names[3] = {"roll", "pitch", "yaw"};
   std::vector<std::string> words;
   std::istringstream in(text ? text : "");
@@ -169,6 +169,7 @@ Vec3 snap_rpy(const Vec3& rpy, const char* text, const std::string& what, const 
     const auto s = snap_angle(rpy[i], angles);
     if (!s) continue;
     out[i] = s->exact;
+    differences.push_back(s->difference);
     assumptions.push_back(snap_assumption(what + ": rpy " + names[i],
                                           i < words.size() ? words[i] : to_expression_string(rpy[i]), *s));
   }
@@ -341,7 +342,8 @@ Chain parse_urdf(std::string_view text, const std::string& file, const UrdfChain
     const TiXmlElement* origin = e ? e->FirstChildElement("origin") : nullptr;
     const Vec3 xyz = numbers(origin, "xyz", Vec3{0, 0, 0}, what + " <origin>", el);
     const Vec3 rpy = snap_rpy(numbers(origin, "rpy", Vec3{0, 0, 0}, what + " <origin>", el),
-                              origin ? origin->Attribute("rpy") : nullptr, what, options.angles, chain.assumptions);
+                              origin ? origin->Attribute("rpy") : nullptr, what, options.angles, chain.assumptions,
+                              chain.snapped_angles);
     append(pending, {xyz, rpy});
     if (uj.type == urdf::Joint::FIXED) {
       last_fixed = uj.name;

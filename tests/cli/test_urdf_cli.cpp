@@ -173,7 +173,8 @@ BOOST_AUTO_TEST_CASE(truncated_angles_give_the_analysis_of_the_exact_ones) {
   };
   auto a = report(quoted(truncated), ""), b = report("srs7-digits.urdf", "");
   const auto assumptions = a["manipulator"]["assumptions"];
-  BOOST_TEST(assumptions.size() == 10u);
+  BOOST_TEST(assumptions.size() == 11u);  // ten snaps and the bound on the change of J
+  BOOST_TEST(contains(assumptions[10].get<std::string>(), "the 10 snapped angle(s)"), assumptions[10]);
   BOOST_TEST(contains(assumptions[0].get<std::string>(), "rpy roll 1.5708 taken as pi/2 exactly (difference 3.7e-06 rad"));
   for (auto* j : {&a, &b}) {
     (*j)["manipulator"].erase("assumptions");

@@ -11,6 +11,8 @@
 #include "manipulators/dh_file.hpp"
 #include "manipulators/errors.hpp"
 #include "manipulators/symbols.hpp"
+#include "manipulators/to_numeric.hpp"
+#include "tests/support/numeric_reference.hpp"
 
 using namespace singscope;
 
@@ -303,4 +305,36 @@ BOOST_AUTO_TEST_CASE(decimal_angles_copied_from_manuals_snap_to_quarter_turns) {
   const Chain w = parse_dh(text, "manual.yaml", AngleReading{true, 1e-3});
   BOOST_TEST((w.joints[0].dh.alpha - GiNaC::numeric(3927, 2500)).is_zero());
   BOOST_TEST(w.assumptions.empty());
+}
+
+BOOST_AUTO_TEST_CASE(the_snap_bound_holds_for_the_jacobian) {
+  // The bound of snap_change_bound against J of the snapped and of the as-written table, both from
+  // the independent numeric DH reference, at 200 random configurations.
+  const std::string text =
+      "name: manual\nconvention: standard\njoints:\n"
+      "  - {type: R, alpha: 1.5708, d: 0.34}\n  - {type: R, a: 0.4, alpha: -0.786}\n"
+      "  - {type: R, a: 0.3, theta: 3.141, alpha: 1.57}\n";
+  const Chain snapped = parse_dh(text, "m.yaml"), written = parse_dh(text, "m.yaml", AngleReading{true, 1e-3});
+  const auto bound = snap_change_bound(snapped);
+  BOOST_REQUIRE(bound.has_value());
+  BOOST_TEST(bound->count == 4u);
+  BOOST_TEST(!snap_change_bound(written).has_value());
+  auto rows = [](const Chain& c) {
+    std::vector<testing::DhNumbers> out;
+    for (const Joint& j : c.joints)
+      out.push_back({false, to_double(j.dh.a, c), to_double(j.dh.alpha, c), to_double(j.dh.d, c), to_double(j.dh.theta, c)});
+    return out;
+  };
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-3.14, 3.14);
+  double worst_linear = 0, worst_angular = 0;
+  for (int k = 0; k < 200; ++k) {
+    const std::vector<double> q{angle(rng), angle(rng), angle(rng)};
+    const Eigen::MatrixXd d = testing::dh_jacobian(rows(snapped), false, q) - testing::dh_jacobian(rows(written), false, q);
+    worst_linear = std::max(worst_linear, d.topRows(3).cwiseAbs().maxCoeff());
+    worst_angular = std::max(worst_angular, d.bottomRows(3).cwiseAbs().maxCoeff());
+  }
+  BOOST_TEST(worst_angular <= bound->angular);
+  BOOST_TEST(worst_linear <= bound->linear);
+  BOOST_TEST(worst_angular > bound->angular / 20);  // and the bound is not vacuous
 }

@@ -332,7 +332,7 @@ BOOST_AUTO_TEST_CASE(the_whole_analysis_of_a_urdf_arm_agrees_numerically) {
   BOOST_TEST(a.numeric->spurious_factors == 0);
   BOOST_TEST(a.determinant.factors.size() == 3u);
   BOOST_TEST(a.manipulator.origins.size() == 7u);  // six joints and the tool
-  BOOST_TEST(a.manipulator.assumptions.size() == 3u);
+  BOOST_TEST(a.manipulator.assumptions.size() == 4u);  // three rpy snaps and their bound on J
 }
 
 BOOST_AUTO_TEST_CASE(every_catalogue_arm_written_as_urdf_has_the_same_jacobian) {
