@@ -56,6 +56,7 @@ Poly to_poly(const GiNaC::ex& e, const Chain& chain, const TrigRing& ring, const
       values[t.cos] = std::cos(a);
       values[t.sin] = std::sin(a);
     }
+  for (const auto& r : ring.radical_constants()) values[r.symbol] = r.value;
   const GiNaC::ex x = ring.normal_form(e).subs(values).expand();
   GiNaC::exvector terms;
   if (GiNaC::is_a<GiNaC::add>(x))

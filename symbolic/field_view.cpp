@@ -53,6 +53,8 @@ void evaluate_in_field(DeterminantAnalysis& det, const TrigRing& ring) {
     values[t.cos] = *c;
     values[t.sin] = *s;
   }
+  for (const auto& r : ring.radical_constants())
+    if (const auto v = field.embed(r.value)) values[r.symbol] = *v;
   if (values.empty()) return;
   auto in_field = [&](const ex& e) { return field.reduce(e.subs(values)); };
   if (!det.square) {

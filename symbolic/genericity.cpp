@@ -978,6 +978,15 @@ Verdict decide_without_offsets(const ex& determinant, const std::vector<Generici
 
   Verdict verdict;
   if (!used_atoms.empty()) verdict.field = field.name_of(used_atoms);
+  if (!used_atoms.empty() && options.max_groebner_terms) {
+    // A work limit, counted on the input: the corank-1 ideal of an arm with 4 or more joints
+    // already has up to 2n variables; each square root adds one of degree 4 (an xArm-like arm
+    // with one root ran for minutes).
+    verdict.method = "undecided: the corank-1 test over the number field " + verdict.field +
+                     " is not attempted (work limit: each square root adds a variable of degree 4 to an ideal "
+                     "that already has up to 2n variables)";
+    return verdict;
+  }
   for (const auto& name : transcendental) verdict.named_constants.push_back(name);
   if (d.is_zero()) {
     verdict.method = "det J vanishes identically: the arm is degenerate and Theorem 2 does not apply";

@@ -46,6 +46,8 @@ std::vector<GenericityParameter> genericity_parameters(const ex& D, const Chain&
     }
     out.push_back(GenericityParameter::angle_pair(name, t.cos, t.sin, value));
   }
+  for (const auto& r : ring.radical_constants())
+    if (D.has(r.symbol)) out.push_back(GenericityParameter::plain(to_text(r.value), r.symbol, r.value));
   for (const Parameter& p : chain.parameters) {
     const GiNaC::symbol& s = symbol_named(p.name);
     if (!D.has(s)) continue;

@@ -82,7 +82,9 @@ Transform rot_y(const std::pair<ex, ex>& cs) {
 Transform xyz_rpy(const Vec3& xyz, const Vec3& rpy, TrigRing& ring) {
   const Transform r = compose(compose(rot_z(ring.cos_sin(rpy[2])), rot_y(ring.cos_sin(rpy[1])), ring),
                               rot_x(ring.cos_sin(rpy[0])), ring);
-  return compose(trans(xyz[0], xyz[1], xyz[2]), r, ring);
+  return compose(trans(ring.with_radical_constants(xyz[0]), ring.with_radical_constants(xyz[1]),
+                       ring.with_radical_constants(xyz[2])),
+                 r, ring);
 }
 
 /// A URDF origin: the folded fixed transforms, then its own.
@@ -107,7 +109,8 @@ Transform rot_axis(const Vec3& k, const std::pair<ex, ex>& cs, const TrigRing& r
 /// The DH link transform with the given (theta, d, a, alpha).
 Transform link(Convention conv, const ex& theta, const ex& d, const ex& a, const ex& alpha,
                TrigRing& ring) {
-  const Transform rz = rot_z(ring.cos_sin(theta)), tz = trans(0, 0, d), tx = trans(a, 0, 0),
+  const Transform rz = rot_z(ring.cos_sin(theta)), tz = trans(0, 0, ring.with_radical_constants(d)),
+                  tx = trans(ring.with_radical_constants(a), 0, 0),
                   rx = rot_x(ring.cos_sin(alpha));
   if (conv == Convention::standard) return compose(compose(rz, tz, ring), compose(tx, rx, ring), ring);
   return compose(compose(rx, tx, ring), compose(rz, tz, ring), ring);

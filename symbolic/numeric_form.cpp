@@ -19,6 +19,7 @@ NumericTrigPolynomial to_numeric_polynomial(const GiNaC::ex& f, const TrigRing& 
       values[t.cos] = std::cos(a);
       values[t.sin] = std::sin(a);
     }
+  for (const auto& r : ring.radical_constants()) values[r.symbol] = r.value;
   const GiNaC::ex e = ring.normal_form(f).subs(values).expand();
   const int n = ring.joints();
   NumericTrigPolynomial out;

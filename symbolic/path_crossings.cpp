@@ -160,6 +160,7 @@ CrossingFunction prepare_crossing_function(const GiNaC::ex& factor, const TrigRi
       values[t.cos] = GiNaC::cos(angle);
       values[t.sin] = GiNaC::sin(angle);
     }
+  for (const auto& r : ring.radical_constants()) values[r.symbol] = r.value;
   const GiNaC::ex nf = ring.normal_form(factor);
   out.exact = ring.to_functions(nf).subs(params);
   for (const GiNaC::symbol& v : chain.variables()) out.variables.push_back(v);

@@ -1,5 +1,6 @@
 #include "symbolic/trig_ring.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "manipulators/symbols.hpp"
@@ -193,11 +194,39 @@ GiNaC::lst TrigRing::ring_symbols() const {
 
 ex TrigRing::to_functions(const ex& e) const {
   GiNaC::exmap m;
+  for (const RadicalConstant& r : radicals_) m[r.symbol] = r.value;
   for (const TrigVariable& t : trig_) {
     m[t.cos] = GiNaC::cos(t.angle);
     m[t.sin] = GiNaC::sin(t.angle);
   }
   return e.subs(m);
+}
+
+ex TrigRing::with_radical_constants(const ex& e) {
+  struct Replace : GiNaC::map_function {
+    TrigRing& ring;
+    explicit Replace(TrigRing& r) : ring(r) {}
+    ex operator()(const ex& x) override {
+      if (GiNaC::is_a<GiNaC::power>(x) && GiNaC::is_a<GiNaC::numeric>(x.op(0)) && GiNaC::is_a<GiNaC::numeric>(x.op(1))) {
+        const GiNaC::numeric b = GiNaC::ex_to<GiNaC::numeric>(x.op(0)), n = GiNaC::ex_to<GiNaC::numeric>(x.op(1));
+        if (b.is_rational() && b.is_positive() && n.is_rational() && n.denom() == 2) {
+          const ex root = GiNaC::sqrt(ex(b));
+          auto it = std::find_if(ring.radicals_.begin(), ring.radicals_.end(),
+                                 [&](const RadicalConstant& r) { return r.value.is_equal(root); });
+          if (it == ring.radicals_.end()) {
+            const std::string radicand = printed(ex(b));
+            ring.radicals_.push_back({symbol_named("sqrt(" + radicand + ")", "\\sqrt{" + radicand + "}"), root});
+            it = ring.radicals_.end() - 1;
+          }
+          // b^(k/2) = b^((k-1)/2) * sqrt(b)
+          const GiNaC::numeric k = n.numer();
+          return GiNaC::pow(ex(b), (k - 1) / 2) * it->symbol;
+        }
+      }
+      return x.map(*this);
+    }
+  } replace(*this);
+  return replace(e);
 }
 
 ex TrigRing::from_functions(const ex& e) {

@@ -68,6 +68,16 @@ class TrigRing {
   GiNaC::lst ring_symbols() const;
   /// Replaces every pair by cos(angle), sin(angle) as GiNaC functions (for numeric evaluation).
   GiNaC::ex to_functions(const GiNaC::ex& e) const;
+  /// A square root of a rational in a length (sqrt(0.2845^2 + 0.0535^2), a diagonal link) as a
+  /// named constant of the ring, so that the ring stays a polynomial ring over Q; the symbol
+  /// prints as the root ("sqrt(33521/400000)") and radical_constants() keeps its value.
+  struct RadicalConstant {
+    GiNaC::symbol symbol;
+    GiNaC::ex value;  ///< the exact root, e.g. sqrt(33521/400000)
+  };
+  /// `e` with every such root replaced by its constant (registered on first use).
+  GiNaC::ex with_radical_constants(const GiNaC::ex& e);
+  const std::vector<RadicalConstant>& radical_constants() const { return radicals_; }
   /// The inverse: every cos(x), sin(x) (x as in cos_sin) becomes a ring element; normal form.
   /// Throws std::invalid_argument for other functions of joint variables.
   GiNaC::ex from_functions(const GiNaC::ex& e);
@@ -77,6 +87,7 @@ class TrigRing {
   std::vector<JointType> joint_kind_;
   std::vector<int> joint_pair_index_;  ///< per joint: index into trig_, or -1
   std::vector<GiNaC::symbol> plain_;   ///< per joint: prismatic variable (unused for revolute)
+  std::vector<RadicalConstant> radicals_;
 };
 
 }  // namespace singscope::symbolic
