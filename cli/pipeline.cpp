@@ -83,7 +83,12 @@ DeterminantReport determinant_report(const symbolic::DeterminantAnalysis& d, con
   r.method = std::string(d.square ? "det J by Laplace expansion with cached minors" : "maximal minors by Laplace expansion") +
              " on normal forms in frame " + std::to_string(d.frame) + " about the " + d.reference_point +
              "; factored in the tangent half-angle ring with FLINT and regrouped into trigonometric factors"
-             "; constant times the product checked exactly against det J";
+             "; constant times the product checked exactly against det J" +
+             (d.field.empty() ? std::string()
+                              : "; the factors are irreducible over Q with each constant's cosine, sine or root as a "
+                                "symbol, then evaluated in " + d.field +
+                                " (proportional ones merged, the product checked again there); whether one splits "
+                                "further over " + d.field + " is not tested");
   for (const auto& f : d.factors) {
     FactorReport fr;
     fr.expression = text_of(f.display);
