@@ -731,6 +731,17 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
       e = ring.normal_form(e.subs(options.values));
       for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
         if (GiNaC::is_a<symbol>(*it) && std::find(v.all.begin(), v.all.end(), *it) == v.all.end()) {
+          for (const TrigVariable& t : ring.trig_variables())
+            if (t.joint < 0 && GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(t.angle)) &&
+                (it->is_equal(t.cos) || it->is_equal(t.sin)))
+              throw std::invalid_argument(
+                  "singular set: J holds the constant angle " + to_text(t.angle) +
+                  ", whose cosine and sine are not both rational; the decomposition works over the rationals "
+                  "only (det J and the genericity of square arms are exact over number fields)");
+          for (const auto& r : ring.radical_constants())
+            if (it->is_equal(r.symbol))
+              throw std::invalid_argument("singular set: J holds the root " + to_text(r.value) +
+                                          "; the decomposition works over the rationals only");
           throw std::invalid_argument("singular set: J holds " + to_text(*it) +
                                       ", which is not a joint variable (give parameter values)");
         }
