@@ -11,7 +11,7 @@ packages=(
   libbenchmark-dev liborocos-kdl-dev liburdfdom-dev
   python3-jsonschema
   parallel
-  python3-dev pybind11-dev python3-numpy python3-pytest
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
   clang-14 libclang-rt-14-dev
   texlive-latex-base texlive-latex-recommended texlive-pictures librsvg2-bin
 )

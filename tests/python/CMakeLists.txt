@@ -10,7 +10,7 @@ if(TARGET singscope_python)
     set_tests_properties(python_module PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
   else()
     add_test(NAME python_module
-             COMMAND ${SINGSCOPE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_singscope.py)
+             COMMAND ${SINGSCOPE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
     set_tests_properties(python_module PROPERTIES ENVIRONMENT
       "PYTHONPATH=${SINGSCOPE_PYTHON_MODULE_DIR};SINGSCOPE_EXE=$<TARGET_FILE:singscope>;SINGSCOPE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endif()
