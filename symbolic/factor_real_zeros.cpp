@@ -6,6 +6,7 @@
 #include "manipulators/errors.hpp"
 #include "manipulators/symbols.hpp"
 #include "symbolic/expression_text.hpp"
+#include "symbolic/number_field.hpp"
 
 namespace singscope::symbolic {
 
@@ -14,19 +15,6 @@ using GiNaC::numeric;
 using GiNaC::symbol;
 
 namespace {
-
-/// Exact cosine and sine of a parameter's value (atan/atan2 of rationals, multiples of pi/2).
-std::pair<ex, ex> cos_sin_of(const ex& angle) {
-  if (GiNaC::is_the_function<GiNaC::atan_SERIAL>(angle)) {
-    const ex r = angle.op(0), h = GiNaC::sqrt(1 + r * r);
-    return {(1 / h).eval(), (r / h).eval()};
-  }
-  if (GiNaC::is_the_function<GiNaC::atan2_SERIAL>(angle)) {
-    const ex y = angle.op(0), x = angle.op(1), h = GiNaC::sqrt(x * x + y * y);
-    return {(x / h).eval(), (y / h).eval()};
-  }
-  return {GiNaC::cos(angle).eval(), GiNaC::sin(angle).eval()};
-}
 
 bool rational(const ex& e) {
   return GiNaC::is_a<numeric>(e) && GiNaC::ex_to<numeric>(e).is_rational();
@@ -110,13 +98,19 @@ FactorRealZeros factor_real_zeros(const ex& factor, const Chain& chain, const Tr
     if (t.joint >= 0 || !(factor.has(t.cos) || factor.has(t.sin))) continue;
     const Parameter* p =
         GiNaC::is_a<symbol>(t.angle) ? chain.find_parameter(to_text(t.angle)) : nullptr;
-    if (!p || !p->value) {
+    const bool constant = GiNaC::is_a<numeric>(GiNaC::evalf(t.angle));
+    if (!constant && (!p || !p->value)) {
       out.certificate = "the angle " + to_text(t.angle) + " has no value";
       return out;
     }
-    const auto [c, s] = cos_sin_of(*p->value);
-    values[t.cos] = c;
-    values[t.sin] = s;
+    const auto cs = algebraic_cos_sin(constant ? t.angle : *p->value);
+    if (!cs || !rational(cs->first) || !rational(cs->second)) {
+      out.certificate = "the angle " + to_text(constant ? t.angle : *p->value) +
+                        " has an irrational cosine or sine (this decision works over the rationals)";
+      return out;
+    }
+    values[t.cos] = cs->first;
+    values[t.sin] = cs->second;
   }
   const ex f = ring.normal_form(factor.subs(values));
   if (!over_q(f)) {
