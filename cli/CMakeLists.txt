@@ -17,7 +17,7 @@ target_link_libraries(singscope_pipeline
   PRIVATE singscope::numeric singscope::warnings)
 
 # Design sweeps' plan, output lines, merge and summary (no analysis), testable without the program.
-add_library(singscope_sweep STATIC sweep_plan.cpp sweep_merge.cpp)
+add_library(singscope_sweep STATIC sweep_plan.cpp sweep_merge.cpp sweep_curves.cpp)
 target_include_directories(singscope_sweep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(singscope_sweep
   PUBLIC singscope::manipulators singscope::reports nlohmann_json::nlohmann_json

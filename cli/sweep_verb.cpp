@@ -19,6 +19,7 @@
 
 #include "cli/pipeline.hpp"
 #include "cli/robot_input.hpp"
+#include "cli/sweep_curves.hpp"
 #include "cli/sweep_merge.hpp"
 #include "cli/sweep_plan.hpp"
 #include "cli/verbs.hpp"
@@ -191,6 +192,67 @@ std::string run_in_child(const std::function<std::string()>& what,
   throw InputError(std::move(diagnostics));
 }
 
+/// The plan's arm with its task, its axes checked against the arm's parameters.
+Chain load_sweep_arm(const sweep::Plan& plan) {
+  const std::string robot = sweep::resolve_robot(plan);
+  Chain chain;
+  try {
+    chain = load_robot(RobotOptions{robot, "", "", ""});
+  } catch (const InputError& e) {
+    throw located(e, plan.robot_where, "robot: ");
+  }
+  if (!plan.options.task.empty()) {
+    try {
+      chain = load_robot(RobotOptions{robot, plan.options.task, "", ""});
+    } catch (const InputError& e) {
+      throw located(e, plan.options.task_where, "options: ");
+    }
+  }
+  sweep::check_axes(plan, chain);
+  return chain;
+}
+
+/// The exact curves of `map` from the family analysis of the sweep file's arm with the map's two
+/// parameters left without values (the others at the arm's values), run once in a child process
+/// without numeric verification.
+void add_exact_curves(const std::string& sweep_file, SweepMap& map) {
+  const sweep::Plan plan = sweep::load_plan(sweep_file);
+  std::vector<std::string> axes;
+  std::string listed;
+  for (const auto& a : plan.axes) {
+    axes.push_back(a.name);
+    listed += (listed.empty() ? "" : ", ") + a.name;
+  }
+  if (axes != std::vector<std::string>{map.x_name, map.y_name})
+    throw InputError("the sweep file varies " + listed +
+                         "; the merged outputs vary " + map.x_name + ", " + map.y_name +
+                         "; expected the sweep file that wrote them",
+                     SourceLocation{sweep_file, 0, 0});
+  const Chain chain = load_sweep_arm(plan);
+  pipeline::AnalyzeOptions options;
+  options.numeric = false;
+  options.threads = 1;
+  options.timeout_seconds = plan.options.timeout;
+  const std::string family = "the family analysis (" + map.x_name + ", " + map.y_name + " free)";
+  const std::string report = run_in_child([&] { return family; }, [&] {
+    if (plan.options.timeout > 0)
+      ::alarm(static_cast<unsigned>(std::ceil(
+          plan.options.timeout + Watchdog::grace_seconds(plan.options.timeout))));
+    Chain free = chain;
+    for (Parameter& p : free.parameters)
+      if (p.name == map.x_name || p.name == map.y_name) p.value.reset();
+    return render_json(pipeline::analyze(free, options));
+  });
+  const auto json = nlohmann::ordered_json::parse(report);
+  map.curves = sweep::exact_curves(json, map);
+  std::string verdicts;
+  for (const auto& g : json.at("genericity"))
+    verdicts += (verdicts.empty() ? "" : ", ") + g.value("part", std::string()) + ": " +
+                g.value("verdict", std::string());
+  map.curves_note = "exact curves: " + family + (verdicts.empty() ? "" : "; " + verdicts);
+  if (map.curves.empty()) map.curves_note += "; it gives no conditions";
+}
+
 std::string read_whole(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
@@ -203,8 +265,10 @@ std::string read_whole(const std::string& path) {
 }
 
 int run_merge(const SweepCliOptions& o) {
-  if (!o.file.empty())
-    throw InputError("--merge joins sweep outputs; expected no SWEEP file beside it");
+  if (!o.file.empty() && o.map.empty())
+    throw InputError(
+        "--merge joins sweep outputs; expected no SWEEP file beside it (except with --map, for "
+        "the exact curves)");
   if (!o.shard.empty())
     throw InputError("--merge joins sweep outputs; expected no --shard beside it");
   if (o.format != "text" && o.format != "json")
@@ -233,7 +297,11 @@ int run_merge(const SweepCliOptions& o) {
     for (const auto& r : merged) text += r.text;
     write_atomically(o.output, text);
   }
-  if (!o.map.empty()) write_atomically(o.map, render_sweep_map_svg(sweep::sweep_map(merged)));
+  if (!o.map.empty()) {
+    SweepMap map = sweep::sweep_map(merged);
+    if (!o.file.empty()) add_exact_curves(o.file, map);
+    write_atomically(o.map, render_sweep_map_svg(map));
+  }
   const auto summary = sweep::summarize(merged);
   std::cout << (o.format == "json" ? sweep::render_summary_json(summary)
                                    : sweep::render_summary_text(summary));
@@ -249,21 +317,7 @@ int run_sweep(const SweepCliOptions& o) {
     throw InputError("--map draws merged sweep outputs; expected it with --merge");
   const sweep::Shard shard = o.shard.empty() ? sweep::Shard{} : sweep::parse_shard(o.shard);
   const sweep::Plan plan = sweep::load_plan(o.file);
-  const std::string robot = sweep::resolve_robot(plan);
-  Chain chain;
-  try {
-    chain = load_robot(RobotOptions{robot, "", "", ""});
-  } catch (const InputError& e) {
-    throw located(e, plan.robot_where, "robot: ");
-  }
-  if (!plan.options.task.empty()) {
-    try {
-      chain = load_robot(RobotOptions{robot, plan.options.task, "", ""});
-    } catch (const InputError& e) {
-      throw located(e, plan.options.task_where, "options: ");
-    }
-  }
-  sweep::check_axes(plan, chain);
+  const Chain chain = load_sweep_arm(plan);
 
   pipeline::AnalyzeOptions options;
   options.numeric = plan.options.numeric;
@@ -352,7 +406,8 @@ Verb add_sweep_verb(CLI::App& app) {
       ->capture_default_str();
   command->add_option(
       "--map", o->map,
-      "--merge: draw a two-parameter sweep as an SVG map (verdict per cell) to FILE");
+      "--merge: draw a two-parameter sweep as an SVG map (verdict per cell) to FILE; with the "
+      "SWEEP file also the exact conditions of the family analysis");
   command->add_flag("--quiet", o->quiet, "no progress on stderr");
   return {command, [o] {
     for (const std::string& file : {o->output, o->map})

@@ -57,7 +57,41 @@ std::vector<std::pair<double, std::string>> distinct(const SweepMap& map, bool x
   return out;
 }
 
+/// Piecewise-linear value -> pixel through the given knots (increasing values), continued past
+/// the ends with the end pieces' slopes.
+struct AxisMap {
+  std::vector<double> values, pixels;
+  double operator()(double v) const {
+    if (values.size() == 1) return pixels.front();
+    std::size_t i = 1;
+    while (i + 1 < values.size() && v > values[i]) ++i;
+    const double t = (v - values[i - 1]) / (values[i] - values[i - 1]);
+    return pixels[i - 1] + t * (pixels[i] - pixels[i - 1]);
+  }
+};
+
+/// Half a step beyond the ends of increasing values (1/2 for a single value).
+std::pair<double, double> widened(const std::vector<std::pair<double, std::string>>& v) {
+  if (v.size() == 1) return {v.front().first - 0.5, v.front().first + 0.5};
+  return {v[0].first - (v[1].first - v[0].first) / 2,
+          v.back().first + (v.back().first - v[v.size() - 2].first) / 2};
+}
+
+constexpr const char* condition_colour = "#1f4fd8";
+constexpr const char* degenerate_colour = "#d81fb0";
+
 }  // namespace
+
+std::array<double, 4> map_extent(const SweepMap& map) {
+  if (map.points.empty()) throw std::invalid_argument("a sweep map needs at least one point");
+  const auto xs = distinct(map, true), ys = distinct(map, false);
+  if (is_product_grid(map)) {
+    const auto [x0, x1] = widened(xs);
+    const auto [y0, y1] = widened(ys);
+    return {x0, x1, y0, y1};
+  }
+  return {xs.front().first, xs.back().first, ys.front().first, ys.back().first};
+}
 
 bool is_product_grid(const SweepMap& map) {
   std::set<std::pair<std::string, std::string>> pairs;
@@ -82,6 +116,7 @@ std::string render_sweep_map_svg(const SweepMap& map) {
   const auto xs = distinct(map, true), ys = distinct(map, false);
   std::map<std::string, std::size_t> counts;
   for (const auto& p : map.points) ++counts[p.verdict];
+  AxisMap mx, my;  // parameter value -> pixel, for the curves
   const std::size_t label_step_x = std::max<std::size_t>(1, xs.size() / 12),
                     label_step_y = std::max<std::size_t>(1, ys.size() / 16);
   if (is_product_grid(map)) {
@@ -90,6 +125,14 @@ std::string render_sweep_map_svg(const SweepMap& map) {
     for (std::size_t i = 0; i < ys.size(); ++i) yi[ys[i].second] = i;
     const double cw = plot / static_cast<double>(xs.size()),
                  ch = plot / static_cast<double>(ys.size());
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      mx.values.push_back(xs[i].first);
+      mx.pixels.push_back(left + cw * (static_cast<double>(i) + 0.5));
+    }
+    for (std::size_t i = 0; i < ys.size(); ++i) {
+      my.values.push_back(ys[i].first);
+      my.pixels.push_back(top + plot - ch * (static_cast<double>(i) + 0.5));
+    }
     for (const auto& p : map.points) {
       const double x = left + cw * static_cast<double>(xi[p.x_text]);
       const double y = top + plot - ch * static_cast<double>(yi[p.y_text] + 1);
@@ -114,6 +157,10 @@ std::string render_sweep_map_svg(const SweepMap& map) {
     const auto py = [&](double v) {
       return top + plot - (y1 > y0 ? (v - y0) / (y1 - y0) : 0.5) * plot;
     };
+    mx.values = {x0, x1 > x0 ? x1 : x0 + 1};
+    mx.pixels = {x1 > x0 ? left : left + plot / 2, x1 > x0 ? left + plot : left + plot / 2 + 1};
+    my.values = {y0, y1 > y0 ? y1 : y0 + 1};
+    my.pixels = {y1 > y0 ? top + plot : top + plot / 2, y1 > y0 ? top : top + plot / 2 - 1};
     svg += fmt::format(
         "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#888\"/>\n",
         left, top, plot, plot);
@@ -133,6 +180,31 @@ std::string render_sweep_map_svg(const SweepMap& map) {
     svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>\n", left - 6,
                        top + 10, escape(ys.back().second));
   }
+  // The exact curves, clipped to the plot, over the cells.
+  if (!map.curves.empty()) {
+    svg += fmt::format(
+        "<clipPath id=\"plot\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n",
+        left, top, plot, plot);
+    svg += "<g clip-path=\"url(#plot)\" fill=\"none\" stroke-linecap=\"round\">\n";
+    for (const SweepMapCurve& c : map.curves) {
+      const char* colour = c.degenerate ? degenerate_colour : condition_colour;
+      if (!c.segments.empty()) {
+        std::string d;
+        for (const auto& s : c.segments)
+          d += fmt::format("M{:.2f} {:.2f}L{:.2f} {:.2f}", mx(s[0]), my(s[1]), mx(s[2]), my(s[3]));
+        svg += fmt::format(
+            "<path class=\"exact-curve\" d=\"{}\" stroke=\"{}\" stroke-width=\"2.5\">"
+            "<title>{}</title></path>\n",
+            d, colour, escape(c.equation));
+      }
+      for (const auto& p : c.dots)
+        svg += fmt::format(
+            "<circle class=\"exact-point\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3\" fill=\"{}\">"
+            "<title>{}</title></circle>\n",
+            mx(p[0]), my(p[1]), colour, escape(c.equation));
+    }
+    svg += "</g>\n";
+  }
   svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"14\">{}</text>\n",
                      left + plot / 2, top + plot + 40, escape(map.x_name));
   svg += fmt::format(
@@ -149,6 +221,30 @@ std::string render_sweep_map_svg(const SweepMap& map) {
         "<text x=\"{}\" y=\"{}\">{} ({})</text>\n",
         left + plot + 30, ly, s.colour, left + plot + 50, ly + 12, s.verdict, n);
     ly += 22;
+  }
+  // The curves' legend, one line each below the map.
+  double cy = top + plot + 66;
+  for (const SweepMapCurve& c : map.curves) {
+    const char* colour = c.degenerate ? degenerate_colour : condition_colour;
+    const std::string what = std::string(c.degenerate ? "degenerate if " : "non-generic if ") +
+                             c.equation + (c.note.empty() ? "" : " (not drawn: " + c.note + ")");
+    if (c.note.empty())
+      svg += fmt::format(
+          "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"2.5\"/>",
+          left, cy - 4, left + 30, colour);
+    svg += fmt::format("<text class=\"curve-legend\" x=\"{}\" y=\"{}\" fill=\"{}\">{}</text>\n",
+                       left + 38, cy, c.note.empty() ? "black" : "#666", escape(what));
+    cy += 18;
+  }
+  if (!map.curves_note.empty()) {
+    svg += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#666\">{}</text>\n", left, cy,
+                       escape(map.curves_note));
+    cy += 18;
+  }
+  if (cy > height) {  // grow the document to hold the legend
+    const std::string old = fmt::format("height=\"{0}\" viewBox=\"0 0 {1} {0}\"", height, width);
+    const std::string now = fmt::format("height=\"{0}\" viewBox=\"0 0 {1} {0}\"", cy, width);
+    if (const auto at = svg.find(old); at != std::string::npos) svg.replace(at, old.size(), now);
   }
   return svg + "</svg>\n";
 }

@@ -46,6 +46,7 @@ target_compile_definitions(test_sweep_cli PRIVATE BOOST_TEST_DYN_LINK SINGSCOPE_
 add_dependencies(test_sweep_cli singscope)
 foreach(case IN ITEMS shards_merged_equal_the_single_process_byte_for_byte
                       every_points_report_is_that_of_analyze_on_its_design
+                      map_draws_the_family_conditions_between_cells_of_different_verdicts
                       random_points_with_numeric_checks_match_analyze_with_the_same_options
                       bad_input_is_located_and_exits_2
                       a_point_past_its_time_limit_is_undecided_as_with_analyze)

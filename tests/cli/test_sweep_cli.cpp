@@ -12,6 +12,7 @@
 #include "manipulators/catalogue.hpp"
 #include "manipulators/dh_file.hpp"
 #include "manipulators/expression.hpp"
+#include "manipulators/symbols.hpp"
 #include "tests/support/test_support.hpp"
 
 using namespace singscope::test;
@@ -155,6 +156,95 @@ BOOST_AUTO_TEST_CASE(every_points_report_is_that_of_analyze_on_its_design) {
           quoted(dir.path() / "map.svg"));
   BOOST_TEST(cells.status == 0, cells.output);
   BOOST_TEST(cells.output == "6 4\n");
+}
+
+BOOST_AUTO_TEST_CASE(map_draws_the_family_conditions_between_cells_of_different_verdicts) {
+  ScratchDir dir("singscope-sweep");
+  const std::filesystem::path examples =
+      std::filesystem::path(SINGSCOPE_SOURCE_DIR) / "examples/sweeps";
+  for (const char* f : {"rrp-family.yaml", "rrp-a1-a2.yaml"})
+    std::filesystem::copy_file(examples / f, dir.path() / f);
+  const SplitResult r = sweep("rrp-a1-a2.yaml --quiet -o points.jsonl", dir);
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  const SplitResult m = sweep("rrp-a1-a2.yaml --merge points.jsonl --map map.svg", dir);
+  BOOST_TEST_REQUIRE(m.status == 0, m.err);
+  const std::string svg = read_file(dir.path() / "map.svg");
+  BOOST_TEST(svg.find("non-generic if a2 = 0") != std::string::npos);
+  BOOST_TEST(svg.find("degenerate if a1 = 0") != std::string::npos);
+  const CommandResult paths =
+      run("/usr/bin/python3 -c \"import sys, xml.etree.ElementTree as E; r = "
+          "E.parse(sys.argv[1]).getroot(); "
+          "print(sum(e.get('class') == 'exact-curve' for e in "
+          "r.iter('{http://www.w3.org/2000/svg}path')))\" " +
+          quoted(dir.path() / "map.svg"));
+  BOOST_TEST(paths.output == "2\n", paths.output);
+
+  // Independently: the family's equations from `analyze` of the arm with a1, a2 free; wherever
+  // neighbouring grid cells differ between generic and not, one of them changes sign or vanishes.
+  singscope::Chain family = singscope::load_dh_file((dir.path() / "rrp-family.yaml").string());
+  for (auto& p : family.parameters)
+    if (p.name == "a1" || p.name == "a2") p.value.reset();
+  write_file(dir.path() / "family.yaml", singscope::to_dh_file(family));
+  const SplitResult a = run_split(
+      exe + " analyze " + quoted(dir.path() / "family.yaml") + " --format json --no-numeric",
+      dir.path());
+  BOOST_TEST_REQUIRE(a.status == 0, a.err);
+  const auto report = nlohmann::json::parse(a.out);
+  std::vector<std::string> names;
+  for (const auto& p : family.parameters) names.push_back(p.name);
+  const GiNaC::exmap base{
+      {singscope::symbol_named("alpha2"), singscope::parse_expression("atan(3/4)", {})}};
+  std::vector<GiNaC::ex> equations;
+  for (const auto& g : report["genericity"])
+    for (const char* key : {"conditions", "degenerate_if"})
+      for (const auto& e : g[key]) {
+        const std::string text = e.get<std::string>();
+        if (text.find(" and ") != std::string::npos) continue;
+        const auto eq = text.find(" = ");
+        equations.push_back((singscope::parse_expression(text.substr(0, eq), names) -
+                             singscope::parse_expression(text.substr(eq + 3), names))
+                                .subs(base));
+      }
+  BOOST_TEST_REQUIRE(!equations.empty());
+  std::map<std::pair<std::string, std::string>, std::string> verdict;
+  std::map<std::string, GiNaC::ex> value;
+  std::vector<std::string> a1s, a2s;
+  for (const std::string& l : lines_of(read_file(dir.path() / "points.jsonl"))) {
+    const auto line = nlohmann::json::parse(l);
+    const std::string x = line["parameters"]["a1"], y = line["parameters"]["a2"];
+    const auto& gen = line["report"]["genericity"];
+    verdict[{x, y}] = gen.size() == 1 ? gen[0]["verdict"].get<std::string>() : "?";
+    for (const std::string& t : {x, y}) value.emplace(t, singscope::parse_expression(t, {}));
+    if (std::find(a1s.begin(), a1s.end(), x) == a1s.end()) a1s.push_back(x);
+    if (std::find(a2s.begin(), a2s.end(), y) == a2s.end()) a2s.push_back(y);
+  }
+  const auto separated = [&](const std::pair<std::string, std::string>& p,
+                             const std::pair<std::string, std::string>& q) {
+    const auto at = [&](const GiNaC::ex& f, const std::pair<std::string, std::string>& c) {
+      return GiNaC::ex_to<GiNaC::numeric>(
+                 f.subs(GiNaC::exmap{{singscope::symbol_named("a1"), value[c.first]},
+                                     {singscope::symbol_named("a2"), value[c.second]}})
+                     .evalf())
+          .to_double();
+    };
+    for (const auto& f : equations)
+      if (at(f, p) * at(f, q) <= 0) return true;
+    return false;
+  };
+  int borders = 0;
+  for (std::size_t i = 0; i < a1s.size(); ++i)
+    for (std::size_t j = 0; j < a2s.size(); ++j) {
+      const std::pair c{a1s[i], a2s[j]};
+      for (const auto& n : {std::pair{i + 1, j}, std::pair{i, j + 1}}) {
+        if (n.first >= a1s.size() || n.second >= a2s.size()) continue;
+        const std::pair d{a1s[n.first], a2s[n.second]};
+        if ((verdict[c] == "generic") == (verdict[d] == "generic")) continue;
+        ++borders;
+        BOOST_TEST(separated(c, d),
+                   c.first << "," << c.second << " / " << d.first << "," << d.second);
+      }
+    }
+  BOOST_TEST(borders > 0);
 }
 
 BOOST_AUTO_TEST_CASE(random_points_with_numeric_checks_match_analyze_with_the_same_options) {
