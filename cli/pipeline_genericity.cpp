@@ -1,5 +1,7 @@
 // Genericity section of the report: symbolic::analyze_genericity decides, this file copies its
 // typed result into GenericityReport entries (joint names, task, strata) and adds the notes.
+#include <algorithm>
+
 #include "cli/pipeline_detail.hpp"
 #include "symbolic/genericity_analysis.hpp"
 #include "symbolic/rank_strata.hpp"
@@ -46,6 +48,17 @@ symbolic::GenericityAnalysis add_genericity(Analysis& a, const Chain& chain,
   symbolic::GenericityAnalysis ga = symbolic::analyze_genericity(chain, ring, kin, det, deadline);
   for (const auto& p : ga.parts) a.genericity.push_back(report_of(p, chain));
   if (!ga.complete) a.complete = false;
+  // det J is printed for the family (parameters by name); with the design's values it can vanish
+  // identically (a1 = 0), which the genericity test finds: the design is degenerate.
+  const bool design_degenerate = std::any_of(ga.parts.begin(), ga.parts.end(), [](const auto& p) {
+    const auto& d = p.design.degenerate_if;
+    return std::find(d.begin(), d.end(), "always") != d.end();
+  });
+  if (design_degenerate && !a.determinant.degenerate) {
+    a.determinant.degenerate = true;
+    a.notes.push_back("with the design's parameter values det J vanishes identically (the det J shown keeps the "
+                      "parameters by name, as for the family): the design is degenerate");
+  }
   if (ga.halves_meet)
     a.notes.push_back(
         "the 6-joint map itself is non-generic: where a positioning and an orienting singularity "
