@@ -1,4 +1,4 @@
-# cli/: the singscope program (CONTRACT 1-3). The only place besides manipulators/ that does I/O.
+# cli/: the singscope program (docs/command-line.md). The only place besides manipulators/ that does I/O.
 # Each verb is one file <verb>_verb.cpp, declared in verbs.hpp and registered in main.cpp.
 # The analysis pipeline (no I/O) as a library, so tests can call it directly.
 add_library(singscope_pipeline

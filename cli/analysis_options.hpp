@@ -1,4 +1,4 @@
-// The options that `analyze` and `check` share (CONTRACT 2: --format, -o, --samples, --seed,
+// The options that `analyze` and `check` share (docs/command-line.md: --format, -o, --samples, --seed,
 // --threads, --no-numeric, --timeout) and writing the report where the user asked.
 #pragma once
 

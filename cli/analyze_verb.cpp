@@ -1,4 +1,4 @@
-// `singscope analyze ROBOT`: the full analysis (CONTRACT 2), rendered as text, Markdown, LaTeX or
+// `singscope analyze ROBOT`: the full analysis (docs/command-line.md), rendered as text, Markdown, LaTeX or
 // JSON to standard output or atomically to -o FILE, with the slice pictures beside it.
 
 #include <iostream>

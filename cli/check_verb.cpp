@@ -1,6 +1,6 @@
 // `singscope check ROBOT --require ...`: the analysis judged against requirements for CI
-// (CONTRACT 2.1). One `FAIL <requirement>: <why>` line per failure (PASS lines with --verbose);
-// exit 0 when all hold, 1 otherwise (CONTRACT 3).
+// (docs/ci.md). One `FAIL <requirement>: <why>` line per failure (PASS lines with --verbose);
+// exit 0 when all hold, 1 otherwise (docs/command-line.md).
 #include <fstream>
 #include <iostream>
 #include <sstream>

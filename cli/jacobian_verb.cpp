@@ -1,4 +1,4 @@
-// `singscope jacobian ROBOT [--frame K]`: the symbolic Jacobian (CONTRACT 2 and 8) as text, LaTeX
+// `singscope jacobian ROBOT [--frame K]`: the symbolic Jacobian (docs/command-line.md) as text, LaTeX
 // or JSON (schema singscope.jacobian/1).
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-// `singscope list` (CONTRACT 2): the built-in manipulators, one per line, in aligned columns:
+// `singscope list` (docs/command-line.md): the built-in manipulators, one per line, in aligned columns:
 // name, number of joints, description.
 #include <fmt/format.h>
 

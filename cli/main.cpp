@@ -1,4 +1,4 @@
-// singscope: the command-line program (CONTRACT 1-3). Registers the verbs (verbs.hpp) and maps
+// singscope: the command-line program (docs/command-line.md). Registers the verbs (verbs.hpp) and maps
 // every exception onto the contract's exit codes, here and nowhere else.
 #include <CLI/CLI.hpp>
 

@@ -35,7 +35,7 @@ Chain with_task(const Chain& chain, const std::optional<std::vector<TaskRow>>& t
 Analysis analyze(const Chain& chain, const AnalyzeOptions& options);
 
 /// The analysis of a parallel mechanism: constraint Jacobians Jx, Jq, det Jq and det Jx
-/// factored and classified, numeric verification (CONTRACT 7).
+/// factored and classified, numeric verification (docs/parallel.md).
 Analysis analyze(const ParallelMechanism& mechanism, const AnalyzeOptions& options);
 
 /// The Jacobian for `singscope jacobian`: rows per the task, in frame K.

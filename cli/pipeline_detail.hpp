@@ -24,7 +24,7 @@ symbolic::GenericityAnalysis add_genericity(Analysis& a, const Chain& chain, con
 /// stratum of the witness's rank marked.
 std::vector<RankStratum> strata_report(int joints, int rows, std::optional<int> witness_rank);
 
-/// The singular set of a non-square Jacobian (CONTRACT 9) and the whole arm's genericity entry
+/// The singular set of a non-square Jacobian (docs/singular-set.md) and the whole arm's genericity entry
 /// from its families' codimensions.
 void add_singular_set(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
                       const symbolic::Kinematics& kin, const symbolic::DeterminantAnalysis& det,
@@ -42,7 +42,7 @@ ExprText number_text(const GiNaC::ex& e);
 /// checked numerically against the chain, or why there is none.
 void add_equivalent_dh(ManipulatorReport& m, const Chain& chain);
 
-/// The analysis of a `kind: parallel` mechanism (CONTRACT 7).
+/// The analysis of a `kind: parallel` mechanism (docs/parallel.md).
 Analysis analyze_parallel(const ParallelMechanism& mechanism, const AnalyzeOptions& options);
 
 }  // namespace detail

@@ -1,4 +1,4 @@
-// The analysis of a parallel mechanism (CONTRACT 7): constraint Jacobians and their factored
+// The analysis of a parallel mechanism (docs/parallel.md): constraint Jacobians and their factored
 // determinants from symbolic/parallel_jacobians, and a numeric verification in which actuator
 // configurations are sampled, the loop is closed by Newton's method, and the conditioning of Jq
 // and Jx is compared with the factors both ways.

@@ -1,4 +1,4 @@
-// `singscope check`: the requirements of CONTRACT 2.1 judged against one Analysis, and the
+// `singscope check`: the requirements of docs/ci.md judged against one Analysis, and the
 // structural comparison with a baseline report (factors up to constant multiples,
 // multiplicities, verdicts), not a textual one.
 #pragma once

@@ -1,4 +1,4 @@
-// `singscope sample ROBOT`: numeric SVD sampling only (CONTRACT 2 and 6): sigma_min, condition
+// `singscope sample ROBOT`: numeric SVD sampling only (docs/command-line.md): sigma_min, condition
 // number and manipulability statistics, the near-singular count and the throughput.
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

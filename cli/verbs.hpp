@@ -1,5 +1,5 @@
-// The verbs of the singscope program (CONTRACT 2). Each lives in its own file <verb>_verb.cpp and is
-// registered by main.cpp, which alone maps exceptions to exit codes (CONTRACT 3).
+// The verbs of the singscope program (docs/command-line.md). Each lives in its own file <verb>_verb.cpp and is
+// registered by main.cpp, which alone maps exceptions to exit codes (docs/command-line.md).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-// The --timeout watchdog of `analyze` and `check` (CONTRACT 3, exit 3). The analysis runs in the
+// The --timeout watchdog of `analyze` and `check` (docs/command-line.md, exit 3). The analysis runs in the
 // main thread; stages that can stop cleanly (genericity's Groebner bases, the numeric stage, which
 // is skipped past the deadline) do so at the deadline and yield a partial report with undecided
 // verdicts. A stage that cannot be interrupted (FLINT factoring, GiNaC expansion, a determinant)

@@ -10,7 +10,7 @@
 # from the current source directory; a ROBOT that is no file there is passed on as a built-in
 # name (`singscope list`). OPTIONS go to `singscope check` as they are, e.g. --no-numeric,
 # --task position, --timeout 60. REQUIRE accepts generic, not-degenerate, agreement and
-# generic-within-limits (CONTRACT 2.1). The test gets the label `singscope`.
+# generic-within-limits (docs/ci.md). The test gets the label `singscope`.
 #
 # The program run is, in this order: the SINGSCOPE_EXECUTABLE variable when set, the imported
 # singscope::exe of find_package(singscope), or the in-tree `singscope` target.

@@ -56,7 +56,7 @@ foreach(folder IN ITEMS vocabulary manipulators symbolic numeric reports)
           PATTERN "detail" EXCLUDE PATTERN "catalogue" EXCLUDE PATTERN "schema" EXCLUDE)
 endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/cli/pipeline.hpp DESTINATION ${SINGSCOPE_INSTALL_INCLUDEDIR}/cli)
-# The JSON Schema of the report (CONTRACT 5), for consumers validating stored baselines.
+# The JSON Schema of the report (docs/report.md), for consumers validating stored baselines.
 install(FILES ${PROJECT_SOURCE_DIR}/reports/schema/singscope.report.schema.json
         DESTINATION ${CMAKE_INSTALL_DATADIR}/singscope)
 

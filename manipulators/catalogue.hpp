@@ -1,5 +1,5 @@
 // The built-in manipulators (library code shared by the CLI, tests, benchmarks and docs) and the
-// one way every verb turns a ROBOT argument into a Chain (CONTRACT 2).
+// one way every verb turns a ROBOT argument into a Chain (docs/command-line.md).
 #pragma once
 
 #include <string>
@@ -33,7 +33,7 @@ const CatalogueEntry* find_builtin(std::string_view name);
 /// The built-in arm called `name`; an unknown name is an InputError listing close names.
 Chain builtin(std::string_view name);
 
-/// ROBOT of CONTRACT 2: `-` reads standard input (a URDF when its first character other than
+/// ROBOT of docs/command-line.md: `-` reads standard input (a URDF when its first character other than
 /// blanks is '<', else a DH file); an existing path is read as a
 /// URDF file (extension .urdf; `urdf` picks the chain) or a DH file (a path wins over a built-in
 /// name); otherwise a built-in name. A missing file, an unknown name, or --base/--tip given for

@@ -17,7 +17,7 @@ namespace singscope {
 
 /// The constant part of one DH row. For a revolute joint the variable adds to `theta` (so
 /// `theta` is an offset), for a prismatic joint to `d`. In the modified convention a joint's row
-/// holds alpha_{i-1} and a_{i-1} (CONTRACT 4.1).
+/// holds alpha_{i-1} and a_{i-1} (docs/dh-files.md).
 struct DhRow {
   GiNaC::ex a = 0, alpha = 0, d = 0, theta = 0;
 };
@@ -80,7 +80,7 @@ struct Chain {
   /// |written - taken| in radians of each decimal angle snapped to a multiple of pi/4 while
   /// reading (angle_snapping.hpp), for the bound on the change of J (snap_change_bound).
   std::vector<double> snapped_angles;
-  std::optional<std::vector<TaskRow>> task;  ///< explicit task rows; nullopt: CONTRACT 4.3 default rule
+  std::optional<std::vector<TaskRow>> task;  ///< explicit task rows; nullopt: docs/dh-files.md default rule
 
   std::size_t size() const { return joints.size(); }
   /// The joint variables' symbols, in joint order.

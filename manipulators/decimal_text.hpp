@@ -1,6 +1,6 @@
 // Exact numbers as people write them: a rational whose decimal expansion ends (every URDF number)
 // as that decimal, "6.28318530718" rather than 314159265359/50000000000; anything else in the
-// expression syntax. Both read back to the identical value (CONTRACT 4.2).
+// expression syntax. Both read back to the identical value (docs/dh-files.md).
 #pragma once
 
 #include <ginac/ginac.h>

@@ -51,7 +51,7 @@ struct DhEquivalent {
 /// Parameters need values. Never throws for a valid chain: the reason lands in `why_not`.
 DhEquivalent equivalent_dh(const Chain& chain, Convention convention);
 
-/// The DH file (CONTRACT 4) of the equivalent table, with comment lines for the joint-offset map
+/// The DH file (docs/dh-files.md) of the equivalent table, with comment lines for the joint-offset map
 /// and any tip rotation it cannot hold; InputError with the reason when there is no table.
 std::string equivalent_dh_file(const Chain& chain, Convention convention);
 

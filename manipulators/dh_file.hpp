@@ -1,4 +1,4 @@
-// DH files (CONTRACT 4, YAML format version 1) to and from the exact model, with every problem
+// DH files (docs/dh-files.md, YAML format version 1) to and from the exact model, with every problem
 // reported as FILE:LINE:COL diagnostics.
 #pragma once
 

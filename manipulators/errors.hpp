@@ -1,4 +1,4 @@
-// The small exception set of singscope; cli/ maps each onto the contract's exit codes (CONTRACT 3).
+// The small exception set of singscope; cli/ maps each onto the contract's exit codes (docs/command-line.md).
 #pragma once
 
 #include <stdexcept>

@@ -1,4 +1,4 @@
-// Recursive-descent parser for CONTRACT 4.2 expressions:
+// Recursive-descent parser for docs/dh-files.md expressions:
 //   sum     := product (('+' | '-') product)*
 //   product := unary (('*' | '/') unary)*
 //   unary   := ('-' | '+') unary | power

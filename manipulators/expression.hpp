@@ -1,4 +1,4 @@
-// The expression language of DH files (CONTRACT 4.2) parsed into exact GiNaC expressions, and the
+// The expression language of DH files (docs/dh-files.md) parsed into exact GiNaC expressions, and the
 // printer whose output it reads back (round trip). Decimal literals are exact rationals.
 #pragma once
 
@@ -33,7 +33,7 @@ class ExpressionError : public std::runtime_error {
   int column_;
 };
 
-/// Parses `text` (CONTRACT 4.2): numbers (`0.4318` = 2159/5000, `1e-3` = 1/1000), a degree suffix
+/// Parses `text` (docs/dh-files.md): numbers (`0.4318` = 2159/5000, `1e-3` = 1/1000), a degree suffix
 /// (`90deg` = Pi/2), `pi`/`Pi`, the names in `names` (as symbol_named() symbols), `+ - * / ^`
 /// (`^` binds tighter than unary minus and to the right), parentheses, sin, cos, tan, sqrt, atan,
 /// atan2(y, x). The result is exact and evaluated by GiNaC (`cos(atan(3/4))` is 4/5).
@@ -41,7 +41,7 @@ class ExpressionError : public std::runtime_error {
 /// zero, non-real or absurd numbers (see the limits above).
 GiNaC::ex parse_expression(std::string_view text, const std::vector<std::string>& names);
 
-/// The text of `e` in the syntax of CONTRACT 4.2 (GiNaC's own printing, which parse_expression
+/// The text of `e` in the syntax of docs/dh-files.md (GiNaC's own printing, which parse_expression
 /// reads back to the identical expression).
 std::string to_expression_string(const GiNaC::ex& e);
 

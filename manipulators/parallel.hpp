@@ -1,4 +1,4 @@
-// Parallel mechanisms (`kind: parallel` files, format version 1; CONTRACT 7): a moving platform
+// Parallel mechanisms (`kind: parallel` files, format version 1; docs/parallel.md): a moving platform
 // joined to the base by limbs. Each limb closes its loop through a link of fixed or actuated
 // length between a point B_i of the limb and a point C_i of the platform,
 //     f_i(x, q) = |C_i(x) - B_i(q_i)|^2 - L_i(q_i)^2 = 0,

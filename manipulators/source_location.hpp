@@ -1,4 +1,4 @@
-// A position in an input file, for `FILE:LINE:COL: error: ...` messages (CONTRACT 3).
+// A position in an input file, for `FILE:LINE:COL: error: ...` messages (docs/command-line.md).
 #pragma once
 
 #include <string>

@@ -59,7 +59,7 @@ struct JacobianWorkspace {
 };
 
 /// Homogeneous transform (4x4) of the last frame, or of the tool frame when the chain has a tool,
-/// in the base frame: T = A_1(q_1) ... A_n(q_n) A_tool. A_i per CONTRACT 4.1:
+/// in the base frame: T = A_1(q_1) ... A_n(q_n) A_tool. A_i per docs/dh-files.md:
 /// standard A_i = Rot_z(theta_i + q_i) Trans_z(d_i) Trans_x(a_i) Rot_x(alpha_i) (q_i in d_i for a
 /// prismatic joint), modified A_i = Rot_x(alpha_{i-1}) Trans_x(a_{i-1}) Rot_z(theta_i) Trans_z(d_i)
 /// (the joint's own row holds alpha_{i-1}, a_{i-1}); the tool is always in standard form. A URDF

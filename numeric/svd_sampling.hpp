@@ -1,7 +1,7 @@
 // SVD sampling: sigma_min, condition number and manipulability statistics of J(q) over
 // deterministic quasi-random configurations within the joint limits, over threads, with results
 // that do not depend on the thread count. The evidence behind every report's numeric section and
-// the whole of `singscope sample` (CONTRACT 6).
+// the whole of `singscope sample` (docs/command-line.md).
 #pragma once
 
 #include <cstdint>

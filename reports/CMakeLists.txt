@@ -18,7 +18,7 @@ target_include_directories(singscope_reports PUBLIC
 target_link_libraries(singscope_reports
   PUBLIC singscope::vocabulary
   PRIVATE singscope::warnings nlohmann_json::nlohmann_json fmt::fmt)
-# The JSON Schema of CONTRACT 5, for tests and for users validating reports.
+# The JSON Schema of docs/report.md, for tests and for users validating reports.
 set(SINGSCOPE_REPORT_SCHEMA ${CMAKE_CURRENT_SOURCE_DIR}/schema/singscope.report.schema.json
     CACHE INTERNAL "JSON Schema of singscope.report/1")
 # GCC 12 at -O2 warns falsely about "literal" + std::string (-Wrestrict, GCC bug 105329), which

@@ -1,7 +1,7 @@
-// The result of one analysis as plain data: the twin of the JSON report (CONTRACT 5). cli/
+// The result of one analysis as plain data: the twin of the JSON report (docs/report.md). cli/
 // fills it from the symbolic and numeric stages; every renderer in reports/ reads only this
 // value and returns a string. Expressions are kept as text in the DH-file expression syntax
-// (CONTRACT 4.2, readable back by the parser) and as LaTeX.
+// (docs/dh-files.md, readable back by the parser) and as LaTeX.
 #pragma once
 
 #include <map>
@@ -139,7 +139,7 @@ struct GenericityReport {
   std::vector<RankStratum> strata;
 };
 
-/// One family of the singular set of a non-square Jacobian (CONTRACT 9).
+/// One family of the singular set of a non-square Jacobian (docs/singular-set.md).
 struct SingularComponentReport {
   std::vector<std::string> equations;  ///< expression syntax; their common real zero set
   int dimension = 0, codimension = 0;
@@ -153,7 +153,7 @@ struct SingularComponentReport {
   std::vector<std::string> joints;
 };
 
-/// {q : rank J(q) < min(rows, columns)} for a non-square J, as families (CONTRACT 9).
+/// {q : rank J(q) < min(rows, columns)} for a non-square J, as families (docs/singular-set.md).
 struct SingularSetReport {
   int rank = 0;           ///< the full rank min(rows, columns)
   bool complete = true;   ///< false: a work limit stopped the decomposition (more may exist)
@@ -210,7 +210,7 @@ struct TimingReport {
   double genericity_seconds = 0, numeric_seconds = 0, total_seconds = 0;
 };
 
-/// det Jq or det Jx of a parallel mechanism, factored (CONTRACT 7); factor classes are
+/// det Jq or det Jx of a parallel mechanism, factored (docs/parallel.md); factor classes are
 /// inverse | direct | combined.
 struct ConstraintDeterminantReport {
   ExprText expression, constant;
@@ -251,7 +251,7 @@ struct Analysis {
   std::optional<SingularSetReport> singular_set;  ///< required for non-square Jacobians
   std::optional<NumericReport> numeric;
   std::vector<SlicePicture> pictures;
-  std::optional<ParallelReport> parallel;  ///< kind: parallel mechanisms (CONTRACT 7)
+  std::optional<ParallelReport> parallel;  ///< kind: parallel mechanisms (docs/parallel.md)
   TimingReport timings;
   bool complete = true;            ///< false when a limit stopped part of the analysis
   std::vector<std::string> notes;  ///< what could not be done, and why

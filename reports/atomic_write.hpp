@@ -1,5 +1,5 @@
 // Writing a report file so that readers see either the old file or the whole new one, never a
-// half-written report (CONTRACT 2: `-o FILE` is written atomically).
+// half-written report (docs/command-line.md: `-o FILE` is written atomically).
 #pragma once
 
 #include <filesystem>

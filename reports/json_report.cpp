@@ -1,4 +1,4 @@
-// The JSON report (CONTRACT 5) and its reader. Keys are written in one fixed order
+// The JSON report (docs/report.md) and its reader. Keys are written in one fixed order
 // (nlohmann::ordered_json keeps insertion order), so the output is byte-identical across runs.
 #include "reports/json_report.hpp"
 
@@ -172,7 +172,7 @@ Json determinant_json(const DeterminantReport& d, const std::vector<std::string>
   return out;
 }
 
-/// CONTRACT 7: "parallel": {"inverse": {expression, constant, factors}, "direct": {...}}.
+/// docs/parallel.md: "parallel": {"inverse": {expression, constant, factors}, "direct": {...}}.
 Json parallel_json(const ParallelReport& p) {
   auto det = [](const ConstraintDeterminantReport& d) {
     DeterminantReport as_det;
@@ -241,7 +241,7 @@ Json genericity_json(const GenericityReport& g, const std::vector<std::string>& 
   return out;
 }
 
-/// CONTRACT 9: "singular_set": {rank, complete, method, components: [...]}.
+/// docs/singular-set.md: "singular_set": {rank, complete, method, components: [...]}.
 Json singular_set_json(const SingularSetReport& s, const std::vector<std::string>& variables) {
   Json components = Json::array();
   for (const auto& c : s.components) {

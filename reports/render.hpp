@@ -11,7 +11,7 @@
 
 namespace singscope {
 
-/// The report formats of CONTRACT 2 (`--format text|md|tex|json`).
+/// The report formats of docs/command-line.md (`--format text|md|tex|json`).
 enum class Format { text, md, tex, json };
 
 /// What a renderer may add beyond the analysis itself.

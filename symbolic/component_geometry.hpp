@@ -1,4 +1,4 @@
-// What a family of the singular set means, read off the kinematics at its witness (CONTRACT 11's
+// What a family of the singular set means, read off the kinematics at its witness (docs/report.md's
 // `wrist` test): two revolute axes collinear there. Exact at an exact witness (the axes are exact
 // vectors of the ring evaluated at rational cosines and sines); at an approximate witness the
 // same test on 40-digit values, with a tolerance relative to the arm's size.

@@ -1,4 +1,4 @@
-// Printing ring elements for reports: parser-readable text (CONTRACT 4.2: cos(q2+q3), a2, 2159/5000)
+// Printing ring elements for reports: parser-readable text (docs/dh-files.md: cos(q2+q3), a2, 2159/5000)
 // and LaTeX in textbook notation (c_{23}, s_{5}, a_{2}, \alpha_{2}).
 #pragma once
 

@@ -96,7 +96,7 @@ struct Verdict {
   bool witness_exact = false;
   /// Parameter conditions under which the family is non-generic, as alternatives: each entry
   /// one equation ("a2 = 0") or a conjunction ("a3 = 0 and d4 = 0"), one per piece of the zero
-  /// set of the elimination ideal (zero_set_pieces), in CONTRACT 4.2 expression syntax.
+  /// set of the elimination ideal (zero_set_pieces), in docs/dh-files.md expression syntax.
   std::vector<std::string> conditions;
   /// Parameter conditions under which D vanishes identically, as alternatives in the same form:
   /// each irreducible factor of the joint-free content, then the pieces of the zero set of the

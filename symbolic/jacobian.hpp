@@ -1,5 +1,5 @@
 // The geometric Jacobian by the cross-product method (Pai & Leu 1992 eq. 5),
-// expressed in any frame K and about any reference point, and the task rows of CONTRACT 4.3.
+// expressed in any frame K and about any reference point, and the task rows of docs/dh-files.md.
 #pragma once
 
 #include <optional>
@@ -32,7 +32,7 @@ SymbolicJacobian geometric_jacobian(const Kinematics& kin, int frame,
 /// revolute and meet in one point (a spherical wrist; Pai & Leu Appendix B), decided exactly.
 std::optional<int> wrist_centre_frame(const Kinematics& kin);
 
-/// The task rows: the chain's explicit task, else CONTRACT 4.3's default rule applied to the
+/// The task rows: the chain's explicit task, else docs/dh-files.md's default rule applied to the
 /// base-frame Jacobian J0 (drop identically zero rows; ...). Throws InputError when the rule
 /// gives no answer, naming the choices.
 std::vector<TaskRow> resolve_task(const Chain& chain, const SymbolicJacobian& j0);

@@ -24,7 +24,7 @@ struct Transform {
 /// in the base is A_1 ... A_k, with
 ///   standard: A_i = Rot_z(theta_i) Trans_z(d_i) Trans_x(a_i) Rot_x(alpha_i)
 ///   modified: A_i = Rot_x(alpha_{i-1}) Trans_x(a_{i-1}) Rot_z(theta_i) Trans_z(d_i)
-/// (CONTRACT 4.1; theta_i = offset + q_i for R, d_i = offset + q_i for P), and for a joint given
+/// (docs/dh-files.md; theta_i = offset + q_i for R, d_i = offset + q_i for P), and for a joint given
 /// by an origin and an axis k (URDF)
 ///   A_i = Trans(xyz_i) Rot_z(yaw_i) Rot_y(pitch_i) Rot_x(roll_i) Motion_i,
 /// Motion_i the rotation by q_i about k (Rodrigues) or the translation q_i k. Such a joint's axis

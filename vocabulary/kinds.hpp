@@ -9,7 +9,7 @@
 
 namespace singscope {
 
-/// Denavit–Hartenberg convention (CONTRACT 4.1).
+/// Denavit–Hartenberg convention (docs/dh-files.md).
 /// standard: A_i = Rot_z(theta_i) Trans_z(d_i) Trans_x(a_i) Rot_x(alpha_i)  (distal, Paul)
 /// modified: A_i = Rot_x(alpha_{i-1}) Trans_x(a_{i-1}) Rot_z(theta_i) Trans_z(d_i)  (proximal, Craig)
 enum class Convention { standard, modified };
@@ -30,7 +30,7 @@ std::string_view to_string(JointType t);
 std::string_view to_string(TaskRow r);
 std::optional<TaskRow> task_row_from_string(std::string_view s);
 
-/// Named task spaces of CONTRACT 4.3 (`spatial`, `position`, ...); nullopt if unknown.
+/// Named task spaces of docs/dh-files.md (`spatial`, `position`, ...); nullopt if unknown.
 std::optional<std::vector<TaskRow>> named_task(std::string_view name);
 /// The contract name of a row set if it has one ("position"), else the rows joined by spaces.
 std::string task_name(const std::vector<TaskRow>& rows);

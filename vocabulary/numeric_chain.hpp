@@ -40,7 +40,7 @@ struct NumericChain {
   /// otherwise joints.size() entries.
   std::vector<std::optional<NumericOriginAxis>> origin_axes;
   std::optional<NumericOriginAxis> tool_origin;  ///< URDF: fixed transform after that (axis unused)
-  std::vector<TaskRow> rows;         ///< resolved task rows (CONTRACT 4.3)
+  std::vector<TaskRow> rows;         ///< resolved task rows (docs/dh-files.md)
   /// Characteristic length used to scale the translational rows: the sum over joints of
   /// |a| + |d| (+ the tool's), or 1 when that is zero (pure wrists).
   double reach = 1;

@@ -1,6 +1,6 @@
 // The typed outcomes of an analysis, shared by every stage: the symbolic stage decides them, the
 // pipeline carries them into the Analysis value, and only the renderers (reports/) spell them.
-// GiNaC-free, like kinds.hpp, so numeric/ and reports/ can use them. The spellings are CONTRACT
+// GiNaC-free, like kinds.hpp, so numeric/ and reports/ can use them. The spellings are the report's
 // words (JSON `verdict`, `class`, `part`): to_string() is the one place they are written.
 #pragma once
 
@@ -22,9 +22,9 @@ enum class VerdictKind {
 std::string_view to_string(VerdictKind kind);
 std::optional<VerdictKind> verdict_from_string(std::string_view text);
 
-/// What a singularity function means. Serial arms use wrist ... prismatic (CONTRACT 11; `none`
+/// What a singularity function means. Serial arms use wrist ... prismatic (docs/report.md; `none`
 /// for a factor without real zeros); the factors of a parallel mechanism's det Jq / det Jx are
-/// inverse, direct or combined (CONTRACT 7).
+/// inverse, direct or combined (docs/parallel.md).
 enum class FactorClass {
   wrist,
   elbow,

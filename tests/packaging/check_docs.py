@@ -13,6 +13,8 @@ import sys
 
 # Spelt in pieces so that this file does not match itself.
 INTERNAL = ["../" + "shared", "CONTRACT" + ".md", "DESIGN" + ".md"]
+# Section citations of those notes (the name, a space, a section number), which a user cannot follow.
+CITATION = re.compile(rb"\b(?:" + b"CONTRACT" + rb"|" + b"DESIGN" + rb") \d")
 
 LINK = re.compile(r"!?\[[^\]]*\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)")
 REFERENCE = re.compile(r"^\s*\[[^\]]+\]:\s*(\S+)", re.M)
@@ -64,6 +66,8 @@ def main():
         for word in INTERNAL:
             if word.encode() in data:
                 problems.append(f"{name}: mentions {word}, an internal reference users do not have")
+        if CITATION.search(data):
+            problems.append(f"{name}: cites a section of an internal reference users do not have")
     for p in problems:
         print(p)
     print(f"{len(pages)} pages, {count} relative links, {len(files)} files; {len(problems)} problem(s)")
