@@ -1,5 +1,5 @@
 // Runs the built singscope program: list, --help, --version, and the exit codes and messages of
-// bad input (CONTRACT 3: exit 2, `FILE:LINE:COL: error: ...` on stderr).
+// bad input (docs/command-line.md: exit 2, `FILE:LINE:COL: error: ...` on stderr).
 #define BOOST_TEST_MODULE cli
 #include <boost/test/unit_test.hpp>
 

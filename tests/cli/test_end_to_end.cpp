@@ -1,6 +1,6 @@
 // The singscope program end to end over the built-in catalogue: reports validate against the
 // schema, numeric agreement holds for every arm, output is byte-identical for any thread count,
-// LaTeX compiles, -o is atomic, and `check` passes and fails on the right arms (CONTRACT 2-5).
+// LaTeX compiles, -o is atomic, and `check` passes and fails on the right arms (docs/command-line.md).
 #define BOOST_TEST_MODULE end_to_end
 #include <boost/test/unit_test.hpp>
 
@@ -33,7 +33,7 @@ BOOST_AUTO_TEST_CASE(every_catalogue_arm_reports_valid_json_with_numeric_agreeme
       const auto j = nlohmann::json::parse(r.out);
       BOOST_TEST(j["schema"] == "singscope.report/1");
       BOOST_TEST(j["manipulator"]["joints"].get<int>() == e.joints);
-      // A non-square Jacobian carries its singular set (CONTRACT 9), each real family with a witness.
+      // A non-square Jacobian carries its singular set (docs/singular-set.md), each real family with a witness.
       if (!j["determinant"]["square"].get<bool>()) {
         BOOST_TEST_REQUIRE(j.contains("singular_set"));
         BOOST_TEST(!j["singular_set"]["components"].empty());

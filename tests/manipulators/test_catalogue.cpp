@@ -69,7 +69,7 @@ struct Table {
 };
 
 /// The frames a joint acts in and the end frame: `axes[i]` is the frame whose z axis and origin
-/// are joint i's axis (CONTRACT 4.1 products).
+/// are joint i's axis (docs/dh-files.md products).
 struct Kinematics {
   std::vector<Mat4> axes;
   Mat4 end;

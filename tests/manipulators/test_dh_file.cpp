@@ -1,4 +1,4 @@
-// DH files (CONTRACT 4): what a valid file becomes, every error path with its line:column, and
+// DH files (docs/dh-files.md): what a valid file becomes, every error path with its line:column, and
 // that no input, however malformed, escapes as anything but an InputError.
 #define BOOST_TEST_MODULE dh_file
 #include <boost/test/unit_test.hpp>

@@ -1,4 +1,4 @@
-// The expression language of CONTRACT 4.2: exact values, precedence, round trip through GiNaC's
+// The expression language of docs/dh-files.md: exact values, precedence, round trip through GiNaC's
 // printing, and every error with its column.
 #define BOOST_TEST_MODULE expression
 #include <boost/test/unit_test.hpp>

@@ -69,7 +69,7 @@ BOOST_AUTO_TEST_CASE(yaml_cpp_loadall_loops_on_comma, *utf::timeout(60)) {
 
 // Numbers were limited literal by literal to 1e12, but the printed form of an accepted value is a
 // rational p/q whose numerator can be larger: 666666666666-0.089159 parsed, and its printed form
-// 666666666665910841/1000000 did not (CONTRACT 4.2: every printed expression reads back).
+// 666666666665910841/1000000 did not (docs/dh-files.md: every printed expression reads back).
 BOOST_AUTO_TEST_CASE(printed_numerator_above_1e12) {
   const std::string found = contents(regressions / "expression/printed_numerator_above_1e12");
   const GiNaC::ex e = parse_expression(found, fuzz::expression_names());

@@ -1,5 +1,5 @@
 // J(q) of the compiled recursion against central finite differences of an independent forward
-// kinematics (4x4 DH matrix products written from CONTRACT 4.1), for both conventions and tools;
+// kinematics (4x4 DH matrix products written from docs/dh-files.md), for both conventions and tools;
 // the SIMD batch kernel against the scalar path.
 #define BOOST_TEST_MODULE numeric_chain_evaluator
 #include <boost/test/unit_test.hpp>

@@ -15,7 +15,7 @@ namespace singscope::test {
 
 inline constexpr double pi = 3.14159265358979323846;
 
-// PUMA 560 lengths (CONTRACT 4): a2 = d4 = 0.4318, a3 = 0.0203.
+// PUMA 560 lengths (docs/dh-files.md): a2 = d4 = 0.4318, a3 = 0.0203.
 inline constexpr double puma_a2 = 0.4318, puma_a3 = 0.0203, puma_d4 = 0.4318;
 
 inline double puma_wrist(const std::map<std::string, double>& q) { return std::sin(q.at("q5")); }

@@ -77,7 +77,7 @@ Determinant determinant_of(const Chain& chain) {
 /// det J and every d det J / dq_i at the witness (joints it does not name at q = atan2(4/5, 3/5),
 /// which is fine: for a part's witness det J = det(part) det(rest) and both vanish with the
 /// gradient because det(part) and its gradient do). Exact when every witness value is exact
-/// (an expression of CONTRACT 4.2); else the values are decimals and the check is relative
+/// (an expression of docs/dh-files.md); else the values are decimals and the check is relative
 /// within 1e-9. Returns false with a message on failure.
 bool witness_is_singular_and_critical(const Chain& chain, const GenericityReport& g, std::string& why) {
   Determinant d = determinant_of(chain);
