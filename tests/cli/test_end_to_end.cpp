@@ -337,7 +337,8 @@ BOOST_AUTO_TEST_CASE(a_factor_without_real_zeros_is_reported_never_zero_in_every
   // With a3 > a2 the same factor has real zeros and is a singularity again.
   const SplitResult r = run_singscope("analyze " + real + " --format json --no-numeric", dir);
   BOOST_TEST_REQUIRE(r.status == 0, r.err);
-  for (const auto& f : nlohmann::json::parse(r.out)["determinant"]["factors"]) BOOST_TEST(f["real"] == true);
+  const auto real_report = nlohmann::json::parse(r.out);  // a named value: a temporary would die before the loop
+  for (const auto& f : real_report["determinant"]["factors"]) BOOST_TEST(f["real"] == true);
   BOOST_TEST(r.out.find("never zero") == std::string::npos);
 }
 
