@@ -92,13 +92,15 @@ std::optional<std::pair<ex, ex>> term_cos_sin(const ex& term, RadicalField& f) {
   const ex k = term / GiNaC::Pi;
   if (rational_number(k)) {
     const numeric r = GiNaC::ex_to<numeric>(k);
-    const auto base = base_angle(r.denom().to_long());
+    if (r.denom() > 12) return std::nullopt;  // before to_long: a denominator may be any size
+    const long q = r.denom().to_long();
+    const auto base = base_angle(q);
     if (!base) return std::nullopt;
     const auto c = f.embed(base->first), s = f.embed(base->second);
     if (!c || !s) return std::nullopt;
-    // k pi = p (pi/q); p reduced modulo 2q keeps the multiplication short.
-    const long q = r.denom().to_long();
-    const long p = ((r.numer().to_long() % (2 * q)) + 2 * q) % (2 * q);
+    // k pi = p (pi/q); p reduced modulo 2q (exactly, the numerator may be any size) keeps the
+    // multiplication short.
+    const long p = GiNaC::mod(r.numer(), numeric(2 * q)).to_long();
     return multiple({*c, *s}, p, f);
   }
   ex arg = term;
@@ -108,7 +110,9 @@ std::optional<std::pair<ex, ex>> term_cos_sin(const ex& term, RadicalField& f) {
     ex coefficient = 1, rest = 1;
     for (std::size_t i = 0; i < term.nops(); ++i)
       (GiNaC::is_a<numeric>(term.op(i)) ? coefficient : rest) *= term.op(i);
-    if (!GiNaC::is_a<numeric>(coefficient) || !GiNaC::ex_to<numeric>(coefficient).is_integer()) return std::nullopt;
+    if (!GiNaC::is_a<numeric>(coefficient) || !GiNaC::ex_to<numeric>(coefficient).is_integer() ||
+        GiNaC::abs(GiNaC::ex_to<numeric>(coefficient)) > 12)
+      return std::nullopt;  // small multiples only: each step is a multiplication in the field
     times = GiNaC::ex_to<numeric>(coefficient).to_long();
     arg = rest;
   }
