@@ -110,6 +110,13 @@ BOOST_AUTO_TEST_CASE(cosines_and_sines_of_the_angles_people_use_are_exact) {
   }
   BOOST_TEST(!symbolic::algebraic_cos_sin(ex(3) / 10).has_value());  // 0.3 rad: transcendental
   BOOST_TEST(!symbolic::algebraic_cos_sin(GiNaC::Pi / 7).has_value());
+  // Sizes the 60-digit literals allow: reduced exactly, refused without overflow or long loops.
+  const numeric big = numeric(10).power(30);
+  const auto far = symbolic::algebraic_cos_sin((12 * big + 1) * GiNaC::Pi / 6);  // 2e30 pi + pi/6
+  BOOST_REQUIRE(far.has_value());
+  BOOST_TEST(near40(far->first, GiNaC::sqrt(ex(3)) / 2));
+  BOOST_TEST(!symbolic::algebraic_cos_sin(GiNaC::Pi / (big + 1)).has_value());
+  BOOST_TEST(!symbolic::algebraic_cos_sin(13 * GiNaC::atan(ex(1) / 2)).has_value());
 }
 
 BOOST_AUTO_TEST_CASE(printed_radicals_read_back) {
