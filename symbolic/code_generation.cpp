@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "manipulators/errors.hpp"
-#include "manipulators/to_numeric.hpp"
+#include "symbolic/numeric_form.hpp"
 
 namespace singscope::symbolic {
 
@@ -49,15 +49,7 @@ Variables variables_of(const Chain& chain, const TrigRing& ring) {
 
 // The ring element e with parameters and constant angles replaced by their values.
 Poly to_poly(const GiNaC::ex& e, const Chain& chain, const TrigRing& ring, const Variables& vars) {
-  GiNaC::exmap values = chain.parameter_values();
-  for (const TrigVariable& t : ring.trig_variables())
-    if (t.joint < 0) {
-      const double a = to_double(t.angle, chain);
-      values[t.cos] = std::cos(a);
-      values[t.sin] = std::sin(a);
-    }
-  for (const auto& r : ring.radical_constants()) values[r.symbol] = r.value;
-  const GiNaC::ex x = ring.normal_form(e).subs(values).expand();
+  const GiNaC::ex x = ring.normal_form(e).subs(design_values(ring, chain)).expand();
   GiNaC::exvector terms;
   if (GiNaC::is_a<GiNaC::add>(x))
     terms.assign(x.begin(), x.end());

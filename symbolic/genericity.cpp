@@ -1303,14 +1303,10 @@ void shift_back(Verdict& v, const std::vector<Offset>& offsets, const std::vecto
     const auto cs = algebraic_cos_sin(theta);
     const bool rational = cs && cs->first.info(GiNaC::info_flags::rational) && cs->second.info(GiNaC::info_flags::rational);
     const ex ct = rational ? cs->first : GiNaC::evalf(GiNaC::cos(theta)), st = rational ? cs->second : GiNaC::evalf(GiNaC::sin(theta));
-    v.witness_point[j.cos] = GiNaC::evalf(c1 * ct + s1 * st);
-    v.witness_point[j.sin] = GiNaC::evalf(s1 * ct - c1 * st);
-    if (rational) {
-      v.witness_point[j.cos] = (c1 * ct + s1 * st).expand();
-      v.witness_point[j.sin] = (s1 * ct - c1 * st).expand();
-    } else {
-      v.witness_exact = false;
-    }
+    const ex c = c1 * ct + s1 * st, s = s1 * ct - c1 * st;
+    v.witness_point[j.cos] = rational ? c.expand() : GiNaC::evalf(c);
+    v.witness_point[j.sin] = rational ? s.expand() : GiNaC::evalf(s);
+    if (!rational) v.witness_exact = false;
   }
 }
 

@@ -46,7 +46,6 @@ class RadicalField {
   std::optional<GiNaC::ex> inverse(const GiNaC::ex& x) const;
 
   const std::vector<Atom>& atoms() const { return atoms_; }
-  bool is_rational() const { return atoms_.empty(); }
   /// Indices of the atoms `e` contains, with the atoms their radicands need, ascending.
   std::vector<std::size_t> atoms_in(const GiNaC::ex& e) const;
   /// The field of those atoms: "Q", "Q(sqrt(3))", "Q(sqrt(2), sqrt(3))",

@@ -10,8 +10,7 @@
 
 namespace singscope::symbolic {
 
-NumericTrigPolynomial to_numeric_polynomial(const GiNaC::ex& f, const TrigRing& ring, const Chain& chain) {
-  // Constant angles get their numeric cos/sin; parameters their values.
+GiNaC::exmap design_values(const TrigRing& ring, const Chain& chain) {
   GiNaC::exmap values = chain.parameter_values();
   for (const TrigVariable& t : ring.trig_variables())
     if (t.joint < 0) {
@@ -20,7 +19,11 @@ NumericTrigPolynomial to_numeric_polynomial(const GiNaC::ex& f, const TrigRing& 
       values[t.sin] = std::sin(a);
     }
   for (const auto& r : ring.radical_constants()) values[r.symbol] = r.value;
-  const GiNaC::ex e = ring.normal_form(f).subs(values).expand();
+  return values;
+}
+
+NumericTrigPolynomial to_numeric_polynomial(const GiNaC::ex& f, const TrigRing& ring, const Chain& chain) {
+  const GiNaC::ex e = ring.normal_form(f).subs(design_values(ring, chain)).expand();
   const int n = ring.joints();
   NumericTrigPolynomial out;
   out.joints = n;
