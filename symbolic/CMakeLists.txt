@@ -4,6 +4,10 @@ add_library(singscope_symbolic
   ideal_singular.cpp
   real_roots.cpp
   genericity.cpp
+  genericity_design.cpp
+  genericity_family.cpp
+  real_points.cpp
+  witness_limits.cpp
   factor_real_zeros.cpp
   rank_strata.cpp
   decoupling.cpp

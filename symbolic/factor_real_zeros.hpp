@@ -15,7 +15,7 @@
 
 namespace singscope::symbolic {
 
-/// Outcome of the real-point search of genericity.cpp (find_real_point) on an ideal.
+/// Outcome of the real-point search of real_points.cpp (find_real_point) on an ideal.
 struct RealZeroSearch {
   enum class Status { found, none, unknown } status = Status::unknown;
   std::string reason;  ///< none: the certificate; unknown: why not decided

@@ -276,4 +276,41 @@ std::optional<ex> flint_normal_form(const TrigRing& ring, const ex& e) {
   return space->to_ex(space->from_ex(e));
 }
 
+ex reduce_sine_squares(const ex& expanded, const GiNaC::symbol& cos, const GiNaC::symbol& sin) {
+  const int deg = expanded.degree(sin);
+  if (deg < 2) return expanded;
+  ex reduced = 0;
+  const ex one_minus_c2 = 1 - GiNaC::pow(cos, 2);
+  for (int k = expanded.ldegree(sin); k <= deg; ++k) {
+    const ex coeff = expanded.coeff(sin, k);
+    if (coeff.is_zero()) continue;
+    reduced += coeff * GiNaC::pow(sin, k % 2) * GiNaC::pow(one_minus_c2, k / 2);
+  }
+  return reduced.expand();
+}
+
+ex circle_normal_form(const ex& e, const std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>>& pairs) {
+  if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e)) return e;
+  GiNaC::exset found;
+  if (collect_symbols(e, found)) {
+    for (const auto& [c, s] : pairs)
+      if (found.count(s)) found.insert(c);
+    std::vector<GiNaC::symbol> symbols;
+    for (const ex& x : found) symbols.push_back(GiNaC::ex_to<GiNaC::symbol>(x));
+    auto position = [&](const GiNaC::symbol& x) {
+      for (std::size_t i = 0; i < symbols.size(); ++i)
+        if (symbols[i].is_equal(x)) return static_cast<slong>(i);
+      return slong{-1};
+    };
+    std::vector<std::pair<slong, slong>> indices;
+    for (const auto& [c, s] : pairs)
+      if (const slong i = position(s); i >= 0) indices.emplace_back(position(c), i);
+    const RingPolynomials space(std::move(symbols), std::move(indices));
+    return space.to_ex(space.from_ex(e));
+  }
+  ex out = e.expand();
+  for (const auto& [c, s] : pairs) out = reduce_sine_squares(out, c, s);
+  return out;
+}
+
 }  // namespace singscope::symbolic

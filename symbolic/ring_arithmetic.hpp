@@ -80,4 +80,13 @@ bool polynomial_over_q(const GiNaC::ex& e);
 /// The normal form of e computed with RingPolynomials, or nullopt when e does not qualify.
 std::optional<GiNaC::ex> flint_normal_form(const TrigRing& ring, const GiNaC::ex& e);
 
+/// s^2 -> 1 - c^2 for one pair on an expanded GiNaC expression, term by term: the path for
+/// expressions that are not polynomials over Q (sqrt(3), 1/L).
+GiNaC::ex reduce_sine_squares(const GiNaC::ex& expanded, const GiNaC::symbol& cos, const GiNaC::symbol& sin);
+
+/// The ring's normal form (TrigRing::normal_form) for pairs given as symbols: the genericity
+/// systems add pairs of their own (constant angles kept as parameters). FLINT when e is a
+/// polynomial over Q in symbols, else GiNaC with reduce_sine_squares.
+GiNaC::ex circle_normal_form(const GiNaC::ex& e, const std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>>& pairs);
+
 }  // namespace singscope::symbolic

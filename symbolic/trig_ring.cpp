@@ -32,7 +32,7 @@ TrigVariable make_pair_for(const ex& angle, int joint) {
   const std::string a = printed(angle);
   auto [ct, st] = tex_names(a);
   return TrigVariable{symbol_named("cos(" + a + ")", ct), symbol_named("sin(" + a + ")", st),
-                      angle, joint};
+                      angle, joint, std::nullopt};
 }
 
 /// (cos, sin) of a sum from those of the parts: addition formulas.
@@ -148,16 +148,8 @@ ex TrigRing::normal_form(const ex& e) const {
   ex out = e.expand();
   check_terms(out, "a normal form");
   for (const TrigVariable& t : trig_) {
-    const int deg = out.degree(t.sin);
-    if (deg < 2) continue;
-    ex reduced = 0;
-    const ex one_minus_c2 = 1 - GiNaC::pow(t.cos, 2);
-    for (int k = out.ldegree(t.sin); k <= deg; ++k) {
-      const ex coeff = out.coeff(t.sin, k);
-      if (coeff.is_zero()) continue;
-      reduced += coeff * GiNaC::pow(t.sin, k % 2) * GiNaC::pow(one_minus_c2, k / 2);
-    }
-    out = reduced.expand();
+    if (out.degree(t.sin) < 2) continue;
+    out = reduce_sine_squares(out, t.cos, t.sin);
     check_terms(out, "a normal form");
   }
   return out;
