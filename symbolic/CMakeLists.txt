@@ -8,6 +8,7 @@ add_library(singscope_symbolic
   genericity_family.cpp
   real_points.cpp
   witness_limits.cpp
+  interval_genericity.cpp
   factor_real_zeros.cpp
   rank_strata.cpp
   decoupling.cpp

@@ -3,9 +3,12 @@
 // handed to the design or the family procedure (genericity.hpp states the method).
 #include "symbolic/genericity.hpp"
 #include "symbolic/corank_one_system.hpp"
+#include "symbolic/enclosures.hpp"
+#include "symbolic/interval_genericity.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <numbers>
 #include <map>
@@ -135,6 +138,55 @@ std::string first_irrational(const ex& e) {
 
 namespace {
 
+/// Box evaluations allowed to the interval test: a 3R arm's generic design is proved in a few
+/// thousand; the bound keeps a design with a common real zero (where boxes never clear) to about a second.
+constexpr std::size_t kIntervalBoxes = 200000;
+
+/// The interval test (interval_genericity.hpp) of the design over its revolute joints' torus,
+/// or nullopt where it does not apply (a prismatic joint: no compact range; square-root variables).
+std::optional<IntervalCertificate> interval_test(const CorankOneSystem& s,
+                                                 const std::map<ex, Interval, GiNaC::ex_is_less>& enclosed) {
+  std::vector<AnglePair> joint_pairs;
+  for (const auto& j : s.present) {
+    if (j.type != JointType::revolute) return std::nullopt;
+    joint_pairs.push_back(AnglePair{j.cos, j.sin});
+  }
+  if (2 * joint_pairs.size() != s.joint_symbols.size()) return std::nullopt;
+  const std::vector<ex> gradient(s.equations.begin() + 1, s.equations.end());
+  return certify_no_common_zero(s.d, gradient, joint_pairs, enclosed, kIntervalBoxes);
+}
+
+std::string names_of(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+/// The generic verdict proved by the interval test.
+Verdict proved_by_intervals(const IntervalCertificate& c, const CorankOneSystem& s, Verdict v) {
+  v.kind = VerdictKind::generic;
+  v.method = "certified by interval arithmetic: " + std::to_string(c.boxes) +
+             " boxes covering every joint angle in [-pi, pi] each exclude D = 0 or some dD/dq = 0, with the cosine "
+             "and sine of " + names_of(s.transcendental) +
+             " enclosed (outward-rounded double intervals: a proof, computed numerically, where the exact test "
+             "needs algebraic cosines)";
+  v.certificate = "interval subdivision, " + std::to_string(c.boxes) + " boxes";
+  v.named_constants.clear();  // the verdict is the design's, not the family's over these angles
+  return v;
+}
+
+/// Why the interval test did not settle the design, appended to an undecided verdict.
+void add_interval_reason(Verdict& v, const IntervalCertificate& c, const CorankOneSystem& s) {
+  std::string near;
+  for (std::size_t i = 0; i < c.near.size(); ++i) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3f", c.near[i]);
+    near += (i ? ", " : "") + s.present[i].name + " = " + buffer;
+  }
+  v.method += "; interval arithmetic at the design's value of " + names_of(s.transcendental) +
+              " did not settle it either: " + c.reason + (near.empty() ? "" : " (near " + near + ")");
+}
+
 Verdict decide_without_offsets(const ex& determinant, const std::vector<GenericityJoint>& joints,
                                const std::vector<GenericityParameter>& parameters,
                                const std::vector<DeterminantFactor>& factors, const GenericityOptions& options) {
@@ -152,6 +204,8 @@ Verdict decide_without_offsets(const ex& determinant, const std::vector<Generici
   // the only free parameter is one such angle, a family condition that is a proper algebraic
   // subset of its circle cannot hold for the design.
   bool lindemann = true;
+  // The transcendental angles' cosines and sines enclosed, for the interval test.
+  std::map<ex, Interval, GiNaC::ex_is_less> enclosed;
   for (const auto& p : parameters) {
     if (p.value && !p.angle) {
       const auto v = field.embed(*p.value);
@@ -167,6 +221,8 @@ Verdict decide_without_offsets(const ex& determinant, const std::vector<Generici
       }
       if (!cs) {
         transcendental.push_back(p.name);
+        enclosed[p.cos] = enclose(GiNaC::cos(*p.value));
+        enclosed[p.sin] = enclose(GiNaC::sin(*p.value));
         lindemann = lindemann && is_radical_expression(p.value->expand()) && !p.value->is_zero();
       }
     } else {
@@ -279,24 +335,41 @@ Verdict decide_without_offsets(const ex& determinant, const std::vector<Generici
   s.system = std::move(system);
   s.transcendental = std::move(transcendental);
   s.lindemann = lindemann;
-  try {
-    if (!s.free_parameters.empty()) return decide_family(s, joints, parameters, options, std::move(verdict));
-    // The factors in the same ring: they give witnesses on small systems.
-    for (const auto& f : factors) {
-      const ex g = reduce_circles(field.reduce(f.factor.subs(values)), s.pairs).subs(atom_as_square).expand();
-      bool has_joint = false;
-      for (const auto& x : s.joint_symbols) has_joint = has_joint || g.has(x);
-      if (has_joint) {
-        s.joint_factors.push_back(g);
-        s.multiplicities.push_back(f.multiplicity);
-      }
-    }
-    return decide_design(s, joints, options, std::move(verdict));
-  } catch (const LimitError& e) {
-    verdict = Verdict{};
-    verdict.method = std::string("undecided: ") + e.what();
-    return verdict;
+  // Every free parameter a transcendental angle with a value (0.3 rad): the design itself is
+  // tried by interval arithmetic first (milliseconds for a 3R arm); the family's exact verdict
+  // over those angles follows only when that fails.
+  std::optional<IntervalCertificate> intervals;
+  if (!s.free_parameters.empty() && enclosed.size() == s.free_parameters.size()) {
+    intervals = interval_test(s, enclosed);
+    if (intervals && intervals->proved) return proved_by_intervals(*intervals, s, std::move(verdict));
   }
+  Verdict decided = verdict;
+  try {
+    if (!s.free_parameters.empty()) {
+      decided = decide_family(s, joints, parameters, options, std::move(verdict));
+    } else {
+      // The factors in the same ring: they give witnesses on small systems.
+      for (const auto& f : factors) {
+        const ex g = reduce_circles(field.reduce(f.factor.subs(values)), s.pairs).subs(atom_as_square).expand();
+        bool has_joint = false;
+        for (const auto& x : s.joint_symbols) has_joint = has_joint || g.has(x);
+        if (has_joint) {
+          s.joint_factors.push_back(g);
+          s.multiplicities.push_back(f.multiplicity);
+        }
+      }
+      return decide_design(s, joints, options, std::move(verdict));
+    }
+  } catch (const LimitError& e) {
+    decided.kind = VerdictKind::undecided;
+    decided.method = std::string("undecided: ") + e.what();
+    decided.certificate.clear();
+    decided.conditions.clear();
+    decided.degenerate_if.clear();
+  }
+  if (intervals && decided.kind != VerdictKind::generic && decided.kind != VerdictKind::non_generic)
+    add_interval_reason(decided, *intervals, s);
+  return decided;
 }
 
 /// A constant angle that enters D only through q_k + theta (a DH theta offset of joint k).
@@ -337,7 +410,9 @@ void shift_back(Verdict& v, const std::vector<Offset>& offsets, const std::vecto
 
 }  // namespace
 
-Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoint>& joints,
+namespace {
+
+Verdict decide_with_offsets(const ex& determinant, const std::vector<GenericityJoint>& joints,
                           const std::vector<GenericityParameter>& parameters,
                           const std::vector<DeterminantFactor>& factors, const GenericityOptions& options) {
   // A constant angle theta that D contains only through some q_k + theta (a DH offset) is removed
@@ -406,6 +481,16 @@ Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoi
   v.method += "; det J depends on " + names + " only, so the constant offset was removed (q' = q + offset) and "
               "the verdict holds for every value of it";
   return v;
+}
+
+}  // namespace
+
+Verdict decide_genericity(const ex& determinant, const std::vector<GenericityJoint>& joints,
+                          const std::vector<GenericityParameter>& parameters,
+                          const std::vector<DeterminantFactor>& factors, const GenericityOptions& options) {
+  std::optional<GroebnerWorkLimit> work;
+  if (options.max_coefficient_bytes) work.emplace(*options.max_coefficient_bytes);
+  return decide_with_offsets(determinant, joints, parameters, factors, options);
 }
 
 }  // namespace singscope::symbolic

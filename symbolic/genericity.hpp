@@ -11,6 +11,7 @@
 
 #include <ginac/ginac.h>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -74,6 +75,9 @@ struct GenericityOptions {
   /// verdict saying so. A count of the input, never a time, so the verdict is the same on any
   /// machine; nullopt: no limit (only `deadline`).
   std::optional<std::size_t> max_groebner_terms;
+  /// Work limit of all Groebner computations of one call (GroebnerWorkLimit, ideal.hpp): bytes
+  /// of big-integer coefficients; past it the verdict is `undecided` and says so. nullopt: none.
+  std::optional<std::uint64_t> max_coefficient_bytes;
 };
 
 

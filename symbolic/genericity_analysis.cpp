@@ -15,6 +15,12 @@ using GiNaC::ex;
 
 namespace {
 
+/// The work limit of each verdict's Groebner computations (GroebnerWorkLimit): bytes of
+/// big-integer coefficients allocated in all. The catalogue's arms use at most 0.2 MB (PUMA 560:
+/// 170 kB); a 3R arm with 0.3 rad twists and general lengths, whose coefficients explode,
+/// allocates 200 MB a second and ran for minutes without it.
+constexpr std::uint64_t kGroebnerCoefficientBytes = 1'000'000'000ULL;
+
 std::vector<GenericityJoint> genericity_joints(const SubManipulator& p, const Chain& chain,
                                                const TrigRing& ring) {
   std::vector<GenericityJoint> out;
@@ -65,6 +71,7 @@ PartGenericity decide(const SubManipulator& p, const Chain& chain, const TrigRin
   GenericityOptions opts;
   opts.deadline = deadline;
   opts.max_groebner_terms = max_groebner_terms;
+  opts.max_coefficient_bytes = kGroebnerCoefficientBytes;
   const auto with_values = genericity_parameters(p.determinant, chain, ring, true);
   const bool any_value = std::any_of(chain.parameters.begin(), chain.parameters.end(), [&](const Parameter& q) {
     return q.value && p.determinant.has(symbol_named(q.name));

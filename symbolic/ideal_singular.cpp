@@ -103,10 +103,42 @@ std::vector<Term> to_terms(const GiNaC::ex& e, const std::map<GiNaC::ex, int, Gi
 std::mutex singular_mutex;
 bool singular_ready = false;
 
+/// The innermost GroebnerWorkLimit of this thread, counted by the GMP allocator below.
+thread_local GroebnerWorkLimit* current_limit = nullptr;
+/// Set while kStd runs under a limit: where it is told to stop (degree bound -1, as the
+/// Watchdog does) once the limit is passed.
+thread_local bool stop_requested = false;
+
+void* (*gmp_allocate)(size_t) = nullptr;
+void* (*gmp_reallocate)(void*, size_t, size_t) = nullptr;
+void (*gmp_free)(void*, size_t) = nullptr;
+
+void count_bytes(size_t bytes) {
+  GroebnerWorkLimit* limit = current_limit;
+  if (limit == nullptr) return;
+  limit->count(bytes);
+  if (limit->exhausted() && !stop_requested) {
+    stop_requested = true;
+    Kstd1_deg = -1;
+  }
+}
+void* counting_allocate(size_t bytes) {
+  count_bytes(bytes);
+  return gmp_allocate(bytes);
+}
+void* counting_reallocate(void* p, size_t old_bytes, size_t new_bytes) {
+  if (new_bytes > old_bytes) count_bytes(new_bytes - old_bytes);
+  return gmp_reallocate(p, old_bytes, new_bytes);
+}
+
 void ensure_singular() {
   if (singular_ready) return;
   std::string path = SINGSCOPE_SINGULAR_LIBRARY;
   siInit(path.data());
+  // GMP's own allocator, wrapped so that GroebnerWorkLimit can count (blocks allocated before
+  // this point are freed by the same free function).
+  mp_get_memory_functions(&gmp_allocate, &gmp_reallocate, &gmp_free);
+  mp_set_memory_functions(counting_allocate, counting_reallocate, gmp_free);
   singular_ready = true;
 }
 
@@ -266,6 +298,12 @@ class Watchdog {
   std::atomic<bool> fired_{false};
 };
 
+[[noreturn]] void throw_work_limit() {
+  throw WorkLimitError("work limit reached during a Groebner basis computation: its big-integer coefficients "
+                       "needed more than " + std::to_string(current_limit->limit() / 1000000) +
+                       " MB of allocations in all (a count of work, the same on every machine)");
+}
+
 /// The reduced basis in the ring's order, as GiNaC expressions, plus the dimension if asked.
 IdealSummary compute(const std::vector<GiNaC::ex>& generators, const std::vector<GiNaC::symbol>& variables,
                      MonomialOrder order, std::size_t eliminated, Deadline deadline, bool want_dimension) {
@@ -288,6 +326,7 @@ IdealSummary compute(const std::vector<GiNaC::ex>& generators, const std::vector
     throw LimitError("time limit reached before a Groebner basis computation");
   }
 
+  if (current_limit != nullptr && current_limit->exhausted()) throw_work_limit();
   std::lock_guard lock(singular_mutex);
   ensure_singular();
   IdealSummary summary;
@@ -306,18 +345,32 @@ IdealSummary compute(const std::vector<GiNaC::ex>& generators, const std::vector
   errorreported = 0;
   ideal basis = nullptr;
   bool interrupted = false;
+  const bool limited = current_limit != nullptr;
+  const int saved_bound = Kstd1_deg;
+  if (limited) {
+    si_opt_1 |= Sy_bit(OPT_DEGBOUND);
+    Kstd1_deg = 1 << 28;  // never reached by a degree; count_bytes lowers it to -1
+    stop_requested = false;
+  }
   {
     Watchdog watchdog(deadline);
     basis = kStd(input, nullptr, testHomog, nullptr);
     interrupted = watchdog.fired();
   }
+  const bool out_of_work = limited && stop_requested;
+  if (limited) {
+    Kstd1_deg = saved_bound;
+    stop_requested = false;
+  }
   SI_RESTORE_OPT(saved_1, saved_2);
   id_Delete(&input, r);
   const bool failed = errorreported != 0;
   errorreported = 0;
-  if (interrupted || failed || basis == nullptr) {
+  if (out_of_work && basis != nullptr) id_Delete(&basis, r);
+  if (interrupted || out_of_work || failed || basis == nullptr) {
     if (basis != nullptr) id_Delete(&basis, r);
     if (interrupted) throw LimitError("time limit reached during a Groebner basis computation");
+    if (out_of_work) throw_work_limit();
     throw std::runtime_error("ideal: libSingular reported an error during kStd");
   }
   idSkipZeroes(basis);
@@ -340,6 +393,16 @@ IdealSummary compute(const std::vector<GiNaC::ex>& generators, const std::vector
 }
 
 }  // namespace
+
+GroebnerWorkLimit::GroebnerWorkLimit(std::uint64_t coefficient_bytes)
+    : limit_(coefficient_bytes), outer_(current_limit) {
+  current_limit = this;
+}
+GroebnerWorkLimit::~GroebnerWorkLimit() { current_limit = outer_; }
+void GroebnerWorkLimit::count(std::uint64_t bytes) {
+  used_ += bytes;
+  if (outer_ != nullptr) outer_->count(bytes);
+}
 
 std::vector<GiNaC::ex> groebner_basis(const std::vector<GiNaC::ex>& generators,
                                       const std::vector<GiNaC::symbol>& variables, MonomialOrder order,

@@ -42,6 +42,7 @@ if(TARGET singscope::symbolic)
 endif()
 if(TARGET singscope::symbolic)
   singscope_add_test(number_field SOURCES test_number_field.cpp LIBS singscope::symbolic)
+  singscope_add_test(interval_genericity SOURCES test_interval_genericity.cpp LIBS singscope::symbolic)
   singscope_add_test(factor_real_zeros SOURCES test_factor_real_zeros.cpp
                      LIBS singscope::symbolic singscope::manipulators)
 endif()
