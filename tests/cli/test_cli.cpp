@@ -3,6 +3,8 @@
 #define BOOST_TEST_MODULE cli
 #include <boost/test/unit_test.hpp>
 
+#include <unistd.h>
+
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -27,7 +29,7 @@ std::string slurp(const std::filesystem::path& p) {
   return os.str();
 }
 
-const std::filesystem::path scratch = std::filesystem::temp_directory_path() / "singscope-test-cli";
+const std::filesystem::path scratch = std::filesystem::temp_directory_path() / ("singscope-test-cli-" + std::to_string(::getpid()));
 
 /// Runs `singscope <args>` (args are passed through the shell as written), stdin from `input`.
 Run run(const std::string& args, const std::string& input = "") {

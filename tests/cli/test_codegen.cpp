@@ -8,6 +8,8 @@
 
 #include <Eigen/LU>
 #include <boost/test/unit_test.hpp>
+
+#include <unistd.h>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -28,7 +30,7 @@ using namespace singscope;
 namespace {
 
 const std::filesystem::path scratch =
-    std::filesystem::temp_directory_path() / "singscope-test-codegen";
+    std::filesystem::temp_directory_path() / ("singscope-test-codegen-" + std::to_string(::getpid()));
 
 int shell(const std::string& command, std::string* output = nullptr) {
   const auto out = scratch / "shell.out";

@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 
 #include <boost/test/unit_test.hpp>
+
+#include <unistd.h>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -28,7 +30,7 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 const std::filesystem::path scratch =
-    std::filesystem::temp_directory_path() / "singscope-test-path-cli";
+    std::filesystem::temp_directory_path() / ("singscope-test-path-cli-" + std::to_string(::getpid()));
 
 Run run(const std::string& args) {
   std::filesystem::create_directories(scratch);

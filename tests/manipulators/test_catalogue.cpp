@@ -4,6 +4,8 @@
 #define BOOST_TEST_MODULE catalogue
 #include <boost/test/unit_test.hpp>
 
+#include <unistd.h>
+
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -342,7 +344,7 @@ BOOST_AUTO_TEST_CASE(unknown_names_list_close_ones) {
 }
 
 BOOST_AUTO_TEST_CASE(a_path_wins_over_a_built_in_name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "singscope-test-catalogue";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("singscope-test-catalogue-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::filesystem::path old = std::filesystem::current_path();
   std::filesystem::current_path(dir);
