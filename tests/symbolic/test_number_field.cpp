@@ -198,3 +198,49 @@ BOOST_AUTO_TEST_CASE(an_offset_of_pi_over_6_shifts_the_exact_witness) {
   BOOST_TEST(transcendental.witness.at(1).text == "-pi/2-3/10");
   BOOST_TEST(std::abs(transcendental.witness.at(1).value - (-std::numbers::pi / 2 - 0.3)) < 1e-12);
 }
+
+BOOST_AUTO_TEST_CASE(factors_stay_irreducible_over_the_number_field) {
+  // The factors are computed over Q with each constant angle's pair as ring variables, then
+  // evaluated in the field. A factor could still split over the field: the Singular program's
+  // `factorize` over Q(a), a^2 = radicand, on each factor's half-angle numerator says it does not
+  // (the (1 + t^2) denominators are irreducible over these real fields).
+  struct Case {
+    std::string alpha1, alpha2, minpoly;
+    int radicand;
+  };
+  int checked = 0;
+  for (const Case& c : {Case{"pi/4", "pi/2", "a^2-2", 2}, Case{"pi/4", "-pi/4", "a^2-2", 2},
+                        Case{"pi/6", "pi/2", "a^2-3", 3}, Case{"pi/3", "2*pi/3", "a^2-3", 3},
+                        Case{"3*pi/4", "0", "a^2-2", 2}}) {
+    Arm arm(three_r(c.alpha1, c.alpha2, true));
+    GiNaC::exmap constants;
+    for (const auto& t : arm.ring.trig_variables())
+      if (t.joint < 0 && t.algebraic) {
+        constants[t.cos] = t.algebraic->first;
+        constants[t.sin] = t.algebraic->second;
+      }
+    const GiNaC::symbol a("a");
+    for (const auto& f : arm.det.factors) {
+      ex e = f.expression.subs(constants).expand().subs(GiNaC::exmap{{GiNaC::sqrt(ex(c.radicand)), a}}).expand();
+      if (!e.has(a)) continue;
+      std::vector<GiNaC::symbol> ts;
+      for (int j = 0; j < arm.ring.joints(); ++j) {
+        const auto* p = arm.ring.joint_pair(j);
+        const GiNaC::symbol t("t" + std::to_string(j + 1));
+        ts.push_back(t);
+        e = e.subs(GiNaC::exmap{{p->cos, (1 - t * t) / (1 + t * t)}, {p->sin, 2 * t / (1 + t * t)}});
+      }
+      const ex numerator = GiNaC::numer(GiNaC::normal(e)).expand();
+      std::ostringstream script;
+      script << "ring r = (0,a),(t1,t2,t3),dp;\nminpoly = " << c.minpoly << ";\npoly f = " << numerator
+             << ";\nlist L = factorize(f);\nint n = 0;\nfor (int i = 1; i <= size(L[1]); i++) {\n"
+             << "  if (deg(L[1][i]) > 0 && L[1][i] != t1^2+1 && L[1][i] != t2^2+1 && L[1][i] != t3^2+1) "
+                "{ n = n + L[2][i]; }\n}\nprint(n);\nquit;\n";
+      const std::string out = singscope::testing::run_singular(script.str());
+      BOOST_TEST_INFO("factor " << symbolic::to_text(f.display) << "; Singular:\n" << script.str() << out);
+      BOOST_TEST(out.substr(0, out.find('\n')) == "1");
+      ++checked;
+    }
+  }
+  BOOST_TEST(checked >= 4);
+}
