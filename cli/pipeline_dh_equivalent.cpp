@@ -65,13 +65,6 @@ double largest_difference(const Chain& chain, const DhEquivalent& e, bool orient
   return largest;
 }
 
-std::string short_number(double v) {
-  std::ostringstream os;
-  os.precision(2);
-  os << v;
-  return os.str();
-}
-
 JointReport row_report(const Joint& j) {
   return {std::string(to_string(j.type)), j.variable, number_text(j.dh.a), number_text(j.dh.alpha), number_text(j.dh.d),
           number_text(j.dh.theta), number_text(j.limits.lo).text, number_text(j.limits.hi).text};
@@ -99,14 +92,14 @@ void add_equivalent_dh(ManipulatorReport& m, const Chain& chain) {
     try {
       const double largest = largest_difference(chain, e, orientation);
       if (!(largest <= equivalence_tolerance)) {
-        r.why_not = "the computed table does not reproduce the chain (difference " + short_number(largest) +
+        r.why_not = "the computed table does not reproduce the chain (difference " + short_number(largest, 2) +
                     " at a random configuration); this is a bug, please report it with the input";
         m.equivalent_dh.push_back(std::move(r));
         continue;
       }
       r.check = std::string("the same tool ") + (orientation ? "pose" : "position") + " and Jacobian as the chain at " +
                 std::to_string(equivalence_configurations) +
-                " random configurations after the joint-offset map (largest difference " + short_number(largest) +
+                " random configurations after the joint-offset map (largest difference " + short_number(largest, 2) +
                 "), so the same det J and singularity functions";
     } catch (const std::exception& err) {
       r.why_not = std::string("the table could not be checked numerically: ") + err.what();

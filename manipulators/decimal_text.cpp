@@ -28,4 +28,11 @@ std::string to_decimal_string(const GiNaC::ex& e) {
   return (v.is_negative() ? "-" : "") + digits;
 }
 
+std::string short_number(double v, int significant) {
+  std::ostringstream os;
+  os.precision(significant);
+  os << v;
+  return os.str();
+}
+
 }  // namespace singscope

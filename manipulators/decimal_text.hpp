@@ -16,4 +16,7 @@ std::string to_decimal_string(const GiNaC::ex& e);
 /// Most digits after the decimal point to_decimal_string writes.
 inline constexpr int max_decimal_digits = 30;
 
+/// A double in messages ("a residual of 3.2e-07"): `significant` digits, shortest form.
+std::string short_number(double v, int significant);
+
 }  // namespace singscope

@@ -3,6 +3,7 @@
 // not algebraic (a URDF rpy such as 0.3), a pair of symbols c, s with c^2 + s^2 = 1. Treating those
 // pairs as independent is sound for "is zero" (a symbolic zero is a zero); "is not zero" is
 // confirmed numerically at 50 digits, and a value that is neither is a reason, not a guess.
+#include "manipulators/decimal_text.hpp"
 #include "manipulators/dh_equivalent.hpp"
 
 #include <algorithm>
@@ -40,13 +41,6 @@ bool symbol_free(const ex& e) {
   for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
     if (GiNaC::is_a<GiNaC::symbol>(*it)) return false;
   return true;
-}
-
-std::string short_number(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
 }
 
 /// sqrt(q) for a positive rational q as f * sqrt(m), m an integer without square factors up to
@@ -167,7 +161,7 @@ class Field {
     if (GiNaC::is_a<numeric>(n)) return false;
     const auto [v, scale] = evaluate(n.numer());
     if (std::abs(v) > 1e-30 * std::max(1.0, scale)) return false;
-    throw NoExact("whether " + what + " is zero cannot be decided exactly (it is " + short_number(v) +
+    throw NoExact("whether " + what + " is zero cannot be decided exactly (it is " + short_number(v, 6) +
                   " numerically, but not zero identically when the input's angles are independent)");
   }
 
@@ -197,7 +191,7 @@ class Field {
       const ex r = nf(*rn / *rd);
       return value(r) < 0 ? nf(-r) : r;
     }
-    throw NoExact(what + " is " + short_number(std::sqrt(std::max(0.0, value(n)))) + ", the square root of " +
+    throw NoExact(what + " is " + short_number(std::sqrt(std::max(0.0, value(n))), 6) + ", the square root of " +
                   to_expression_string(output(n)) + ", which has no exact form here");
   }
 
@@ -216,7 +210,7 @@ class Field {
     }
     for (const auto& [phi, cs] : candidates())
       if (nf(cn * cs.second - sn * cs.first).is_zero() && value(cn * cs.first + sn * cs.second) > 0) return phi;
-    throw NoExact(what + " is " + short_number(std::atan2(value(sn), value(cn))) +
+    throw NoExact(what + " is " + short_number(std::atan2(value(sn), value(cn)), 6) +
                   " rad, which is no sum of right angles and the input's constant angles, so it has no exact form here");
   }
 
@@ -229,7 +223,7 @@ class Field {
     }
     for (const auto& [phi, cs] : candidates())
       if (nf(c - cs.first).is_zero() && (value(cs.second) > 0) == (sin_sign > 0)) return phi;
-    throw NoExact(what + " (cosine " + short_number(value(c)) +
+    throw NoExact(what + " (cosine " + short_number(value(c), 6) +
                   ") is no sum of right angles and the input's constant angles, so it has no exact form here");
   }
 
@@ -741,7 +735,7 @@ DhEquivalent build(const Chain& chain, Convention conv) {
         } else {
           os << "a rotation without an exact rpy form (R = [";
           for (int a = 0; a < 3; ++a)
-            for (int b = 0; b < 3; ++b) os << (a || b ? (b ? ", " : "; ") : "") << short_number(f.value(residual[a][b]));
+            for (int b = 0; b < 3; ++b) os << (a || b ? (b ? ", " : "; ") : "") << short_number(f.value(residual[a][b]), 6);
           os << "])";
         }
         out.tip_rotation_text = "the tip link's frame is the DH tool frame turned by " + os.str() +

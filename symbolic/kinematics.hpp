@@ -10,7 +10,7 @@
 
 namespace singscope::symbolic {
 
-using Vec3 = std::array<GiNaC::ex, 3>;
+using singscope::Vec3;  // manipulators/chain.hpp
 using Mat3 = std::array<Vec3, 3>;  ///< row-major: m[row][col]
 
 /// A rigid transform x -> R x + p with ring-element entries in normal form.
