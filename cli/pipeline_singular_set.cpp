@@ -6,6 +6,7 @@
 
 #include "cli/pipeline_detail.hpp"
 #include "manipulators/errors.hpp"
+#include "manipulators/to_numeric.hpp"
 #include "symbolic/component_geometry.hpp"
 #include "symbolic/compound_angles.hpp"
 #include "symbolic/singular_set.hpp"
@@ -61,6 +62,12 @@ SingularComponentReport report_of(const symbolic::SingularComponent& c, const Ch
     for (const auto& w : c.witness->values) r.witness[w.joint] = w.text;
   r.witness_exact = c.witness_exact;
   for (int j : c.joints) r.joints.push_back(chain.joints[static_cast<std::size_t>(j)].variable);
+  r.within_limits = c.within_limits;
+  r.limits_method = c.limits_method;
+  if (c.limits_point) {
+    for (const auto& w : c.limits_point->values) r.limits_point[w.joint] = w.text;
+    r.limits_point_exact = c.limits_point->exact;
+  }
   describe(r, c, chain, ring, kin, det);
   return r;
 }
@@ -73,26 +80,41 @@ GenericityReport whole_arm_entry(const symbolic::SingularSet& set, const Singula
   g.part = GenericityPart::whole_arm_codimension;
   g.task = task;
   for (const Joint& j : chain.joints) g.joints.push_back(j.variable);
+  // The offending family: one inside the joint limits first, then one not known to miss them.
+  std::optional<std::size_t> offending;
+  const auto rank_of = [](const std::optional<bool>& within) {
+    return within ? (*within ? 0 : 2) : 1;
+  };
   for (std::size_t i = 0; i < set.components.size(); ++i) {
     const auto& c = set.components[i];
-    if (c.real.value_or(false) && c.witness && c.codimension < c.expected_codimension) {
-      g.verdict = VerdictKind::non_generic;
-      g.witness = report.components[i].witness;
-      g.witness_rank = c.rank_on_component;
-      g.method = "the singular-set family " +
-                 [&] {
-                   std::string eq;
-                   for (const auto& e : report.components[i].equations)
-                     eq += (eq.empty() ? "" : ", ") + e + " = 0";
-                   return eq;
-                 }() +
-                 " has codimension " + std::to_string(c.codimension) + ", below the " +
-                 std::to_string(c.expected_codimension) + " Pai & Leu's count gives a generic " +
-                 std::to_string(set.rows) + " x " + std::to_string(set.cols) +
-                 " Jacobian at rank " + std::to_string(c.rank_on_component) +
-                 " (dimension by Groebner basis, witness checked)";
-      break;
+    if (!c.real.value_or(false) || !c.witness || c.codimension >= c.expected_codimension) continue;
+    if (!offending || rank_of(c.within_limits) < rank_of(set.components[*offending].within_limits))
+      offending = i;
+  }
+  if (offending) {
+    const std::size_t i = *offending;
+    const auto& c = set.components[i];
+    g.verdict = VerdictKind::non_generic;
+    g.witness = report.components[i].witness;
+    g.witness_rank = c.rank_on_component;
+    if (c.within_limits == std::optional<bool>(true) && c.limits_point) {
+      g.witness = report.components[i].limits_point;
+      g.witness_rank = c.limits_point_rank;
     }
+    g.witness_inside_limits = c.within_limits;
+    g.method = "the singular-set family " +
+               [&] {
+                 std::string eq;
+                 for (const auto& e : report.components[i].equations)
+                   eq += (eq.empty() ? "" : ", ") + e + " = 0";
+                 return eq;
+               }() +
+               " has codimension " + std::to_string(c.codimension) + ", below the " +
+               std::to_string(c.expected_codimension) + " Pai & Leu's count gives a generic " +
+               std::to_string(set.rows) + " x " + std::to_string(set.cols) + " Jacobian at rank " +
+               std::to_string(c.rank_on_component) +
+               " (dimension by Groebner basis, witness checked)" +
+               (c.limits_method.empty() ? std::string() : "; joint limits: " + c.limits_method);
   }
   if (g.verdict != VerdictKind::non_generic) {
     g.verdict = VerdictKind::undecided;
@@ -126,6 +148,8 @@ void add_singular_set(Analysis& a, const Chain& chain, const symbolic::TrigRing&
   symbolic::SingularSetOptions options;
   options.values = chain.parameter_values();
   options.deadline = deadline;
+  for (const Joint& j : chain.joints)
+    options.limits.emplace_back(to_double(j.limits.lo, chain), to_double(j.limits.hi, chain));
   symbolic::SingularSet set;
   try {
     set = symbolic::singular_set(symbolic::minors_jacobian(kin, det.rows), ring, options);

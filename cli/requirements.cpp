@@ -30,6 +30,50 @@ std::string conditions_text(const std::vector<std::string>& c) {
   return s;
 }
 
+std::string family_name(const SingularSetReport& s, std::size_t i) {
+  std::string eq;
+  for (const auto& e : s.components[i].equations) eq += (eq.empty() ? "" : ", ") + e + " = 0";
+  return "family F" + std::to_string(i + 1) + " (" + eq + ")";
+}
+
+/// A non-square arm inside its limits: it holds when no family of the singular set meets them
+/// (each proved); a family inside them is non-generic there when it is thinner than Pai & Leu's
+/// count, and otherwise undecided (transversality is not tested).
+void judge_families_within_limits(const SingularSetReport& s, RequirementResult& r) {
+  if (!s.complete) {
+    r.holds = false;
+    r.reasons.push_back("the singular set is incomplete (a work limit stopped it), so families inside the limits may be missing");
+  }
+  std::size_t missing = 0;
+  for (std::size_t i = 0; i < s.components.size(); ++i) {
+    const SingularComponentReport& c = s.components[i];
+    if (c.within_limits == std::optional<bool>(false)) {
+      ++missing;
+      continue;
+    }
+    r.holds = false;
+    if (!c.within_limits) {
+      r.reasons.push_back("not known whether " + family_name(s, i) + " meets the joint limits" +
+                          (c.limits_method.empty() ? std::string(" (not tested)") : ": " + c.limits_method));
+      continue;
+    }
+    std::string at;
+    for (const auto& [k, v] : c.limits_point) at += " " + k + " = " + v;
+    if (c.codimension < c.expected_codimension)
+      r.reasons.push_back(family_name(s, i) + " is non-generic (codimension " + std::to_string(c.codimension) + ", below the expected " +
+                          std::to_string(c.expected_codimension) + ") and meets the joint limits (at" + at + ")");
+    else
+      r.reasons.push_back(family_name(s, i) + " meets the joint limits (at" + at +
+                          "); its codimension is the expected one, but transversality is not tested, so genericity there is undecided");
+  }
+  if (r.holds)
+    r.reasons.push_back("no family of the singular set meets the joint limits (" + std::to_string(missing) + " of " +
+                        std::to_string(s.components.size()) + " proved to miss them)");
+  else if (missing > 0)
+    r.reasons.push_back(std::to_string(missing) + " of " + std::to_string(s.components.size()) +
+                        " families are proved to miss the joint limits");
+}
+
 }  // namespace
 
 RequirementResult judge(const std::string& requirement, const Analysis& a) {
@@ -88,6 +132,10 @@ RequirementResult judge(const std::string& requirement, const Analysis& a) {
     }
   } else if (requirement == "generic-within-limits") {
     for (const GenericityReport& g : a.genericity) {
+      if (g.part == GenericityPart::whole_arm_codimension && a.singular_set) {
+        judge_families_within_limits(*a.singular_set, r);
+        continue;
+      }
       if (g.verdict == VerdictKind::non_generic && g.witness_inside_limits.value_or(true)) {
         r.holds = false;
         r.reasons.push_back(joint_list(g) + " has a non-genericity witness inside the joint limits" +

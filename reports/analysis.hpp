@@ -151,6 +151,12 @@ struct SingularComponentReport {
   FactorClass klass = FactorClass::coupled;
   std::string meaning;           ///< in words
   std::vector<std::string> joints;
+  /// Whether the family meets the joint limits: true (limits_point is a real point of it inside
+  /// them), false (proved that none lies inside), nullopt (not known, or not tested).
+  std::optional<bool> within_limits;
+  std::string limits_method;  ///< how within_limits was decided, or why not
+  std::map<std::string, std::string> limits_point;  ///< variable -> value, expression syntax
+  bool limits_point_exact = false;
 };
 
 /// {q : rank J(q) < min(rows, columns)} for a non-square J, as families (docs/singular-set.md).

@@ -257,6 +257,13 @@ Json singular_set_json(const SingularSetReport& s, const std::vector<std::string
     out["class"] = std::string(to_string(c.klass));
     out["meaning"] = c.meaning;
     out["joints"] = strings(c.joints);
+    out["within_limits"] = c.within_limits ? Json(*c.within_limits) : Json(nullptr);
+    out["limits_method"] = c.limits_method;
+    if (!c.limits_point.empty()) {
+      out["limits_point"] =
+          variable_map(c.limits_point, variables, [](const std::string& v) { return Json(v); });
+      out["limits_point_exact"] = c.limits_point_exact;
+    }
     components.push_back(out);
   }
   return Json{{"rank", s.rank}, {"complete", s.complete}, {"method", s.method}, {"components", components}};
@@ -682,6 +689,13 @@ SingularSetReport read_singular_set(const Node& node) {
     c.klass = read_class(item.at("class"));
     c.meaning = item.string_or("meaning");
     c.joints = item.strings_or("joints");
+    if (item.has("within_limits") && !item.at("within_limits").is_null())
+      c.within_limits = item.at("within_limits").boolean();
+    c.limits_method = item.string_or("limits_method");
+    if (item.has("limits_point"))
+      for (const auto& [name, value] : item.at("limits_point").members())
+        c.limits_point[name] = value.string();
+    c.limits_point_exact = item.has("limits_point_exact") && item.at("limits_point_exact").boolean();
     s.components.push_back(std::move(c));
   }
   return s;

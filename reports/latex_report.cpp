@@ -441,8 +441,8 @@ void singular_set_section(std::string& out, const Analysis& a) {
   if (!a.singular_set) return;
   const SingularSetReport& s = *a.singular_set;
   out += "\\section{Singular set}\n" + escape(detail::singular_set_summary(s)) + "\n\n";
-  out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{llrrrrll}\n\\toprule\n";
-  out += tex_row({"family", "equations", "dim.", "codim.", "expected", "rank", "real", "class"}) + "\\midrule\n";
+  out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{llrrrrlll}\n\\toprule\n";
+  out += tex_row({"family", "equations", "dim.", "codim.", "expected", "rank", "real", "in limits", "class"}) + "\\midrule\n";
   for (std::size_t i = 0; i < s.components.size(); ++i) {
     const auto& c = s.components[i];
     std::vector<std::string> eq;
@@ -450,7 +450,7 @@ void singular_set_section(std::string& out, const Analysis& a) {
     out += tex_row({"$F_{" + std::to_string(i + 1) + "}$", join(eq, ", "), std::to_string(c.dimension),
                     std::to_string(c.codimension), std::to_string(c.expected_codimension),
                     std::to_string(c.rank_on_component), escape(detail::component_real_text(c)),
-                    escape(std::string(to_string(c.klass)))});
+                    escape(detail::component_limits_text(c)), escape(std::string(to_string(c.klass)))});
   }
   out += "\\bottomrule\n\\end{tabular}\n\\caption{Families where $J$ loses rank; expected codimension "
          "$(\\mathrm{rows}-r)(\\mathrm{columns}-r)$ (Pai \\& Leu, Prop.~1).}\n\\end{table}\n";
@@ -458,8 +458,10 @@ void singular_set_section(std::string& out, const Analysis& a) {
   for (std::size_t i = 0; i < s.components.size(); ++i) {
     const auto& c = s.components[i];
     const std::string w = detail::component_witness_text(c, a.manipulator.variables);
+    const std::string l = detail::component_limits_sentence(c, a.manipulator.variables);
     out += "\\item $F_{" + std::to_string(i + 1) + "}$: " + escape(c.meaning) +
-           (w.empty() ? std::string() : " Witness" + std::string(c.witness_exact ? " (exact)" : "") + ": " + tt(w) + ".") + "\n";
+           (w.empty() ? std::string() : " Witness" + std::string(c.witness_exact ? " (exact)" : "") + ": " + tt(w) + ".") +
+           (l.empty() ? std::string() : " " + escape(l) + ".") + "\n";
   }
   if (!s.method.empty()) out += "\\item method: " + escape(s.method) + "\n";
   out += "\\end{itemize}\n\n";

@@ -260,18 +260,21 @@ void singular_set_section(std::string& out, const Analysis& a) {
   if (!a.singular_set) return;
   const SingularSetReport& s = *a.singular_set;
   out += "## Singular set\n\n" + prose(detail::singular_set_summary(s)) + "\n\n";
-  out += row({"family", "equations", "dimension", "codimension", "expected", "rank", "real", "class", "witness"}) + rule(9);
+  out += row({"family", "equations", "dimension", "codimension", "expected", "rank", "real", "in limits", "class", "witness"}) +
+         rule(10);
   for (std::size_t i = 0; i < s.components.size(); ++i) {
     const auto& c = s.components[i];
     const std::string w = detail::component_witness_text(c, a.manipulator.variables);
     out += row({"F" + std::to_string(i + 1), join(codes(c.equations), ", "), std::to_string(c.dimension),
                 std::to_string(c.codimension), std::to_string(c.expected_codimension),
-                std::to_string(c.rank_on_component), detail::component_real_text(c),
+                std::to_string(c.rank_on_component), detail::component_real_text(c), detail::component_limits_text(c),
                 prose(std::string(to_string(c.klass))), w.empty() ? "—" : code(w) + (c.witness_exact ? " (exact)" : "")});
   }
   out += "\n";
-  for (std::size_t i = 0; i < s.components.size(); ++i)
-    out += "- F" + std::to_string(i + 1) + ": " + prose(s.components[i].meaning) + "\n";
+  for (std::size_t i = 0; i < s.components.size(); ++i) {
+    const std::string l = detail::component_limits_sentence(s.components[i], a.manipulator.variables);
+    out += "- F" + std::to_string(i + 1) + ": " + prose(s.components[i].meaning) + (l.empty() ? "" : "; " + prose(l)) + "\n";
+  }
   if (!s.method.empty()) out += "- method: " + prose(s.method) + "\n";
   out += "\n";
 }

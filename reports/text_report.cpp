@@ -171,12 +171,12 @@ void singular_set_section(std::string& out, const Analysis& a) {
   if (!a.singular_set) return;
   const SingularSetReport& s = *a.singular_set;
   out += "\nSingular set\n  " + detail::singular_set_summary(s) + "\n";
-  std::vector<std::vector<std::string>> rows{{"", "dim", "codim", "expected", "rank", "real", "class"}};
+  std::vector<std::vector<std::string>> rows{{"", "dim", "codim", "expected", "rank", "real", "in limits", "class"}};
   for (std::size_t i = 0; i < s.components.size(); ++i) {
     const auto& c = s.components[i];
     rows.push_back({"F" + std::to_string(i + 1), std::to_string(c.dimension), std::to_string(c.codimension),
                     std::to_string(c.expected_codimension), std::to_string(c.rank_on_component),
-                    detail::component_real_text(c), std::string(to_string(c.klass))});
+                    detail::component_real_text(c), detail::component_limits_text(c), std::string(to_string(c.klass))});
   }
   out += detail::aligned_table(rows, "  ");
   for (std::size_t i = 0; i < s.components.size(); ++i) {
@@ -184,6 +184,8 @@ void singular_set_section(std::string& out, const Analysis& a) {
     out += "  F" + std::to_string(i + 1) + ": " + join(c.equations, " = 0, ") + " = 0\n      " + c.meaning + "\n";
     const std::string w = detail::component_witness_text(c, a.manipulator.variables);
     if (!w.empty()) out += "      witness" + std::string(c.witness_exact ? " (exact)" : "") + ": " + w + "\n";
+    const std::string l = detail::component_limits_sentence(c, a.manipulator.variables);
+    if (!l.empty()) out += "      " + l + "\n";
   }
   if (!s.method.empty()) out += "  method: " + s.method + "\n";
 }

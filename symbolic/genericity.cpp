@@ -2,6 +2,7 @@
 // (genericity.hpp states the method; the rule: no verdict without a reason).
 #include "symbolic/genericity.hpp"
 #include "symbolic/factor_real_zeros.hpp"
+#include "symbolic/real_zero_in_limits.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -1395,6 +1396,19 @@ RealZeroSearch search_real_zero(const std::vector<ex>& generators, const std::ve
     if (!in_pair) slices.push_back(SliceVariable{false, {}, {}, v});
   }
   const RealSearch r = find_real_point(generators, variables, slices, budget, deadline);
+  RealZeroSearch out;
+  out.status = r.status == RealSearch::Status::found  ? RealZeroSearch::Status::found
+               : r.status == RealSearch::Status::none ? RealZeroSearch::Status::none
+                                                      : RealZeroSearch::Status::unknown;
+  out.reason = r.reason;
+  out.point = r.point;
+  out.exact = r.exact;
+  return out;
+}
+
+RealZeroSearch search_real_zero_in_limits(const std::vector<ex>& generators, const std::vector<symbol>& variables,
+                                          const std::vector<GenericityJoint>& joints, int budget, Deadline deadline) {
+  const RealSearch r = real_point_inside(generators, variables, joints, budget, deadline);
   RealZeroSearch out;
   out.status = r.status == RealSearch::Status::found  ? RealZeroSearch::Status::found
                : r.status == RealSearch::Status::none ? RealZeroSearch::Status::none

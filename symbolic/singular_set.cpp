@@ -17,6 +17,7 @@
 #include "symbolic/expression_text.hpp"
 #include "symbolic/polynomial_factors.hpp"
 #include "symbolic/real_roots.hpp"
+#include "symbolic/real_zero_in_limits.hpp"
 #include "symbolic/trig_factorization.hpp"
 
 namespace singscope::symbolic {
@@ -337,10 +338,12 @@ double coefficient_scale(const ex& e, const Variables& v) {
 }
 
 /// Gauss-Newton in the joint angles on `eqs` with `fixed` joints held: a numeric real point.
-std::optional<std::vector<double>> solve_numeric(const std::vector<ex>& given,
-                                                 const std::vector<int>& open, const Variables& v,
-                                                 const std::vector<double>& start,
-                                                 const TrigRing& ring, std::mt19937_64& rng) {
+/// Starting angles of the open joints are drawn from `ranges` (per joint) when given, else from
+/// [-pi, pi].
+std::optional<std::vector<double>> solve_numeric(
+    const std::vector<ex>& given, const std::vector<int>& open, const Variables& v,
+    const std::vector<double>& start, const TrigRing& ring, std::mt19937_64& rng,
+    const std::vector<std::pair<double, double>>* ranges = nullptr, int attempts = 8) {
   // Each equation square-free (a double root stalls Newton) and scaled to largest coefficient 1.
   exmap ones;
   for (const auto& x : v.all) ones[x] = 1;
@@ -378,10 +381,14 @@ std::optional<std::vector<double>> solve_numeric(const std::vector<ex>& given,
     }
     return m;
   };
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  for (int attempt = 0; attempt < 8; ++attempt) {
+  for (int attempt = 0; attempt < attempts; ++attempt) {
     std::vector<double> q = start;
-    for (int j : open) q[static_cast<std::size_t>(j)] = angle(rng);
+    for (int j : open) {
+      const auto idx = static_cast<std::size_t>(j);
+      std::uniform_real_distribution<double> angle(ranges ? (*ranges)[idx].first : -M_PI,
+                                                   ranges ? (*ranges)[idx].second : M_PI);
+      q[idx] = angle(rng);
+    }
     for (int iteration = 0; iteration < 60; ++iteration) {
       const exmap m = point_of(q);
       Eigen::VectorXd f(static_cast<Eigen::Index>(eqs.size()));
@@ -460,6 +467,7 @@ struct WitnessSearch {
   Work& work;
   std::mt19937_64& rng;
   const std::vector<std::string>& names;
+  const SingularSetOptions& options;
 
   /// A slice of V(eqs): values for the fixed joints, the joints left open, its dimension.
   struct Slice {
@@ -701,6 +709,245 @@ struct WitnessSearch {
   }
 };
 
+/// Joint limits of the families (SingularSetOptions::limits): a real point of a family inside
+/// them, or the proof that there is none.
+struct LimitsSearch {
+  WitnessSearch& search;
+  const std::vector<std::pair<double, double>>& limits;
+
+  bool revolute(int j) const { return search.v.pair[static_cast<std::size_t>(j)].has_value(); }
+
+  /// x in [lo - slack, hi + slack] (a revolute joint's value modulo 2 pi); a negative slack asks
+  /// for a margin.
+  bool inside(int j, double x, double slack) const {
+    const auto [lo, hi] = limits[static_cast<std::size_t>(j)];
+    const int turns = revolute(j) ? 3 : 0;
+    for (int k = -turns; k <= turns; ++k) {
+      const double y = x + 2 * M_PI * k;
+      if (y >= lo - slack && y <= hi + slack) return true;
+    }
+    return false;
+  }
+
+  /// An exact value of joint j inside its limits: 0 when allowed, else a rational angle (or
+  /// length) near the middle of the range.
+  void free_value(int j, exmap& into) const {
+    const auto idx = static_cast<std::size_t>(j);
+    const auto [lo, hi] = limits[idx];
+    const double mid = 0.5 * (lo + hi);
+    for (long den : {1L, 1000L, 1000000L}) {
+      if (revolute(j)) {
+        const numeric t =
+            den == 1 ? numeric(0) : numeric(std::lround(std::tan(mid / 2) * den), den);
+        const auto [c, sn] = rational_angle(t);
+        if (!inside(j, std::atan2(sn.to_double(), c.to_double()), -1e-9)) continue;
+        into[search.v.pair[idx]->first] = c;
+        into[search.v.pair[idx]->second] = sn;
+        return;
+      }
+      const numeric x = den == 1 ? numeric(0) : numeric(std::lround(mid * den), den);
+      if (!inside(j, x.to_double(), -1e-9)) continue;
+      into[*search.v.plain[idx]] = x;
+      return;
+    }
+    // A range narrower than 1e-6: its lower end, as a rational.
+    if (revolute(j)) {
+      into[search.v.pair[idx]->first] = exact_rational(std::cos(lo));
+      into[search.v.pair[idx]->second] = exact_rational(std::sin(lo));
+    } else {
+      into[*search.v.plain[idx]] = exact_rational(lo);
+    }
+  }
+
+  /// The configuration with the family's joints from `found` and the other joints inside their
+  /// limits; exact joints (rational cos and sin with c^2 + s^2 = 1, or rational lengths given
+  /// as such) are written exactly, the others with 17 digits.
+  SingularWitness point_of(const exmap& found, const std::vector<int>& involved) const {
+    SingularWitness w;
+    w.exact = true;
+    for (int j = 0; j < search.ring.joints(); ++j) {
+      const auto idx = static_cast<std::size_t>(j);
+      const bool in = std::find(involved.begin(), involved.end(), j) != involved.end();
+      exmap here;
+      if (in) {
+        if (revolute(j)) {
+          here[search.v.pair[idx]->first] = found.at(search.v.pair[idx]->first);
+          here[search.v.pair[idx]->second] = found.at(search.v.pair[idx]->second);
+        } else {
+          here[*search.v.plain[idx]] = found.at(*search.v.plain[idx]);
+        }
+      } else {
+        free_value(j, here);
+      }
+      for (const auto& [sym, value] : here) w.point[sym] = value;
+      if (revolute(j)) {
+        const numeric c = GiNaC::ex_to<numeric>(here.at(search.v.pair[idx]->first));
+        const numeric sn = GiNaC::ex_to<numeric>(here.at(search.v.pair[idx]->second));
+        // The angle in the joint's range (atan2 gives (-pi, pi]; a range such as the Panda's
+        // q6 in [-0.0175, 3.7525] may need + 2 pi).
+        const double principal = std::atan2(sn.to_double(), c.to_double());
+        int turns = 0;
+        const auto [lo, hi] = limits[idx];
+        for (int k : {0, 1, -1})
+          if (principal + 2 * M_PI * k >= lo - 1e-12 && principal + 2 * M_PI * k <= hi + 1e-12) {
+            turns = k;
+            break;
+          }
+        const double q = principal + 2 * M_PI * turns;
+        w.q.push_back(q);
+        const bool exact = (c * c + sn * sn - 1).is_zero() && (!in || exact_joint(found, j));
+        w.exact = w.exact && exact;
+        const std::string shift = turns == 0 ? "" : turns > 0 ? " + 2*pi" : " - 2*pi";
+        w.values.push_back({search.names[idx],
+                            exact ? angle_text(c, sn) + shift : to_decimal(exact_rational(q), 17),
+                            exact, q});
+      } else {
+        const numeric x = GiNaC::ex_to<numeric>(here.at(*search.v.plain[idx]));
+        const bool exact = !in || exact_joint(found, j);
+        w.exact = w.exact && exact;
+        w.q.push_back(x.to_double());
+        w.values.push_back(
+            {search.names[idx], exact ? to_text(x) : to_decimal(x, 17), exact, x.to_double()});
+      }
+    }
+    return w;
+  }
+
+  /// Set by the caller for each candidate: which joints of `found` are exact.
+  std::set<int> exact_joints;
+  bool exact_joint(const exmap&, int j) const { return exact_joints.count(j) > 0; }
+
+  /// The family's equations vanish at w (exactly at an exact point, else below 1e-10 of their
+  /// largest coefficient) and J has rank below full there (exactly at an exact point).
+  bool on_family(SingularComponent& c, const SingularWitness& w, int full) const {
+    for (const auto& e : c.equations) {
+      const ex value = e.subs(w.point).expand();
+      if (w.exact ? !value.is_zero()
+                  : std::abs(to_double(value)) > 1e-10 * coefficient_scale(e, search.v))
+        return false;
+    }
+    c.limits_point_rank = search.rank_at(w);
+    return c.limits_point_rank < full;
+  }
+
+  void settle(SingularComponent& c, int full) {
+    if (limits.empty()) return;
+    if (c.real == std::optional<bool>(false)) {
+      c.within_limits = false;
+      c.limits_method = "the family has no real point";
+      return;
+    }
+    // 1. The witness, if its joints in the equations lie inside (with a margin of 1e-9).
+    if (c.witness) {
+      bool in = true;
+      for (int j : c.joints) in = in && inside(j, c.witness->q[static_cast<std::size_t>(j)], -1e-9);
+      if (in) {
+        exact_joints.clear();
+        if (c.witness->exact) exact_joints.insert(c.joints.begin(), c.joints.end());
+        for (const auto& wv : c.witness->values)
+          if (wv.exact)
+            for (std::size_t j = 0; j < search.names.size(); ++j)
+              if (search.names[j] == wv.joint) exact_joints.insert(static_cast<int>(j));
+        SingularWitness w = point_of(c.witness->point, c.joints);
+        if (on_family(c, w, full)) {
+          c.within_limits = true;
+          c.limits_method = std::string("the family's ") + (w.exact ? "exact" : "numeric") +
+                            " witness lies inside the joint limits (joints the equations do not "
+                            "involve set inside theirs), rank below full checked there";
+          c.limits_point = std::move(w);
+          return;
+        }
+      }
+    }
+    // 2. The exact search: a point inside, or a proof that none is inside.
+    std::vector<symbol> vars;
+    std::vector<ex> generators = c.equations;
+    std::vector<GenericityJoint> joints;
+    for (int j : c.joints) {
+      const auto idx = static_cast<std::size_t>(j);
+      if (revolute(j)) {
+        const auto& [cj, sj] = *search.v.pair[idx];
+        vars.push_back(cj);
+        vars.push_back(sj);
+        generators.push_back(cj * cj + sj * sj - 1);
+        joints.push_back(GenericityJoint::revolute(search.names[idx], cj, sj));
+      } else {
+        vars.push_back(*search.v.plain[idx]);
+        joints.push_back(GenericityJoint::prismatic(search.names[idx], *search.v.plain[idx]));
+      }
+      joints.back().limits = limits[idx];
+    }
+    const RealZeroSearch r = search_real_zero_in_limits(
+        generators, vars, joints, search.options.limits_budget, search.options.deadline);
+    if (r.status == RealZeroSearch::Status::none) {
+      c.within_limits = false;
+      c.limits_method = "no real point of the family lies inside the joint limits: " + r.reason;
+      return;
+    }
+    if (r.status == RealZeroSearch::Status::found) {
+      exact_joints.clear();
+      for (int j : c.joints) {
+        const auto idx = static_cast<std::size_t>(j);
+        bool exact = true;
+        if (revolute(j)) {
+          const numeric cj = GiNaC::ex_to<numeric>(r.point.at(search.v.pair[idx]->first));
+          const numeric sj = GiNaC::ex_to<numeric>(r.point.at(search.v.pair[idx]->second));
+          exact = r.exact || (cj * cj + sj * sj - 1).is_zero();
+        } else {
+          exact = r.exact;
+        }
+        if (exact) exact_joints.insert(j);
+      }
+      SingularWitness w = point_of(r.point, c.joints);
+      if (on_family(c, w, full)) {
+        c.within_limits = true;
+        c.limits_method = std::string("a real point of the family inside the joint limits, ") +
+                          (w.exact ? "exact" : "isolated by Sturm sequences to 1e-45") +
+                          " (slices at values inside the limits), rank below full checked there";
+        c.limits_point = std::move(w);
+        return;
+      }
+    }
+    // 3. Gauss-Newton from starts inside the limits.
+    std::vector<double> start(search.names.size(), 0.0);
+    const int attempts = 24;
+    if (const auto q = solve_numeric(c.equations, c.joints, search.v, start, search.ring,
+                                     search.rng, &limits, attempts)) {
+      bool in = true;
+      for (int j : c.joints) in = in && inside(j, (*q)[static_cast<std::size_t>(j)], -1e-9);
+      if (in) {
+        exmap found;
+        for (int j : c.joints) {
+          const auto idx = static_cast<std::size_t>(j);
+          const double x = (*q)[idx];
+          if (revolute(j)) {
+            found[search.v.pair[idx]->first] = exact_rational(std::cos(x));
+            found[search.v.pair[idx]->second] = exact_rational(std::sin(x));
+          } else {
+            found[*search.v.plain[idx]] = exact_rational(x);
+          }
+        }
+        exact_joints.clear();
+        SingularWitness w = point_of(found, c.joints);
+        if (on_family(c, w, full)) {
+          c.within_limits = true;
+          c.limits_method =
+              "a point of the family inside the joint limits found numerically (Gauss-Newton from "
+              "starts inside the limits; the equations below 1e-10 of their largest coefficient "
+              "and J of rank below full by singular values there); not exact";
+          c.limits_point = std::move(w);
+          return;
+        }
+      }
+    }
+    c.limits_method =
+        "not known whether the family meets the joint limits: " +
+        (r.reason.empty() ? std::string("the exact search found no point") : r.reason) +
+        "; Gauss-Newton from " + std::to_string(attempts) +
+        " starts inside the limits found no point inside them either";
+  }
+};
+
 std::string count_text(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
@@ -736,7 +983,8 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
                 (it->is_equal(t.cos) || it->is_equal(t.sin)))
               throw std::invalid_argument(
                   "singular set: J holds the constant angle " + to_text(t.angle) +
-                  ", whose cosine and sine are not both rational; the decomposition works over the rationals "
+                  ", whose cosine and sine are not both rational; the decomposition works over the "
+                  "rationals "
                   "only (det J and the genericity of square arms are exact over number fields)");
           for (const auto& r : ring.radical_constants())
             if (it->is_equal(r.symbol))
@@ -760,7 +1008,7 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
   }
   Work work(options.max_groebner_bases, options.deadline);
   std::mt19937_64 rng(options.seed);
-  WitnessSearch search{M, ring, v, work, rng, names};
+  WitnessSearch search{M, ring, v, work, rng, names, options};
 
   const std::vector<ex> minors =
       out.rows == out.cols ? std::vector<ex>{determinant(M, ring)} : maximal_minors(M, ring);
@@ -956,6 +1204,13 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
     if (c.rank_on_component >= 0) {
       c.expected_codimension = (out.rows - c.rank_on_component) * (out.cols - c.rank_on_component);
     }
+  }
+  // Joint limits.
+  if (!options.limits.empty()) {
+    if (options.limits.size() != static_cast<std::size_t>(n))
+      throw std::invalid_argument("singular set: one joint limit per joint expected");
+    LimitsSearch limits{search, options.limits, {}};
+    for (auto& c : out.components) limits.settle(c, out.rank);
   }
   std::stable_sort(out.components.begin(), out.components.end(),
                    [](const auto& a, const auto& b) { return a.codimension < b.codimension; });

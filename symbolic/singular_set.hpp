@@ -23,6 +23,10 @@
 //     angles near multiples of pi/2 snapped to exact); the rank of J there is computed exactly
 //     (exact witness) or from singular values, and must be below full (else std::logic_error).
 //     A family with a one-joint equation without real root (Sturm count) is real = false.
+//  6. per family, when joint limits are given: a real point inside them (the witness if it lies
+//     inside; else the exact search of real_zero_in_limits.hpp, which also proves that none lies
+//     inside, e.g. when an eliminant's real roots are all outside a joint's range; else
+//     Gauss-Newton from starts inside the limits), checked by the equations and the rank of J.
 // A family is the zero set of its equations: a union of irreducible components of one dimension
 // (sin q4 = 0 is q4 = 0 and q4 = pi), not proven prime.
 // The work is bounded by a count of Groebner bases (never by time, so a verdict does not depend
@@ -34,6 +38,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "symbolic/determinant.hpp"
@@ -57,8 +62,8 @@ struct SingularWitness {
 struct SingularComponent {
   /// Ring elements whose common zero set is the family (irredundant; normal forms).
   std::vector<GiNaC::ex> equations;
-  int dimension = 0;             ///< in joint space
-  int codimension = 0;           ///< joints - dimension
+  int dimension = 0;    ///< in joint space
+  int codimension = 0;  ///< joints - dimension
   /// (rows - r)(cols - r), r = rank_on_component (Pai & Leu's count; 0 without a witness); a
   /// codimension below it makes the arm non-generic.
   int expected_codimension = 0;
@@ -72,6 +77,13 @@ struct SingularComponent {
   bool witness_exact = false;
   std::vector<int> joints;       ///< 0-based joints the equations involve
   bool codimension_one = false;  ///< a common factor of all maximal minors
+  /// Whether the family meets the joint limits (SingularSetOptions::limits): true with
+  /// `limits_point`, a checked real point of the family inside them; false: proved that no real
+  /// point lies inside (or none at all); nullopt: not known, or no limits were given.
+  std::optional<bool> within_limits;
+  std::string limits_method;  ///< how within_limits was decided, or why it was not
+  std::optional<SingularWitness> limits_point;
+  int limits_point_rank = -1;  ///< rank of J at limits_point (exact where it is exact)
 };
 
 struct SingularSet {
@@ -91,6 +103,11 @@ struct SingularSetOptions {
   int max_groebner_bases = 3000;
   Deadline deadline;
   unsigned seed = 1;  ///< for the random slices of the witness search
+  /// Per joint [lo, hi] (radians, compared modulo 2 pi, or lengths): each family is tested for a
+  /// real point inside (SingularComponent::within_limits). Empty: not tested.
+  std::vector<std::pair<double, double>> limits;
+  /// Most slices the exact search for a point inside the limits may try per family.
+  int limits_budget = 48;
 };
 
 /// The singular set of J (rows x cols ring elements of `ring`, rows != cols or square).

@@ -153,6 +153,23 @@ std::string component_real_text(const SingularComponentReport& c) {
   return *c.real ? "yes" : "no (proved)";
 }
 
+std::string component_limits_text(const SingularComponentReport& c) {
+  if (c.within_limits) return *c.within_limits ? "yes" : "no (proved)";
+  return c.limits_method.empty() ? "not tested" : "not known";
+}
+
+std::string component_limits_sentence(const SingularComponentReport& c,
+                                      const std::vector<std::string>& variables) {
+  if (c.limits_method.empty()) return "";
+  std::string out = "joint limits: " + c.limits_method;
+  if (!c.limits_point.empty()) {
+    std::vector<std::string> w;
+    for (const auto& [name, value] : ordered_entries(c.limits_point, variables)) w.push_back(name + " = " + value);
+    out += "; inside at " + join(w, ", ") + (c.limits_point_exact ? " (exact)" : "");
+  }
+  return out;
+}
+
 std::string singular_set_summary(const SingularSetReport& s) {
   return "Where J has rank below " + std::to_string(s.rank) + ": " + std::to_string(s.components.size()) +
          (s.components.size() == 1 ? " family" : " families") +

@@ -60,6 +60,11 @@ std::string factor_class_text(const FactorReport& f);
 
 /// "yes", "no (proved)", "not found" for SingularComponentReport::real.
 std::string component_real_text(const SingularComponentReport& c);
+/// "yes", "no (proved)", "not known", or "not tested" for SingularComponentReport::within_limits.
+std::string component_limits_text(const SingularComponentReport& c);
+/// One sentence on the joint limits of a family: how it was decided, and the point inside.
+std::string component_limits_sentence(const SingularComponentReport& c,
+                                      const std::vector<std::string>& variables);
 
 /// One sentence introducing the singular set: its rank condition and whether the list is complete.
 std::string singular_set_summary(const SingularSetReport& s);

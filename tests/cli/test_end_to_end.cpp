@@ -120,6 +120,58 @@ BOOST_AUTO_TEST_CASE(five_joint_arm_is_non_generic_by_its_singular_set) {
   BOOST_TEST(c.status == 1, c.out << c.err);
 }
 
+// Joint limits per family: the catalogue Panda's q4 range [-3.0718, -0.0698] stops short of 0, so
+// its two families with q4 = 0 (the stretched offset elbow) are proved to miss the limits, and the
+// one without real points misses them too; the other three meet them, so
+// `--require generic-within-limits` fails on them (transversality untested), naming the count.
+// The youBot's elbow sin(q3) = 0 (non-generic) lies inside its q3 range; with q3 limited to
+// [5deg, 146deg] it misses them (q3 = 0 and q3 = pi are both outside).
+BOOST_AUTO_TEST_CASE(families_are_tested_against_the_joint_limits) {
+  ScratchDir dir("singscope-e2e-limits");
+  const SplitResult r = run_singscope("analyze panda --format json --no-numeric", dir);
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  int missing = 0, meeting = 0;
+  for (const auto& c : j["singular_set"]["components"]) {
+    BOOST_TEST_REQUIRE(c.contains("within_limits"));
+    BOOST_TEST(!c["limits_method"].get<std::string>().empty());
+    bool q4_zero = false;
+    for (const auto& e : c["equations"]) q4_zero = q4_zero || e == "-cos(q4)+1";
+    if (q4_zero) BOOST_TEST(c["within_limits"] == false);
+    if (c["within_limits"] == false) ++missing;
+    if (c["within_limits"] == true) {
+      ++meeting;
+      BOOST_TEST(c.contains("limits_point"));
+    }
+  }
+  BOOST_TEST(missing == 3);
+  BOOST_TEST(meeting == 3);
+  const SplitResult c = run_singscope("check panda --require generic-within-limits --no-numeric", dir);
+  BOOST_TEST(c.status == 1, c.out << c.err);
+  BOOST_TEST(c.out.find("3 of 6 families are proved to miss the joint limits") != std::string::npos, c.out);
+
+  const std::string youbot = quoted(source_dir() / "tests/cli/arms/youbot-arm.yaml");
+  const SplitResult y = run_singscope("check " + youbot + " --require generic-within-limits --no-numeric", dir);
+  BOOST_TEST(y.status == 1, y.out << y.err);
+  BOOST_TEST(y.out.find("family F1 (sin(q3) = 0) is non-generic") != std::string::npos, y.out);
+  std::string text = read_file(source_dir() / "tests/cli/arms/youbot-arm.yaml");
+  const std::string q3 = "limits: [-151deg, 146deg]";
+  BOOST_TEST_REQUIRE(text.find(q3) != std::string::npos);
+  text.replace(text.find(q3), q3.size(), "limits: [5deg, 146deg]");
+  write_file(dir.path() / "youbot-q3.yaml", text);
+  const SplitResult z = run_singscope("analyze " + quoted(dir.path() / "youbot-q3.yaml") + " --format json --no-numeric", dir);
+  BOOST_TEST_REQUIRE(z.status == 0, z.err);
+  const auto jz = nlohmann::json::parse(z.out);
+  const auto& f1 = jz["singular_set"]["components"][0];
+  BOOST_TEST(f1["equations"][0] == "sin(q3)");
+  BOOST_TEST(f1["within_limits"] == false);
+  for (const auto& g : jz["genericity"])
+    if (g["part"] == "whole arm (codimension count)") {
+      BOOST_TEST(g["verdict"] == "non-generic");
+      BOOST_TEST(g["witness_inside_limits"] == false);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(reports_are_identical_from_one_process_to_the_next) {
   ScratchDir dir("singscope-e2e-repeat");
   for (const std::string robot : {"orthogonal3r", "planar2r", "elbow", "delta"}) {

@@ -250,6 +250,10 @@ inline Analysis redundant7() {
   e.klass = FactorClass::elbow;
   e.meaning = "the arm is stretched: shoulder centre, elbow and wrist centre collinear";
   e.joints = {"q4"};
+  e.within_limits = true;
+  e.limits_method = "the family's exact witness lies inside the joint limits";
+  e.limits_point = {{"q1", "0"}, {"q4", "0"}};
+  e.limits_point_exact = true;
   SingularComponentReport sh;
   sh.equations = {"sin(q2)", "cos(q3)"};
   sh.dimension = 5;
@@ -262,6 +266,8 @@ inline Analysis redundant7() {
   sh.klass = FactorClass::wrist;
   sh.meaning = "axes 1 and 3 are collinear";
   sh.joints = {"q2", "q3"};
+  sh.within_limits = false;
+  sh.limits_method = "no real point of the family lies inside the joint limits: q3 stays in [-1, 1]";
   set.components = {e, sh};
   a.singular_set = set;
   GenericityReport whole;

@@ -132,6 +132,13 @@ BOOST_AUTO_TEST_CASE(reading_back_gives_the_same_json) {
   BOOST_TEST(srs.singular_set->components[1].equations[1] == "cos(q3)");
   BOOST_TEST(srs.singular_set->components[0].klass == FactorClass::elbow);
   BOOST_TEST(*srs.singular_set->components[0].real);
+  // Joint limits per family read back: true with its point, false (proved) with the reason.
+  BOOST_TEST((srs.singular_set->components[0].within_limits == std::optional<bool>(true)));
+  BOOST_TEST(srs.singular_set->components[0].limits_point.at("q4") == "0");
+  BOOST_TEST(srs.singular_set->components[0].limits_point_exact);
+  BOOST_TEST((srs.singular_set->components[1].within_limits == std::optional<bool>(false)));
+  BOOST_TEST(srs.singular_set->components[1].limits_method.find("q3 stays") != std::string::npos);
+  BOOST_TEST(srs.singular_set->components[1].limits_point.empty());
   // The parallel key reads back too (it was written but not read).
   const Analysis five_bar = analysis_from_json(render_json(parallel_pair()));
   BOOST_REQUIRE(five_bar.parallel.has_value());

@@ -58,7 +58,14 @@ BOOST_AUTO_TEST_CASE(singular_set_section_in_text_and_markdown) {
   BOOST_TEST(text.find("witness (exact): q1 = 0, q4 = 0") != std::string::npos);
   const std::string md = render_markdown(redundant7());
   BOOST_TEST(md.find("## Singular set") != std::string::npos);
-  BOOST_TEST(md.find("| F2 | `sin(q2)`, `cos(q3)` | 5 | 2 | 2 | 5 | yes | wrist |") != std::string::npos, md);
+  BOOST_TEST(md.find("| F2 | `sin(q2)`, `cos(q3)` | 5 | 2 | 2 | 5 | yes | no (proved) | wrist |") != std::string::npos, md);
+  BOOST_TEST(md.find("| F1 | `sin(q4)` | 6 | 1 | 2 | 5 | yes | yes | elbow |") != std::string::npos, md);
+  // The joint limits per family: how it was decided, and the point inside.
+  BOOST_TEST(text.find("joint limits: the family's exact witness lies inside the joint limits; inside at q1 = 0, q4 = 0 (exact)") !=
+                 std::string::npos,
+             text);
+  BOOST_TEST(text.find("joint limits: no real point of the family lies inside the joint limits: q3 stays in [-1, 1]") !=
+                 std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(text_snapshots) {

@@ -35,6 +35,7 @@ endif()
 if(TARGET test_singular_set)
   add_test(NAME singular_set_panda COMMAND test_singular_set --run_test=panda)
   add_test(NAME singular_set_gen3 COMMAND test_singular_set --run_test=kinova_gen3)
+  add_test(NAME singular_set_panda_limits COMMAND test_singular_set --run_test=panda_joint_limits)
 endif()
 if(TARGET singscope::symbolic)
   singscope_add_test(path_crossings SOURCES test_path_crossings.cpp

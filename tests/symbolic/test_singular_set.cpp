@@ -36,7 +36,8 @@ struct Arm {
   double seconds = 0;
 };
 
-Arm run_chain(Chain chain, std::optional<std::vector<TaskRow>> task = std::nullopt) {
+Arm run_chain(Chain chain, std::optional<std::vector<TaskRow>> task = std::nullopt,
+              bool with_limits = false) {
   Arm a;
   if (task) chain.task = *task;
   a.chain = std::make_unique<Chain>(std::move(chain));
@@ -46,6 +47,9 @@ Arm run_chain(Chain chain, std::optional<std::vector<TaskRow>> task = std::nullo
   const auto t0 = std::chrono::steady_clock::now();
   symbolic::SingularSetOptions options;
   options.values = a.chain->parameter_values();
+  if (with_limits)
+    for (const Joint& j : a.chain->joints)
+      options.limits.emplace_back(to_double(j.limits.lo, *a.chain), to_double(j.limits.hi, *a.chain));
   a.set = symbolic::singular_set(symbolic::minors_jacobian(*a.kin, a.rows), *a.ring, options);
   a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return a;
@@ -615,6 +619,109 @@ BOOST_AUTO_TEST_CASE(panda, *boost::unit_test::disabled()) {
   check_offset_arm(run_chain(builtin("panda")));
 }
 BOOST_AUTO_TEST_CASE(kinova_gen3, *boost::unit_test::disabled()) { check_offset_arm(run(gen3)); }
+
+/// Joint value x inside the chain's limits of joint j (revolute: modulo 2 pi), with `slack`.
+bool inside_limits(const Arm& a, std::size_t j, double x, double slack = 1e-9) {
+  const Joint& joint = a.chain->joints[j];
+  const double lo = to_double(joint.limits.lo, *a.chain), hi = to_double(joint.limits.hi, *a.chain);
+  for (int k = -3; k <= 3; ++k) {
+    const double y = x + (joint.type == JointType::revolute ? 2 * M_PI * k : 0.0);
+    if (y >= lo - slack && y <= hi + slack) return true;
+  }
+  return false;
+}
+
+/// Every family said to meet the limits has its limits point inside them (read as a number from
+/// the report text, in the range itself, not modulo 2 pi), singular there by the test's own
+/// numeric Jacobian, and on the family by its equations in doubles.
+void check_limits_points(const Arm& a) {
+  for (const auto& c : a.set.components) {
+    std::string family;
+    for (const auto& e : c.equations) family += symbolic::to_text(e) + "; ";
+    BOOST_TEST_CONTEXT(a.chain->name << " family " << family << ": " << c.limits_method) {
+      BOOST_TEST(!c.limits_method.empty());
+      if (c.within_limits != std::optional<bool>(true)) continue;
+      BOOST_REQUIRE(c.limits_point.has_value());
+      const auto& q = c.limits_point->q;
+      for (std::size_t j = 0; j < q.size(); ++j) {
+        const Joint& joint = a.chain->joints[j];
+        BOOST_TEST(q[j] >= to_double(joint.limits.lo, *a.chain) - 1e-9);
+        BOOST_TEST(q[j] <= to_double(joint.limits.hi, *a.chain) + 1e-9);
+      }
+      BOOST_TEST(relative_sigma_min(numeric_jacobian(a, q)) < 1e-8);
+      for (const auto& e : c.equations)
+        BOOST_TEST(std::abs(FastPolynomial(a, e / coefficient_scale(a, e))(q)) < 1e-9);
+    }
+  }
+}
+
+// The Panda's published limits: q4 in [-3.0718, -0.0698] stops short of 0 (and of -pi), so the
+// families on which q4 = 0 (the stretched offset elbow) miss the limits, provably; the others
+// meet them. Oracle for "miss": the test's own numeric projection finds points of those
+// families, and their q4 is never inside the range.
+BOOST_AUTO_TEST_CASE(panda_joint_limits, *boost::unit_test::disabled()) {
+  Arm a = run_chain(builtin("panda"), std::nullopt, true);
+  BOOST_TEST(a.set.complete);
+  int inside = 0, q4_zero = 0;
+  std::mt19937_64 rng(5);
+  for (const auto& c : a.set.components) {
+    const bool elbow = std::any_of(c.equations.begin(), c.equations.end(), [&](const GiNaC::ex& e) {
+      return symbolic::to_text(e) == "-cos(q4)+1" || symbolic::to_text(e) == "cos(q4)-1";
+    });
+    if (c.real == std::optional<bool>(false)) BOOST_TEST((c.within_limits == std::optional<bool>(false)));
+    if (elbow) {
+      ++q4_zero;
+      BOOST_TEST((c.within_limits == std::optional<bool>(false)), c.limits_method);
+      for (int k = 0; k < 3; ++k) {
+        const auto q = random_point_on(a, c.equations, rng);
+        BOOST_REQUIRE(q.has_value());
+        BOOST_TEST(!inside_limits(a, 3, (*q)[3]));
+      }
+    }
+    if (c.within_limits == std::optional<bool>(true)) ++inside;
+  }
+  BOOST_TEST(q4_zero == 2);
+  BOOST_TEST(inside >= 3);
+  check_limits_points(a);
+}
+
+// The iiwa's published limits (+-170, +-120, +-170, +-120, +-170, +-120, +-175 deg) hold every
+// S-R-S family, the stretched elbow q4 = 0 included; with q4 limited to [10, 120] deg the elbow
+// (q4 = 0 or pi) is proved to miss them and the others still meet them.
+BOOST_AUTO_TEST_CASE(iiwa_joint_limits) {
+  const std::string head = R"(name: LBR iiwa 14 R820 with limits
+convention: standard
+parameters: {d1: 0.36, d3: 0.42, d5: 0.4, d7: 0.126}
+joints:
+  - {type: R, d: d1, alpha: -pi/2, limits: [-170deg, 170deg]}
+  - {type: R, alpha: pi/2, limits: [-120deg, 120deg]}
+  - {type: R, d: d3, alpha: pi/2, limits: [-170deg, 170deg]}
+)";
+  const std::string tail = R"(  - {type: R, d: d5, alpha: -pi/2, limits: [-170deg, 170deg]}
+  - {type: R, alpha: pi/2, limits: [-120deg, 120deg]}
+  - {type: R, d: d7, limits: [-175deg, 175deg]}
+task: spatial
+)";
+  {
+    Arm a = run_chain(parse_dh(head + "  - {type: R, alpha: -pi/2, limits: [-120deg, 120deg]}\n" + tail,
+                               "iiwa.yaml"),
+                      std::nullopt, true);
+    BOOST_TEST(a.set.components.size() == 4u);
+    for (const auto& c : a.set.components) BOOST_TEST((c.within_limits == std::optional<bool>(true)));
+    check_limits_points(a);
+  }
+  {
+    Arm a = run_chain(parse_dh(head + "  - {type: R, alpha: -pi/2, limits: [10deg, 120deg]}\n" + tail,
+                               "iiwa.yaml"),
+                      std::nullopt, true);
+    const auto* elbow = find_component(a, {"sin(q4)"});
+    BOOST_REQUIRE(elbow != nullptr);
+    BOOST_TEST((elbow->within_limits == std::optional<bool>(false)), elbow->limits_method);
+    for (const auto& c : a.set.components)
+      if (&c != elbow) BOOST_TEST((c.within_limits == std::optional<bool>(true)), c.limits_method);
+    check_limits_points(a);
+  }
+}
 
 BOOST_AUTO_TEST_CASE(scara_spatial_task) {
   // 6 x 4 with all axes vertical: wx, wy rows vanish; rank 4 generically, 3 at sin q2 = 0.
