@@ -16,6 +16,7 @@ add_library(singscope_symbolic
   determinant.cpp
   trig_factorization.cpp
   compound_angles.cpp
+  shortest_form.cpp
   singularity_functions.cpp
   singular_set.cpp
   polynomial_factors.cpp

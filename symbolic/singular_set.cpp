@@ -1227,7 +1227,13 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
       "at random angles with rational cosine and sine, ranks "
       "exact at "
       "exact witnesses; " +
-      std::to_string(work.used()) + " Groebner bases";
+      std::to_string(work.used()) +
+      " Groebner bases; each family is the zero set of its equations, a union of components of "
+      "one dimension, not proven irreducible (no prime decomposition is run)";
+  if (!options.limits.empty())
+    out.method +=
+        "; joint limits per family: the witness, else an exact search on slices inside "
+        "the limits (which also proves a miss), else Gauss-Newton from inside them";
   if (!out.complete) {
     out.method += "; the budget of " + std::to_string(options.max_groebner_bases) +
                   " Groebner bases ran out during " + stopped.front() +

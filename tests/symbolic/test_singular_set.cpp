@@ -18,7 +18,9 @@
 #include "manipulators/catalogue.hpp"
 #include "manipulators/dh_file.hpp"
 #include "manipulators/errors.hpp"
+#include "symbolic/compound_angles.hpp"
 #include "symbolic/expression_text.hpp"
+#include "symbolic/shortest_form.hpp"
 #include "symbolic/singular_set.hpp"
 #include "tests/symbolic/analysed_arm.hpp"
 
@@ -49,7 +51,8 @@ Arm run_chain(Chain chain, std::optional<std::vector<TaskRow>> task = std::nullo
   options.values = a.chain->parameter_values();
   if (with_limits)
     for (const Joint& j : a.chain->joints)
-      options.limits.emplace_back(to_double(j.limits.lo, *a.chain), to_double(j.limits.hi, *a.chain));
+      options.limits.emplace_back(to_double(j.limits.lo, *a.chain),
+                                  to_double(j.limits.hi, *a.chain));
   a.set = symbolic::singular_set(symbolic::minors_jacobian(*a.kin, a.rows), *a.ring, options);
   a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return a;
@@ -585,6 +588,8 @@ BOOST_AUTO_TEST_CASE(iiwa_srs_families) {
   BOOST_TEST(a.seconds < 10.0);  // about 0.05 s on one core; loose for sanitizer runs
 }
 
+int check_printed_equations(const Arm& a);
+
 BOOST_AUTO_TEST_CASE(youbot_more_rows_than_joints) {
   // 6 x 5: the rank-4 set. The elbow (sin q3 = 0: links 2 and 3 in line) has codimension 1,
   // below the expected (6 - 4)(5 - 4) = 2.
@@ -598,7 +603,60 @@ BOOST_AUTO_TEST_CASE(youbot_more_rows_than_joints) {
   BOOST_TEST(elbow->expected_codimension == 2);
   BOOST_TEST(a.set.components.size() >= 2u);
   check_numerically(a);
+  check_printed_equations(a);
   BOOST_TEST(check_complete_on_slices(a) > 0);
+}
+
+/// The printed equations (shortest_form) define the same sets: each text, parsed back with the
+/// ordinary expression parser and evaluated in doubles, is a constant multiple of the family's
+/// equation at random joint-space points (the ratio is the same everywhere), and vanishes at
+/// random points of the family found by the test's own projection. Returns how many texts came
+/// out shorter than the plain compound-angle form.
+int check_printed_equations(const Arm& a) {
+  GiNaC::symtab table;
+  GiNaC::exmap angles;
+  for (const Joint& j : a.chain->joints) table[j.variable] = symbol_named(j.variable);
+  GiNaC::parser reader(table, true);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> angle(-3.1, 3.1);
+  int shorter = 0;
+  for (const auto& c : a.set.components) {
+    for (const auto& e : c.equations) {
+      const GiNaC::ex printed = symbolic::shortest_form(e, *a.ring);
+      const std::string text = symbolic::to_text(printed);
+      const std::string plain = symbolic::to_text(symbolic::compact_angles(e, *a.ring));
+      BOOST_TEST(text.size() <= plain.size(), text << " longer than " << plain);
+      shorter += text.size() < plain.size() ? 1 : 0;
+      const GiNaC::ex parsed = reader(text);
+      const auto at = [&](const std::vector<double>& q) {
+        GiNaC::exmap m;
+        for (std::size_t j = 0; j < q.size(); ++j) m[table.at(a.chain->joints[j].variable)] = q[j];
+        const GiNaC::ex v = GiNaC::evalf(parsed.subs(m));
+        BOOST_REQUIRE_MESSAGE(GiNaC::is_a<GiNaC::numeric>(v), text << " evaluates to " << v);
+        return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+      };
+      const FastPolynomial original(a, e);
+      std::optional<double> ratio;
+      for (int k = 0; k < 4; ++k) {
+        std::vector<double> q(a.chain->size());
+        for (auto& x : q) x = angle(rng);
+        const double o = original(q);
+        if (std::abs(o) < 1e-6) continue;
+        const double r = at(q) / o;
+        if (!ratio) ratio = r;
+        BOOST_TEST(std::abs(r - *ratio) <= 1e-9 * std::abs(*ratio),
+                   text << " is not a multiple of " << symbolic::to_text(e));
+      }
+      BOOST_TEST(ratio.has_value());
+      if (c.real != std::optional<bool>(true)) continue;
+      const auto q = random_point_on(a, c.equations, rng);
+      BOOST_REQUIRE(q.has_value());
+      BOOST_TEST(
+          std::abs(at(*q)) < 1e-8 * coefficient_scale(a, e) * (ratio ? std::abs(*ratio) : 1.0),
+          text << " at a point of its family");
+    }
+  }
+  return shorter;
 }
 
 /// Arms with offsets, without published families to compare with: every family is checked
@@ -611,6 +669,7 @@ void check_offset_arm(Arm a) {
   for (const auto& c : a.set.components) BOOST_TEST(c.codimension <= 2);  // Eagon-Northcott
   check_numerically(a, 1);
   BOOST_TEST(check_complete_on_slices(a, 2) > 0);
+  check_printed_equations(a);
 }
 
 // Each its own ctest entry (singular_set_panda, singular_set_gen3), so that every entry stays
@@ -618,7 +677,12 @@ void check_offset_arm(Arm a) {
 BOOST_AUTO_TEST_CASE(panda, *boost::unit_test::disabled()) {
   check_offset_arm(run_chain(builtin("panda")));
 }
-BOOST_AUTO_TEST_CASE(kinova_gen3, *boost::unit_test::disabled()) { check_offset_arm(run(gen3)); }
+BOOST_AUTO_TEST_CASE(kinova_gen3, *boost::unit_test::disabled()) {
+  Arm a = run(gen3);
+  // One Gen3 family prints 10 terms in normal form and 8 with sin(q4)^2 for 1 - cos(q4)^2.
+  BOOST_TEST(check_printed_equations(a) >= 1);
+  check_offset_arm(std::move(a));
+}
 
 /// Joint value x inside the chain's limits of joint j (revolute: modulo 2 pi), with `slack`.
 bool inside_limits(const Arm& a, std::size_t j, double x, double slack = 1e-9) {
@@ -668,7 +732,8 @@ BOOST_AUTO_TEST_CASE(panda_joint_limits, *boost::unit_test::disabled()) {
     const bool elbow = std::any_of(c.equations.begin(), c.equations.end(), [&](const GiNaC::ex& e) {
       return symbolic::to_text(e) == "-cos(q4)+1" || symbolic::to_text(e) == "cos(q4)-1";
     });
-    if (c.real == std::optional<bool>(false)) BOOST_TEST((c.within_limits == std::optional<bool>(false)));
+    if (c.real == std::optional<bool>(false))
+      BOOST_TEST((c.within_limits == std::optional<bool>(false)));
     if (elbow) {
       ++q4_zero;
       BOOST_TEST((c.within_limits == std::optional<bool>(false)), c.limits_method);
@@ -703,17 +768,20 @@ joints:
 task: spatial
 )";
   {
-    Arm a = run_chain(parse_dh(head + "  - {type: R, alpha: -pi/2, limits: [-120deg, 120deg]}\n" + tail,
-                               "iiwa.yaml"),
-                      std::nullopt, true);
+    Arm a =
+        run_chain(parse_dh(head + "  - {type: R, alpha: -pi/2, limits: [-120deg, 120deg]}\n" + tail,
+                           "iiwa.yaml"),
+                  std::nullopt, true);
     BOOST_TEST(a.set.components.size() == 4u);
-    for (const auto& c : a.set.components) BOOST_TEST((c.within_limits == std::optional<bool>(true)));
+    for (const auto& c : a.set.components)
+      BOOST_TEST((c.within_limits == std::optional<bool>(true)));
     check_limits_points(a);
   }
   {
-    Arm a = run_chain(parse_dh(head + "  - {type: R, alpha: -pi/2, limits: [10deg, 120deg]}\n" + tail,
-                               "iiwa.yaml"),
-                      std::nullopt, true);
+    Arm a =
+        run_chain(parse_dh(head + "  - {type: R, alpha: -pi/2, limits: [10deg, 120deg]}\n" + tail,
+                           "iiwa.yaml"),
+                  std::nullopt, true);
     const auto* elbow = find_component(a, {"sin(q4)"});
     BOOST_REQUIRE(elbow != nullptr);
     BOOST_TEST((elbow->within_limits == std::optional<bool>(false)), elbow->limits_method);
