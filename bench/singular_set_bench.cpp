@@ -10,6 +10,7 @@
 
 #include "manipulators/catalogue.hpp"
 #include "manipulators/dh_file.hpp"
+#include "manipulators/to_numeric.hpp"
 #include "symbolic/singular_set.hpp"
 
 namespace {
@@ -59,13 +60,16 @@ joints:
 task: spatial
 )";
 
-void run(benchmark::State& state, Chain chain) {
+void run(benchmark::State& state, Chain chain, bool with_limits = false) {
   symbolic::TrigRing ring(chain);
   symbolic::Kinematics kin(chain, ring);
   const auto rows = symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0));
   const symbolic::ExMatrix J = symbolic::minors_jacobian(kin, rows);
   symbolic::SingularSetOptions options;
   options.values = chain.parameter_values();
+  if (with_limits)
+    for (const Joint& j : chain.joints)
+      options.limits.emplace_back(to_double(j.limits.lo, chain), to_double(j.limits.hi, chain));
   std::size_t families = 0;
   bool complete = true;
   int bases = 0;
@@ -91,6 +95,10 @@ BENCHMARK(panda)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 void gen3_7r(benchmark::State& state) { run(state, parse_dh(gen3, "gen3.yaml")); }
 BENCHMARK(gen3_7r)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The catalogue Panda with its published joint limits: every family also tested against them.
+void panda_with_limits(benchmark::State& state) { run(state, builtin("panda"), true); }
+BENCHMARK(panda_with_limits)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 
