@@ -898,8 +898,38 @@ struct LimitsSearch {
         }
         if (exact) exact_joints.insert(j);
       }
-      SingularWitness w = point_of(r.point, c.joints);
-      if (on_family(c, w, full)) {
+      // A joint with an equation of its own (cos(q5) = 0) takes one of that equation's finitely
+      // many roots: an approximation within 1e-30 of a multiple of pi/2 that is such a root is
+      // that root (the roots of these small equations lie far further apart).
+      exmap snapped = r.point;
+      std::set<int> snapped_joints = exact_joints;
+      for (int j : c.joints) {
+        if (!revolute(j) || exact_joints.count(j)) continue;
+        const auto& [cj, sj] = *search.v.pair[static_cast<std::size_t>(j)];
+        std::vector<ex> own;
+        for (const auto& e : c.equations)
+          if (single_joint(e, search.v) && (e.has(cj) || e.has(sj))) own.push_back(e);
+        if (own.empty()) continue;
+        const numeric cv = GiNaC::ex_to<numeric>(r.point.at(cj));
+        const numeric sv = GiNaC::ex_to<numeric>(r.point.at(sj));
+        for (const auto& [c0, s0] : {std::pair{1, 0}, {0, 1}, {-1, 0}, {0, -1}}) {
+          if (GiNaC::abs(cv - c0) > numeric(1, 10).power(30) ||
+              GiNaC::abs(sv - s0) > numeric(1, 10).power(30))
+            continue;
+          const exmap at{{cj, c0}, {sj, s0}};
+          if (!std::all_of(own.begin(), own.end(),
+                           [&](const ex& e) { return e.subs(at).expand().is_zero(); }))
+            continue;
+          snapped[cj] = c0;
+          snapped[sj] = s0;
+          snapped_joints.insert(j);
+        }
+      }
+      for (const auto& [point, joints_exact] :
+           {std::pair{snapped, snapped_joints}, std::pair{r.point, exact_joints}}) {
+        exact_joints = joints_exact;
+        SingularWitness w = point_of(point, c.joints);
+        if (!on_family(c, w, full)) continue;
         c.within_limits = true;
         c.limits_method = std::string("a real point of the family inside the joint limits, ") +
                           (w.exact ? "exact" : "isolated by Sturm sequences to 1e-45") +
