@@ -170,6 +170,21 @@ BOOST_AUTO_TEST_CASE(families_are_tested_against_the_joint_limits) {
       BOOST_TEST(g["verdict"] == "non-generic");
       BOOST_TEST(g["witness_inside_limits"] == false);
     }
+  // The requirement holds when every family misses the limits: the SCARA RRPR with all six task
+  // rows has the one family sin(q2) = 0; with q2 limited to [10deg, 157.5deg] (0 and pi outside)
+  // it misses them.
+  std::string scara = read_file(source_dir() / "manipulators/catalogue/scara-rrpr.yaml");
+  const std::string q2 = "limits: [-157.5deg, 157.5deg]", task = "task: [vx, vy, vz, wz]";
+  BOOST_TEST_REQUIRE(scara.find(q2) != std::string::npos);
+  BOOST_TEST_REQUIRE(scara.find(task) != std::string::npos);
+  scara.replace(scara.find(q2), q2.size(), "limits: [10deg, 157.5deg]");
+  scara.replace(scara.find(task), task.size(), "task: spatial");
+  write_file(dir.path() / "scara-q2.yaml", scara);
+  const SplitResult s = run_singscope("check " + quoted(dir.path() / "scara-q2.yaml") + " --require generic-within-limits --no-numeric", dir);
+  BOOST_TEST(s.status == 0, s.out << s.err);
+  const SplitResult t = run_singscope("check scara-rrpr --task spatial --require generic-within-limits --no-numeric", dir);
+  BOOST_TEST(t.status == 1, t.out << t.err);
+  BOOST_TEST(t.out.find("family F1 (sin(q2) = 0) is non-generic") != std::string::npos, t.out);
 }
 
 BOOST_AUTO_TEST_CASE(reports_are_identical_from_one_process_to_the_next) {
