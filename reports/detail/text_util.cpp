@@ -196,7 +196,11 @@ std::string genericity_explanation(const GenericityReport& g) {
       if (g.part == GenericityPart::whole_arm_codimension)
         return who + " is non-generic: J loses rank on a family of configurations of lower codimension than " +
                "Pai & Leu's count allows a generic arm" +
-               (g.witness_rank ? " (rank " + std::to_string(*g.witness_rank) + " at the witness)" : std::string()) + ".";
+               (g.witness_rank ? " (rank " + std::to_string(*g.witness_rank) + " at the witness)" : std::string()) +
+               (g.witness_inside_limits ? (*g.witness_inside_limits ? "; the witness lies inside the joint limits"
+                                                                    : "; no such family meets the joint limits (proved)")
+                                        : std::string()) +
+               ".";
       return who + " is non-generic: at the witness det J and its gradient vanish together" +
              (g.witness_rank ? ", and the rank of J drops to " + std::to_string(*g.witness_rank) : std::string()) +
              (g.witness_inside_limits ? (*g.witness_inside_limits ? "; this happens inside the joint limits"
