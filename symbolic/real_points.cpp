@@ -308,7 +308,10 @@ RealZeroSearch search_real_zero(const std::vector<ex>& generators,
     });
     if (!in_pair) slices.push_back(SliceVariable{false, {}, {}, v});
   }
-  const RealSearch r = find_real_point(generators, variables, slices, budget, deadline);
+  return to_real_zero_search(find_real_point(generators, variables, slices, budget, deadline));
+}
+
+RealZeroSearch to_real_zero_search(const RealSearch& r) {
   RealZeroSearch out;
   out.status = r.status == RealSearch::Status::found  ? RealZeroSearch::Status::found
                : r.status == RealSearch::Status::none ? RealZeroSearch::Status::none

@@ -102,6 +102,10 @@ std::vector<double> real_root_values(const GiNaC::ex& p, const GiNaC::symbol& x)
 /// point that approximates a real zero.
 bool vanishes_at(const std::vector<GiNaC::ex>& polys, const GiNaC::exmap& point, bool exact);
 
+struct RealZeroSearch;  // factor_real_zeros.hpp: the same outcome for other stages
+/// `r` as the outcome type other stages see.
+RealZeroSearch to_real_zero_search(const RealSearch& r);
+
 /// A rational number (an exact point's coordinate) as long double / double, from 30 digits.
 long double to_long_double(const GiNaC::numeric& v);
 double to_double_value(const GiNaC::ex& e);

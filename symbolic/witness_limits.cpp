@@ -12,6 +12,7 @@
 #include "symbolic/expression_text.hpp"
 #include "symbolic/genericity_tolerances.hpp"
 #include "symbolic/real_roots.hpp"
+#include "symbolic/real_zero_in_limits.hpp"
 
 namespace singscope::symbolic {
 
@@ -435,6 +436,11 @@ void settle_limits(Verdict& verdict, const std::vector<ex>& system,
         std::string("whether a non-generic point lies inside the joint limits is undecided: ") +
         e.what();
   }
+}
+
+RealZeroSearch search_real_zero_in_limits(const std::vector<ex>& generators, const std::vector<symbol>& variables,
+                                          const std::vector<GenericityJoint>& joints, int budget, Deadline deadline) {
+  return to_real_zero_search(real_point_inside(generators, variables, joints, budget, deadline));
 }
 
 }  // namespace singscope::symbolic

@@ -153,6 +153,23 @@ std::string component_real_text(const SingularComponentReport& c) {
   return *c.real ? "yes" : "no (proved)";
 }
 
+std::string component_limits_text(const SingularComponentReport& c) {
+  if (c.within_limits) return *c.within_limits ? "yes" : "no (proved)";
+  return c.limits_method.empty() ? "not tested" : "not known";
+}
+
+std::string component_limits_sentence(const SingularComponentReport& c,
+                                      const std::vector<std::string>& variables) {
+  if (c.limits_method.empty()) return "";
+  std::string out = "joint limits: " + c.limits_method;
+  if (!c.limits_point.empty()) {
+    std::vector<std::string> w;
+    for (const auto& [name, value] : ordered_entries(c.limits_point, variables)) w.push_back(name + " = " + value);
+    out += "; inside at " + join(w, ", ") + (c.limits_point_exact ? " (exact)" : "");
+  }
+  return out;
+}
+
 std::string singular_set_summary(const SingularSetReport& s) {
   return "Where J has rank below " + std::to_string(s.rank) + ": " + std::to_string(s.components.size()) +
          (s.components.size() == 1 ? " family" : " families") +
@@ -179,7 +196,11 @@ std::string genericity_explanation(const GenericityReport& g) {
       if (g.part == GenericityPart::whole_arm_codimension)
         return who + " is non-generic: J loses rank on a family of configurations of lower codimension than " +
                "Pai & Leu's count allows a generic arm" +
-               (g.witness_rank ? " (rank " + std::to_string(*g.witness_rank) + " at the witness)" : std::string()) + ".";
+               (g.witness_rank ? " (rank " + std::to_string(*g.witness_rank) + " at the witness)" : std::string()) +
+               (g.witness_inside_limits ? (*g.witness_inside_limits ? "; the witness lies inside the joint limits"
+                                                                    : "; no such family meets the joint limits (proved)")
+                                        : std::string()) +
+               ".";
       return who + " is non-generic: at the witness det J and its gradient vanish together" +
              (g.witness_rank ? ", and the rank of J drops to " + std::to_string(*g.witness_rank) : std::string()) +
              (g.witness_inside_limits ? (*g.witness_inside_limits ? "; this happens inside the joint limits"
