@@ -31,10 +31,12 @@ Eigen::Matrix3d rpy_matrix(const Vec3& rpy) {
       .toRotationMatrix();
 }
 
-/// Geometric Jacobian in the base frame (the compiled one divides its v rows by the reach).
+/// Geometric Jacobian in the base frame (the compiled one divides its v rows by the reach and
+/// multiplies prismatic columns by it).
 Eigen::MatrixXd jacobian_of(const numeric::CompiledChain& c, const std::vector<double>& q) {
   Eigen::MatrixXd j = numeric::jacobian(c, q);
-  j.topRows(3) *= c.reach;
+  for (int col = 0; col < c.joint_count(); ++col)
+    if (c.joints[static_cast<std::size_t>(col)].type == JointType::revolute) j.col(col).head(3) *= c.reach;
   return j;
 }
 

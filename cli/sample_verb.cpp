@@ -49,7 +49,7 @@ std::string render_sample(const numeric::SamplingResult& s, const std::string& n
   }
   std::string out = fmt::format("{}: {} samples (seed {}) on {} thread(s) in {:.3f} s: {:.3g} samples/s [{}]\n", name,
                                 s.samples, s.seed, s.threads, s.seconds, s.samples_per_second, s.instruction_set);
-  out += fmt::format("  smallest sigma_min/sigma_max {:.3e} (absolute sigma_min {:.3e}, translational rows / reach)\n",
+  out += fmt::format("  smallest sigma_min/sigma_max {:.3e} (absolute sigma_min {:.3e}, translational rows / reach, prismatic columns * reach)\n",
                      s.min_normalised_sigma, s.min_sigma);
   out += fmt::format("  near-singular (sigma_min/sigma_max < {:g}): {} samples\n", s.threshold, s.near_singular);
   out += fmt::format("  condition number from {:.3g}; manipulability mean {:.4g}, max {:.4g}\n", s.condition_min,

@@ -65,20 +65,28 @@ double norm(std::span<const double> v) {
   return std::sqrt(s);
 }
 
-/// Minimum-norm Newton iteration onto s = 0; true when |s| <= projection_residual * scale.
-bool project(const NumericTrigPolynomial& s, std::vector<double>& q, int iterations) {
+/// |g| in the normalised coordinates u_j = q_j / w_j: sqrt(sum (w_j g_j)^2).
+double weighted_norm(std::span<const double> g, std::span<const double> w) {
+  double s = 0;
+  for (std::size_t j = 0; j < g.size(); ++j) s += (w[j] * g[j]) * (w[j] * g[j]);
+  return std::sqrt(s);
+}
+
+/// Minimum-norm Newton iteration onto s = 0 in the normalised coordinates (steps at most 0.5
+/// long there); true when |s| <= projection_residual * scale.
+bool project(const NumericTrigPolynomial& s, std::span<const double> w, std::vector<double>& q, int iterations) {
   const double tolerance = thresholds::projection_residual * std::max(coefficient_scale(s), 1e-300);
   std::vector<double> g(q.size());
   for (int it = 0; it < iterations; ++it) {
     const double v = evaluate(s, q, g);
     if (!std::isfinite(v)) return false;
     if (std::fabs(v) <= tolerance) return true;
-    const double g2 = std::inner_product(g.begin(), g.end(), g.begin(), 0.0);
-    if (!(g2 > 0)) return false;
-    double step = v / g2;
-    const double length = std::fabs(step) * std::sqrt(g2);
+    const double gn = weighted_norm(g, w);
+    if (!(gn > 0)) return false;
+    double step = v / (gn * gn);
+    const double length = std::fabs(step) * gn;
     if (length > 0.5) step *= 0.5 / length;  // keep far starts from jumping across the space
-    for (std::size_t j = 0; j < q.size(); ++j) q[j] -= step * g[j];
+    for (std::size_t j = 0; j < q.size(); ++j) q[j] -= step * w[j] * w[j] * g[j];
   }
   return std::fabs(evaluate(s, q)) <= tolerance;
 }
@@ -142,47 +150,51 @@ double witness_search(std::span<const NumericTrigPolynomial> factors, std::span<
   return f.norm();
 }
 
-double max_distance(std::span<const double> a, std::span<const double> b) {
+/// max_j |a_j - b_j| / w_j: the max-norm distance in the normalised coordinates.
+double distance_between(std::span<const double> a, std::span<const double> b, std::span<const double> w) {
   double d = 0;
-  for (std::size_t j = 0; j < a.size(); ++j) d = std::max(d, std::fabs(a[j] - b[j]));
+  for (std::size_t j = 0; j < a.size(); ++j) d = std::max(d, std::fabs(a[j] - b[j]) / w[j]);
   return d;
 }
 
-/// min_i |s_i(q)| / |grad s_i(q)| (infinite without factors).
+/// min_i |s_i(q)| / |grad s_i(q)| in the normalised coordinates (infinite without factors).
 double first_order_distance(std::span<const NumericTrigPolynomial> factors, std::span<const double> q,
-                            std::vector<double>& g) {
+                            std::span<const double> w, std::vector<double>& g) {
   double best = std::numeric_limits<double>::infinity();
   for (const NumericTrigPolynomial& f : factors) {
     const double v = std::fabs(evaluate(f, q, g));
-    const double gn = norm(g);
+    const double gn = weighted_norm(g, w);
     best = std::min(best, gn > 0 ? v / gn : (v == 0 ? 0.0 : std::numeric_limits<double>::infinity()));
   }
   return best;
 }
 
-/// F = (m_i / scale_i) and its Jacobian at q.
+/// F = (m_i / scale_i) and its Jacobian at q with respect to the normalised coordinates.
 void scaled_minors(std::span<const NumericTrigPolynomial> minors, std::span<const double> scales,
-                   std::span<const double> q, std::vector<double>& g, Eigen::VectorXd& f, Eigen::MatrixXd& jf) {
+                   std::span<const double> w, std::span<const double> q, std::vector<double>& g,
+                   Eigen::VectorXd& f, Eigen::MatrixXd& jf) {
   for (std::size_t i = 0; i < minors.size(); ++i) {
     const auto r = static_cast<Eigen::Index>(i);
     f(r) = evaluate(minors[i], q, g) / scales[i];
-    for (std::size_t j = 0; j < g.size(); ++j) jf(r, static_cast<Eigen::Index>(j)) = g[j] / scales[i];
+    for (std::size_t j = 0; j < g.size(); ++j) jf(r, static_cast<Eigen::Index>(j)) = w[j] * g[j] / scales[i];
   }
 }
 
-/// Gauss-Newton from q onto F = 0 with minimum-norm steps on the `rank` largest singular values of
-/// J_F (the others are O(distance) off the set and would throw the step far), each step at most
-/// 0.5 long and halved until |F| decreases. Stops at |F|_inf <= projection_residual, when no
-/// step decreases |F|, or beyond `max_distance` from the start.
+/// Gauss-Newton from q onto F = 0 with minimum-norm steps (in the normalised coordinates) on the
+/// `rank` largest singular values of J_F (the others are O(distance) off the set and would throw
+/// the step far), each step at most 0.5 long and halved until |F| decreases. Stops at
+/// |F|_inf <= projection_residual, when no step decreases |F|, or beyond `max_distance` from the
+/// start (normalised max-norm).
 void project_onto_minors(std::span<const NumericTrigPolynomial> minors, std::span<const double> scales,
-                         int rank, std::vector<double>& q, int iterations, double max_distance) {
+                         std::span<const double> w, int rank, std::vector<double>& q, int iterations,
+                         double max_distance) {
   const std::size_t n = q.size();
   const auto k = static_cast<Eigen::Index>(minors.size());
   const std::vector<double> start = q;
   std::vector<double> g(n), trial(n);
   Eigen::VectorXd f(k), ft(k);
   Eigen::MatrixXd jf(k, static_cast<Eigen::Index>(n)), unused(k, static_cast<Eigen::Index>(n));
-  scaled_minors(minors, scales, q, g, f, jf);
+  scaled_minors(minors, scales, w, q, g, f, jf);
   for (int it = 0; it < iterations; ++it) {
     if (!f.allFinite() || f.lpNorm<Eigen::Infinity>() <= thresholds::projection_residual) return;
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jf, Eigen::ComputeThinU | Eigen::ComputeThinV);
@@ -193,37 +205,36 @@ void project_onto_minors(std::span<const NumericTrigPolynomial> minors, std::spa
     if (step.norm() > 0.5) step *= 0.5 / step.norm();
     bool improved = false;
     for (int halvings = 0; halvings < 30 && !improved; ++halvings, step *= 0.5) {
-      for (std::size_t j = 0; j < n; ++j) trial[j] = q[j] - step(static_cast<Eigen::Index>(j));
-      scaled_minors(minors, scales, trial, g, ft, unused);
+      for (std::size_t j = 0; j < n; ++j) trial[j] = q[j] - w[j] * step(static_cast<Eigen::Index>(j));
+      scaled_minors(minors, scales, w, trial, g, ft, unused);
       improved = ft.allFinite() && ft.norm() < f.norm();
     }
     if (!improved) return;
     q = trial;
-    scaled_minors(minors, scales, q, g, f, jf);
-    double distance = 0;
-    for (std::size_t j = 0; j < n; ++j) distance = std::max(distance, std::fabs(q[j] - start[j]));
-    if (distance > max_distance) return;
+    scaled_minors(minors, scales, w, q, g, f, jf);
+    if (distance_between(q, start, w) > max_distance) return;
   }
 }
 
-/// One steepest-descent step of f (central differences) from q with f(q) = value, halved until
-/// f decreases; false if none does.
+/// One steepest-descent step of f (central differences, normalised coordinates) from q with
+/// f(q) = value, halved until f decreases; false if none does.
 template <class F>
-bool descend(F& f, std::vector<double>& q, double& value, std::vector<double>& grad, std::vector<double>& trial) {
+bool descend(F& f, std::span<const double> w, std::vector<double>& q, double& value, std::vector<double>& grad,
+             std::vector<double>& trial) {
   constexpr double h = 1e-7;
   for (std::size_t j = 0; j < q.size(); ++j) {
     const double keep = q[j];
-    q[j] = keep + h;
+    q[j] = keep + h * w[j];
     const double up = f(q);
-    q[j] = keep - h;
-    grad[j] = (up - f(q)) / (2 * h);
+    q[j] = keep - h * w[j];
+    grad[j] = (up - f(q)) / (2 * h);  // d f / d u_j
     q[j] = keep;
   }
   const double g2 = std::inner_product(grad.begin(), grad.end(), grad.begin(), 0.0);
   if (!(g2 > 0)) return false;
   double step = std::min(value / g2, 0.1 / std::sqrt(g2));  // to f = 0 to first order, <= 0.1 long
   for (int halvings = 0; halvings < 30; ++halvings, step *= 0.5) {
-    for (std::size_t j = 0; j < q.size(); ++j) trial[j] = q[j] - step * grad[j];
+    for (std::size_t j = 0; j < q.size(); ++j) trial[j] = q[j] - step * w[j] * grad[j];
     const double t = f(trial);
     if (t < value) {
       value = t;
@@ -237,6 +248,12 @@ bool descend(F& f, std::vector<double>& q, double& value, std::vector<double>& g
 constexpr int relax_steps = 20;
 
 }  // namespace
+
+std::vector<double> coordinate_scales(const CompiledChain& chain) {
+  std::vector<double> w;
+  for (const CompiledJoint& j : chain.joints) w.push_back(j.type == JointType::prismatic ? chain.reach : 1.0);
+  return w;
+}
 
 NonSquareExplanation explain_non_square(const CompiledChain& chain,
                                         std::span<const NumericTrigPolynomial> factors,
@@ -258,7 +275,8 @@ NonSquareExplanation explain_non_square(const CompiledChain& chain,
   // normal directions the projection may step along.
   const int rank = std::min(n, std::abs(n - chain.row_count()) + 1);
   NonSquareExplanation r;
-  std::vector<double> g(n), q(n), point(n), trial(n), grad(n);
+  const std::vector<double> w = coordinate_scales(chain);
+  std::vector<double> g(n), q(n), point(n), on_segment(n), trial(n), grad(n);
   JacobianWorkspace ws(chain);
   Eigen::MatrixXd jac(chain.row_count(), n);
   const auto normalised_at = [&](std::span<const double> at) {
@@ -269,33 +287,39 @@ NonSquareExplanation explain_non_square(const CompiledChain& chain,
   r.checked = points;
   for (std::size_t p = 0; p < points; ++p) {
     const std::span<const double> q0(samples.near_singular_points.data() + p * n, static_cast<std::size_t>(n));
-    if (first_order_distance(factors, q0, g) <= options.explained_distance) continue;
+    if (first_order_distance(factors, q0, w, g) <= options.explained_distance) continue;
     if (minors.empty()) {
       if (r.unexplained == 0) r.first_unexplained.assign(q0.begin(), q0.end());
       ++r.unexplained;
       continue;
     }
     // (b) the projection is a rank drop within explained_distance, or (c) a path to it stays
-    // near-singular: the points of the segment q0 -> q*, each moved down the slope of
-    // sigma_min / sigma_max by at most `relax_steps` steps if needed (the ill-conditioned region
-    // can be a thin curved slab).
+    // near-singular: each point of the segment q0 -> q* is within explained_distance of a
+    // near-singular point (reached by at most `relax_steps` steps down the slope of
+    // sigma_min / sigma_max: the ill-conditioned region can be a thin curved slab), the bound
+    // the square test puts on a sample's distance to a zero set.
     q.assign(q0.begin(), q0.end());
-    project_onto_minors(minors, scales, rank, q, options.newton_iterations, std::numbers::pi);
-    const double distance = max_distance(q0, q);
-    bool explained = normalised_at(q) < options.rank_drop;
+    project_onto_minors(minors, scales, w, rank, q, options.newton_iterations, thresholds::slab_path_length);
+    const double distance = distance_between(q0, q, w);
+    bool explained = distance <= thresholds::slab_path_length && normalised_at(q) < options.rank_drop;
+    double relaxation = 0;
     if (explained && distance > options.explained_distance)
       for (int k = 1; k < options.segment_points && explained; ++k) {
         const double t = static_cast<double>(k) / options.segment_points;
-        for (int j = 0; j < n; ++j) point[j] = q0[j] + t * (q[j] - q0[j]);
+        for (int j = 0; j < n; ++j) on_segment[j] = point[j] = q0[j] + t * (q[j] - q0[j]);
         double ratio = normalised_at(point);
         for (int step = 0; step < relax_steps && ratio >= samples.threshold; ++step) {
-          if (!descend(normalised_at, point, ratio, grad, trial)) break;
+          if (!descend(normalised_at, w, point, ratio, grad, trial)) break;
+          if (distance_between(point, on_segment, w) > options.explained_distance) break;
         }
-        explained = ratio < samples.threshold;
+        const double moved = distance_between(point, on_segment, w);
+        explained = ratio < samples.threshold && moved <= options.explained_distance;
+        relaxation = std::max(relaxation, moved);
       }
     if (explained) {
       ++r.by_projection;
       r.max_distance = std::max(r.max_distance, distance);
+      r.max_relaxation = std::max(r.max_relaxation, relaxation);
     }
     if (!explained) {
       if (r.unexplained == 0) r.first_unexplained.assign(q0.begin(), q0.end());
@@ -317,6 +341,7 @@ AgreementResult check_agreement(const CompiledChain& chain,
   if (samples.near_singular_points.size() % static_cast<std::size_t>(std::max(n, 1)) != 0)
     throw std::invalid_argument("numeric: the samples come from a chain of another size");
   AgreementResult r;
+  const std::vector<double> w = coordinate_scales(chain);
   std::vector<double> g(n);
 
   // (a) near-singular samples against the first-order distance to each zero set.
@@ -327,7 +352,7 @@ AgreementResult check_agreement(const CompiledChain& chain,
   r.near_singular_checked = points;
   for (std::size_t p = 0; p < points; ++p) {
     const std::span<const double> q(samples.near_singular_points.data() + p * n, static_cast<std::size_t>(n));
-    const double best = first_order_distance(explaining, q, g);
+    const double best = first_order_distance(explaining, q, w, g);
     if (best <= options.explained_distance) {
       r.max_explained_distance = std::max(r.max_explained_distance, best);
     } else {
@@ -356,7 +381,7 @@ AgreementResult check_agreement(const CompiledChain& chain,
       starts.point(static_cast<std::uint64_t>(s), unit);
       std::vector<double> q(n);
       for (int j = 0; j < n; ++j) q[j] = chain.lower[j] + (chain.upper[j] - chain.lower[j]) * unit[j];
-      if (!project(factors[i], q, options.newton_iterations)) continue;
+      if (!project(factors[i], w, q, options.newton_iterations)) continue;
       ++fc.projected;
       jacobian(chain, q, ws, jac);
       const SmallestSingular ss = smallest_singular(jac);
@@ -389,9 +414,9 @@ AgreementResult check_agreement(const CompiledChain& chain,
     const double residual = witness_search(factors, mult, q, scale, options.witness_iterations);
     if (!(residual <= thresholds::witness_residual)) continue;
     bool duplicate = false;
-    for (const Witness& w : r.witnesses) {
+    for (const Witness& other : r.witnesses) {
       double d = 0;
-      for (int j = 0; j < n; ++j) d = std::max(d, std::fabs(w.q[j] - q[j]));
+      for (int j = 0; j < n; ++j) d = std::max(d, std::fabs(other.q[j] - q[j]));
       duplicate |= d < thresholds::witness_merge_distance;
     }
     if (duplicate) continue;

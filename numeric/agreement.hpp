@@ -74,7 +74,8 @@ struct AgreementResult {
 
 /// Both-way agreement of `factors` (det J = const * prod factors_i^m_i) with the SVD of J:
 /// (a) each near-singular sample q of `samples` is explained when min_i |s_i(q)| / |grad s_i(q)|
-/// <= explained_distance, else counted unexplained; (b) each factor is Newton-projected onto
+/// <= explained_distance (gradient in the normalised coordinates of coordinate_scales()), else
+/// counted unexplained; (b) each factor is Newton-projected onto
 /// s = 0 (q <- q - s grad s / |grad s|^2) from projection_starts quasi-random starts in the limits,
 /// and is spurious when a projected point has sigma_min / sigma_max >= rank_drop; (c) on the
 /// projected points |grad det| / scale, and a Levenberg-Marquardt-damped Gauss-Newton search for
@@ -89,8 +90,14 @@ struct NonSquareExplanation {
   std::uint64_t checked = 0, unexplained = 0;
   std::vector<double> first_unexplained;  ///< a configuration to replay, if any
   std::uint64_t by_projection = 0;        ///< explained by (b) below
-  double max_distance = 0;  ///< worst |q* - q|_inf among those
+  double max_distance = 0;    ///< worst normalised |q* - q|_inf among those
+  double max_relaxation = 0;  ///< worst normalised move of a segment point to the near-singular region
 };
+
+/// The unit of each joint coordinate in the agreement tests' distances: 1 for a revolute joint
+/// (radians) and the chain's reach for a prismatic one, so that a distance means the same for an arm
+/// in metres or in millimetres and a prismatic stroke of the arm's size counts like one radian.
+std::vector<double> coordinate_scales(const CompiledChain& chain);
 
 /// For a non-square J the singular set is where every maximal minor vanishes: codimension
 /// |joints - rows| + 1 at a corank-1 point, and its two normal gains can differ 100x (Panda: a thin
@@ -98,9 +105,11 @@ struct NonSquareExplanation {
 /// near-singular sample q is explained when (a) some factor's first-order distance is at most
 /// explained_distance, or (b) Gauss-Newton on the minors (each divided by its coefficient scale,
 /// steps truncated to that codimension, halved until |F| decreases) reaches q* with
-/// sigma_min / sigma_max < rank_drop, and either |q* - q|_inf <= explained_distance or every one
-/// of segment_points points of the segment q -> q*, after at most 20 steepest-descent steps of
-/// sigma_min / sigma_max, is below samples.threshold (a path inside the near-singular region).
+/// sigma_min / sigma_max < rank_drop within thresholds::slab_path_length, and either
+/// |q* - q|_inf <= explained_distance or every one of segment_points points of the segment
+/// q -> q* lies within explained_distance of a point below samples.threshold (found by at most
+/// 20 steepest-descent steps of sigma_min / sigma_max): a path inside the near-singular region.
+/// All distances are in the normalised coordinates of coordinate_scales().
 /// `minors` are the nonzero ones; throws std::invalid_argument for a square J.
 NonSquareExplanation explain_non_square(const CompiledChain& chain,
                                         std::span<const NumericTrigPolynomial> factors,

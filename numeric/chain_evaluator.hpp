@@ -73,8 +73,11 @@ Eigen::Matrix4d forward_kinematics(const CompiledChain& chain, std::span<const d
 /// column i is [z_i x (p - o_i); z_i] for a revolute joint and [z_i; 0] for a prismatic one, where
 /// z_i, o_i are the joint's axis and a point on it (z_{i-1}, o_{i-1} of frame i-1 in the standard
 /// convention; z_i, o_i of frame i in the modified one; for a URDF joint the axis after its
-/// origin and the origin of frame i). Translational rows (vx, vy, vz) are
-/// divided by chain.reach. `out` must already have the right size; nothing is allocated.
+/// origin and the origin of frame i). Translational rows (vx, vy, vz) are divided by chain.reach
+/// and prismatic columns multiplied by it: J is the Jacobian of (p / reach, orientation) with
+/// respect to the normalised coordinates (rad, length / reach), so its singular values are the same
+/// for an arm in metres or in millimetres. `out` must already have the right size; nothing is
+/// allocated.
 void jacobian(const CompiledChain& chain, std::span<const double> q, JacobianWorkspace& workspace,
               Eigen::Ref<Eigen::MatrixXd> out);
 

@@ -137,7 +137,7 @@ SINGSCOPE_INLINE void forward_kernel(const CompiledChain& c, const V* ct, const 
   if (c.has_tool_origin) apply_fixed(end, c.tool_origin.origin_rotation, c.tool_origin.origin_position);
 }
 
-/// Selected, scaled Jacobian rows into jac (column-major, row_count() x joint_count()); n and m
+/// Selected, scaled Jacobian rows (translational rows / reach, prismatic columns * reach) into jac (column-major, row_count() x joint_count()); n and m
 /// are c.joint_count() and c.row_count().
 template <class V>
 SINGSCOPE_INLINE void jacobian_kernel(const CompiledChain& c, const V* ct, const V* st, const V* q,
@@ -158,10 +158,10 @@ SINGSCOPE_INLINE void jacobian_kernel(const CompiledChain& c, const V* ct, const
       col[3] = z[0];
       col[4] = z[1];
       col[5] = z[2];
-    } else {
-      col[0] = z[0] * inv_reach;
-      col[1] = z[1] * inv_reach;
-      col[2] = z[2] * inv_reach;
+    } else {  // d p / d (q / reach): the reach cancels
+      col[0] = z[0];
+      col[1] = z[1];
+      col[2] = z[2];
       col[3] = col[4] = col[5] = zero;
     }
     for (int r = 0; r < m; ++r) jac[i * m + r] = col[c.rows[r]];

@@ -161,14 +161,16 @@ void check_arm(const std::string& name, bool c) {
     for (std::size_t i = 0; i < block; ++i)  // evaluate() and the separate functions agree
       BOOST_TEST(std::fabs(v[i] - v[block + i]) <=
                  1e-14 * (1 + std::fabs(v[i])) + (std::isinf(v[i]) ? 0 : 0));
-    // J against the backend (which divides translational rows by the reach).
+    // J against the backend (which divides translational rows by the reach and multiplies
+    // prismatic columns by it).
     const Eigen::MatrixXd J = numeric::jacobian(arm.compiled, configs[k]);
     Eigen::MatrixXd G(rows, n);
     for (std::size_t r = 0; r < rows; ++r) {
       const bool translational = arm.compiled.rows[r] < 3;
       for (std::size_t j = 0; j < n; ++j) {
+        const bool revolute = arm.compiled.joints[j].type == JointType::revolute;
         const double backend = J(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(j)) *
-                               (translational ? arm.compiled.reach : 1.0);
+                               (translational && revolute ? arm.compiled.reach : 1.0);
         G(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(j)) = v[r * n + j];
         BOOST_TEST(std::fabs(v[r * n + j] - backend) < 1e-12,
                    name << " J(" << r << "," << j << ")");

@@ -45,3 +45,7 @@ if(TARGET singscope::symbolic)
   singscope_add_test(factor_real_zeros SOURCES test_factor_real_zeros.cpp
                      LIBS singscope::symbolic singscope::manipulators)
 endif()
+if(TARGET singscope::symbolic)
+  singscope_add_test(agreement_catalogue SOURCES test_agreement_catalogue.cpp
+                     LIBS singscope::symbolic singscope::manipulators singscope::numeric Eigen3::Eigen)
+endif()

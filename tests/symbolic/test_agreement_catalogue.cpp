@@ -1,0 +1,262 @@
+// The numeric agreement check (numeric/agreement) against the singularity functions the symbolic
+// stage computes, on arms other than PUMA: UR5, Stanford (a prismatic boom), SCARA (a prismatic
+// stroke), a planar RPR arm whose factor is the prismatic coordinate itself, and Panda (6 x 7).
+// Each correct factor list must agree both ways, a dropped factor must leave near-singular samples
+// unexplained, a fake one must be spurious, and the same arm written in millimetres must give the
+// same counts as in metres (the distances are in normalised coordinates).
+#define BOOST_TEST_MODULE agreement_catalogue
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "manipulators/catalogue.hpp"
+#include "numeric/agreement.hpp"
+#include "numeric/chain_evaluator.hpp"
+#include "numeric/svd_sampling.hpp"
+#include "numeric/trig_polynomial_eval.hpp"
+#include "symbolic/numeric_form.hpp"
+#include "tests/symbolic/analysed_arm.hpp"
+
+using namespace singscope;
+namespace sn = singscope::numeric;
+
+namespace {
+
+/// An arm analysed symbolically, its compiled chain, samples and numeric factors.
+struct Checked {
+  testing::AnalysedArm arm;
+  sn::CompiledChain chain;
+  sn::SamplingResult samples;
+  std::vector<NumericTrigPolynomial> factors, minors;
+  sn::AgreementOptions options;
+};
+
+Checked check(Chain chain, std::uint64_t samples = 20000) {
+  Checked c;
+  c.arm = testing::analyse(std::move(chain));
+  c.chain = sn::compile(to_numeric(*c.arm.chain, c.arm.det.rows));
+  sn::SamplingOptions so;
+  so.samples = samples;
+  so.seed = 3;
+  so.threads = 2;
+  c.samples = sn::sample_singular_values(c.chain, so);
+  for (const auto& f : c.arm.det.factors) {
+    c.factors.push_back(symbolic::to_numeric_polynomial(f.expression, *c.arm.ring, *c.arm.chain));
+    c.options.multiplicities.push_back(f.multiplicity);
+  }
+  for (const auto& m : c.arm.det.minors)
+    if (!m.is_zero()) c.minors.push_back(symbolic::to_numeric_polynomial(m, *c.arm.ring, *c.arm.chain));
+  return c;
+}
+
+Chain from_yaml(const std::string& name, const std::string& text) {
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(p) << text;
+  Chain c = load_robot(p.string());
+  std::filesystem::remove(p);
+  return c;
+}
+
+/// A constant-free single-joint polynomial: coefficient * cos(q_j) or sin(q_j).
+NumericTrigPolynomial trig(int joints, int j, char kind, double coefficient = 1) {
+  NumericTrigTerm t;
+  t.coefficient = coefficient;
+  t.cos_power.assign(joints, 0);
+  t.sin_power.assign(joints, 0);
+  t.plain_power.assign(joints, 0);
+  (kind == 'c' ? t.cos_power : t.sin_power)[static_cast<std::size_t>(j)] = 1;
+  return {joints, {t}};
+}
+
+sn::AgreementResult agree(const Checked& c, std::vector<NumericTrigPolynomial> factors, std::vector<int> mult) {
+  sn::AgreementOptions o = c.options;
+  o.multiplicities = std::move(mult);
+  return sn::check_agreement(c.chain, factors, c.samples, o);
+}
+
+/// The correct list agrees; dropping factor i (whose zero set meets the limits) leaves samples
+/// unexplained; adding `fake` makes exactly it spurious.
+void dropped_and_fake(const Checked& c, const NumericTrigPolynomial& fake) {
+  BOOST_TEST_REQUIRE(c.samples.near_singular > 10u);
+  const sn::AgreementResult good = sn::check_agreement(c.chain, c.factors, c.samples, c.options);
+  BOOST_TEST(good.near_singular_checked == c.samples.near_singular);
+  BOOST_TEST(good.unexplained_near_singular == 0u);
+  BOOST_TEST(good.spurious_factors == 0);
+  for (std::size_t drop = 0; drop < c.factors.size(); ++drop) {
+    std::vector<NumericTrigPolynomial> f = c.factors;
+    std::vector<int> m = c.options.multiplicities;
+    f.erase(f.begin() + static_cast<std::ptrdiff_t>(drop));
+    m.erase(m.begin() + static_cast<std::ptrdiff_t>(drop));
+    // Samples near the dropped factor's zero set: counted independently, by the factor's value.
+    std::size_t near = 0;
+    const std::size_t n = static_cast<std::size_t>(c.chain.joint_count());
+    for (std::size_t p = 0; p * n < c.samples.near_singular_points.size(); ++p) {
+      const std::span<const double> q(c.samples.near_singular_points.data() + p * n, n);
+      std::vector<double> g(n);
+      const double v = std::fabs(sn::evaluate(c.factors[drop], q, g));
+      double others = INFINITY;
+      for (const auto& o : f) {
+        std::vector<double> go(n);
+        others = std::min(others, std::fabs(sn::evaluate(o, q, go)) / std::max(1e-300, sn::coefficient_scale(o)));
+      }
+      near += v / sn::coefficient_scale(c.factors[drop]) < 1e-2 && others > 0.2;
+    }
+    if (near == 0) continue;  // no sample tells this factor from the others
+    const sn::AgreementResult r = agree(c, f, m);
+    BOOST_TEST_INFO("dropped factor " << drop << " (" << near << " samples near it alone)");
+    BOOST_TEST(r.unexplained_near_singular > 0u);
+    BOOST_TEST(r.unexplained_near_singular <= c.samples.near_singular);
+  }
+  std::vector<NumericTrigPolynomial> f = c.factors;
+  std::vector<int> m = c.options.multiplicities;
+  f.push_back(fake);
+  m.push_back(1);
+  const sn::AgreementResult r = agree(c, f, m);
+  BOOST_TEST(r.spurious_factors == 1);
+  BOOST_TEST(r.factors.back().spurious);
+  BOOST_TEST(r.unexplained_near_singular == 0u);
+}
+
+const std::string rpr_metres = R"(name: planar RPR
+convention: standard
+parameters: {a3: 0.3}
+joints:
+  - {type: R, alpha: -pi/2}
+  - {type: P, alpha: pi/2, limits: [-0.4, 0.6]}
+  - {type: R, a: a3}
+task: [vx, vy, wz]
+)";
+const std::string rpr_mm = R"(name: planar RPR (mm)
+convention: standard
+parameters: {a3: 300}
+joints:
+  - {type: R, alpha: -pi/2}
+  - {type: P, alpha: pi/2, limits: [-400, 600]}
+  - {type: R, a: a3}
+task: [vx, vy, wz]
+)";
+const std::string stanford_mm = R"(name: Stanford arm (mm)
+convention: standard
+parameters: {d2: 154, d6: 263}
+joints:
+  - {type: R, alpha: -pi/2}
+  - {type: R, d: d2, alpha: pi/2}
+  - {type: P, limits: [300, 1300]}
+  - {type: R, alpha: -pi/2}
+  - {type: R, alpha: pi/2}
+  - {type: R, d: d6}
+task: spatial
+)";
+const std::string scara_mm = R"(name: SCARA RRP (mm)
+convention: standard
+parameters: {d1: 400, a1: 425, a2: 375}
+joints:
+  - {type: R, d: d1, a: a1, limits: [-105deg, 105deg]}
+  - {type: R, a: a2, alpha: pi, limits: [-157.5deg, 157.5deg]}
+  - {type: P, limits: [0, 210]}
+task: position
+)";
+const std::string ur5_mm = R"(name: UR5 (mm)
+convention: standard
+parameters: {d1: 89.159, a2: -425, a3: -392.25, d4: 109.15, d5: 94.65, d6: 82.3}
+joints:
+  - {type: R, d: d1, alpha: pi/2, limits: [-360deg, 360deg]}
+  - {type: R, a: a2, limits: [-360deg, 360deg]}
+  - {type: R, a: a3, limits: [-360deg, 360deg]}
+  - {type: R, d: d4, alpha: pi/2, limits: [-360deg, 360deg]}
+  - {type: R, d: d5, alpha: -pi/2, limits: [-360deg, 360deg]}
+  - {type: R, d: d6, limits: [-360deg, 360deg]}
+task: spatial
+)";
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(ur5_dropped_and_fake_factors_are_caught) {
+  const Checked c = check(builtin("ur5"));
+  BOOST_TEST_REQUIRE(c.factors.size() == 3u);
+  dropped_and_fake(c, trig(6, 0, 's'));  // sin(q1): the base angle never matters
+}
+
+BOOST_AUTO_TEST_CASE(stanford_dropped_and_fake_factors_are_caught) {
+  const Checked c = check(builtin("stanford"));
+  BOOST_TEST_REQUIRE(c.factors.size() == 3u);
+  dropped_and_fake(c, trig(6, 5, 'c'));  // cos(q6): the tool roll never matters
+}
+
+BOOST_AUTO_TEST_CASE(scara_dropped_and_fake_factors_are_caught) {
+  const Checked c = check(builtin("scara"));
+  BOOST_TEST_REQUIRE(c.factors.size() == 1u);
+  dropped_and_fake(c, trig(3, 0, 'c'));
+}
+
+BOOST_AUTO_TEST_CASE(prismatic_factor_is_checked_in_arm_units) {
+  // The planar RPR arm is singular where its prismatic extension q2 is 0 (joint 3 on joint 1's axis).
+  const Checked c = check(from_yaml("rpr", rpr_metres));
+  BOOST_TEST_REQUIRE(c.factors.size() == 1u);
+  dropped_and_fake(c, trig(3, 2, 's'));
+}
+
+BOOST_AUTO_TEST_CASE(panda_minors_and_a_fake_factor_are_checked) {
+  const Checked c = check(builtin("panda"), 4000);
+  BOOST_TEST_REQUIRE(!c.arm.det.square);
+  BOOST_TEST_REQUIRE(c.samples.near_singular > 10u);
+  const sn::NonSquareExplanation good = sn::explain_non_square(c.chain, c.factors, c.minors, c.samples, c.options);
+  BOOST_TEST_MESSAGE("Panda: " << good.checked << " near-singular, " << good.by_projection << " by projection, farthest "
+                               << good.max_distance << ", relaxation " << good.max_relaxation);
+  BOOST_TEST(good.checked == c.samples.near_singular);
+  BOOST_TEST(good.unexplained == 0u);
+  BOOST_TEST(good.max_distance <= sn::thresholds::slab_path_length);
+  BOOST_TEST(good.max_relaxation <= sn::thresholds::explained_distance);
+  // Without the minors (a dropped singular set), every sample is unexplained.
+  BOOST_TEST(sn::explain_non_square(c.chain, c.factors, {}, c.samples, c.options).unexplained == good.checked);
+  // Each minor plus (its scale) cos(q1): their common zeros are no longer the singular set.
+  std::vector<NumericTrigPolynomial> wrong = c.minors;
+  for (auto& m : wrong) m.terms.push_back(trig(7, 0, 'c', sn::coefficient_scale(m)).terms[0]);
+  const sn::NonSquareExplanation bad = sn::explain_non_square(c.chain, c.factors, wrong, c.samples, c.options);
+  BOOST_TEST(bad.unexplained > 0u);
+  // A fake factor cos(q7) (the flange roll) shows no rank drop on its zero set.
+  const sn::AgreementResult fake = sn::check_agreement(c.chain, std::vector{trig(7, 6, 'c')}, c.samples, {});
+  BOOST_TEST(fake.spurious_factors == 1);
+}
+
+BOOST_AUTO_TEST_CASE(millimetres_give_the_counts_of_metres) {
+  const std::vector<std::pair<Chain, Chain>> pairs = [] {
+    std::vector<std::pair<Chain, Chain>> p;
+    p.emplace_back(from_yaml("rpr", rpr_metres), from_yaml("rpr-mm", rpr_mm));
+    p.emplace_back(builtin("stanford"), from_yaml("stanford-mm", stanford_mm));
+    p.emplace_back(builtin("scara"), from_yaml("scara-mm", scara_mm));
+    p.emplace_back(builtin("ur5"), from_yaml("ur5-mm", ur5_mm));
+    return p;
+  }();
+  for (const auto& [metres, millimetres] : pairs) {
+    const Checked m = check(metres, 10000), mm = check(millimetres, 10000);
+    BOOST_TEST_INFO(metres.name);
+    BOOST_TEST_REQUIRE(m.factors.size() == mm.factors.size());
+    BOOST_TEST(std::fabs(mm.chain.reach / m.chain.reach - 1000) < 1e-9);
+    BOOST_TEST(m.samples.near_singular == mm.samples.near_singular);
+    BOOST_TEST(m.samples.near_singular > 0u);
+    // Every factor list with one factor dropped: the same unexplained count in both units (a
+    // prismatic coordinate in mm would otherwise make its distances 1000 times larger).
+    for (std::size_t drop = 0; drop <= m.factors.size(); ++drop) {
+      std::vector<NumericTrigPolynomial> fm = m.factors, fmm = mm.factors;
+      std::vector<int> km = m.options.multiplicities, kmm = mm.options.multiplicities;
+      if (drop < m.factors.size()) {
+        fm.erase(fm.begin() + static_cast<std::ptrdiff_t>(drop));
+        fmm.erase(fmm.begin() + static_cast<std::ptrdiff_t>(drop));
+        km.erase(km.begin() + static_cast<std::ptrdiff_t>(drop));
+        kmm.erase(kmm.begin() + static_cast<std::ptrdiff_t>(drop));
+      }
+      const sn::AgreementResult rm = agree(m, fm, km), rmm = agree(mm, fmm, kmm);
+      BOOST_TEST_INFO("dropped " << drop << " of " << m.factors.size());
+      BOOST_TEST(rm.unexplained_near_singular == rmm.unexplained_near_singular);
+      BOOST_TEST(rm.spurious_factors == rmm.spurious_factors);
+      BOOST_TEST(std::fabs(rm.max_explained_distance - rmm.max_explained_distance) < 1e-6);
+      for (std::size_t i = 0; i < rm.factors.size(); ++i) BOOST_TEST(rm.factors[i].projected == rmm.factors[i].projected);
+    }
+  }
+}
