@@ -36,7 +36,8 @@ Eigen::Matrix3d rpy_matrix(const Vec3& rpy) {
 Eigen::MatrixXd jacobian_of(const numeric::CompiledChain& c, const std::vector<double>& q) {
   Eigen::MatrixXd j = numeric::jacobian(c, q);
   for (int col = 0; col < c.joint_count(); ++col)
-    if (c.joints[static_cast<std::size_t>(col)].type == JointType::revolute) j.col(col).head(3) *= c.reach;
+    if (c.joints[static_cast<std::size_t>(col)].type == JointType::revolute)
+      j.col(col).head(3) *= c.reach;
   return j;
 }
 

@@ -25,8 +25,19 @@ namespace {
 
 using Poly = NumericTrigPolynomial;
 
-/// Each sample closes the loop by Newton's method: at most this many are drawn.
+/// Each sample closes the loop by Newton's method: at most this many are drawn (the report says
+/// so when fewer than the requested samples were drawn).
 constexpr std::uint64_t kMaxParallelSamples = 20000;
+
+/// Uniform actuator samples rarely come near a singularity (none of 20000 for the built-in delta),
+/// so near-singular configurations are also sought: steepest descent of sigma_min / sigma_max of
+/// Jq and of Jx over the actuators (the loop re-closed at each step) from this many assembled
+/// samples, at most kDescentSteps steps each; and points near each factor's zero set (projected
+/// onto it, then the actuators moved by kNearOffsets relative offsets and the loop re-closed).
+/// Neither is confined to the actuators' limits: the agreement is a property of the factors.
+constexpr std::size_t kDescentStarts = 16;
+constexpr int kDescentSteps = 30;
+constexpr double kNearOffsets[] = {1e-5, 1e-4, 1e-3};
 
 struct NumericParallel {
   std::vector<Poly> f;                      ///< constraints
@@ -35,10 +46,15 @@ struct NumericParallel {
   std::size_t n = 0;                        ///< limbs (= platform coordinates)
 };
 
-Eigen::MatrixXd evaluate(const std::vector<std::vector<Poly>>& m, const std::vector<double>& v) {
+/// The matrix at v, column j multiplied by column_scale[j] (the derivative with respect to the
+/// normalised coordinate: radians, or length / the mechanism's size).
+Eigen::MatrixXd evaluate(const std::vector<std::vector<Poly>>& m, const std::vector<double>& v,
+                         const std::vector<double>& column_scale) {
   Eigen::MatrixXd out(static_cast<Eigen::Index>(m.size()), static_cast<Eigen::Index>(m.size()));
   for (std::size_t i = 0; i < m.size(); ++i)
-    for (std::size_t j = 0; j < m.size(); ++j) out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = numeric::evaluate(m[i][j], v);
+    for (std::size_t j = 0; j < m.size(); ++j)
+      out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+          numeric::evaluate(m[i][j], v) * column_scale[j];
   return out;
 }
 
@@ -65,17 +81,25 @@ bool solve(const std::vector<const Poly*>& equations, const std::vector<std::siz
   return false;
 }
 
-double first_order_distance(const std::vector<Poly>& factors, const std::vector<double>& v) {
+/// min over the factors of |p| / |grad p|, the gradient with respect to the normalised
+/// coordinates v_j / scale_j.
+double first_order_distance(const std::vector<Poly>& factors, const std::vector<double>& v,
+                            const std::vector<double>& scale) {
   std::vector<double> grad(v.size());
   double best = INFINITY;
   for (const Poly& p : factors) {
     const double value = numeric::evaluate(p, v, grad);
     double g = 0;
-    for (double x : grad) g += x * x;
+    for (std::size_t j = 0; j < grad.size(); ++j) g += (grad[j] * scale[j]) * (grad[j] * scale[j]);
     if (g > 0) best = std::min(best, std::abs(value) / std::sqrt(g));
   }
   return best;
 }
+
+/// Where the near-singular samples of verify() came from.
+struct SampleSources {
+  long long uniform = 0, descent = 0, near_factors = 0;
+};
 
 ConstraintDeterminantReport determinant_report(const ex& det, const symbolic::TrigFactorization& f,
                                                const std::vector<symbolic::ParallelFactor>& factors) {
@@ -95,8 +119,9 @@ ConstraintDeterminantReport determinant_report(const ex& det, const symbolic::Tr
   return r;
 }
 
-ParallelNumericReport verify(const symbolic::ParallelAnalysis& s, const ParallelMechanism& m, const Chain& vars,
-                             const AnalyzeOptions& options) {
+ParallelNumericReport verify(const symbolic::ParallelAnalysis& s, const ParallelMechanism& m,
+                             const Chain& vars, const AnalyzeOptions& options,
+                             SampleSources& sources) {
   NumericParallel np;
   np.n = m.limbs.size();
   for (const ex& f : s.constraints) np.f.push_back(symbolic::to_numeric_polynomial(f, *s.ring, vars));
@@ -124,6 +149,27 @@ ParallelNumericReport verify(const symbolic::ParallelAnalysis& s, const Parallel
   }
   if (m.motion == PlatformMotion::translation) start[np.n + 2] = -mean_length;
 
+  // The mechanism's size: the largest base-to-platform chain |A_i| + arm + link (or stroke) +
+  // |c_i|. Lengths (prismatic actuators, platform positions) are measured in units of it, angles in
+  // radians, so that thresholds and distances do not depend on the length unit.
+  double size = 0;
+  const auto norm3 = [&](const ExVec3& p) {
+    double t = 0;
+    for (const auto& c : p) t += to_double(c, vars) * to_double(c, vars);
+    return std::sqrt(t);
+  };
+  for (const Limb& l : m.limbs)
+    size = std::max(size, norm3(l.base) + norm3(l.platform) +
+                              (l.actuator == JointType::revolute
+                                   ? norm3(l.arm) + std::abs(to_double(l.length, vars))
+                                   : std::max(std::abs(to_double(l.limits.lo, vars)),
+                                              std::abs(to_double(l.limits.hi, vars)))));
+  if (!(size > 0) || !std::isfinite(size)) size = 1;
+  std::vector<double> scale(2 * np.n, size), q_scale(np.n), x_scale(np.n, size);
+  for (std::size_t i = 0; i < np.n; ++i)
+    scale[i] = q_scale[i] = m.limbs[i].actuator == JointType::revolute ? 1.0 : size;
+  if (m.motion == PlatformMotion::planar) scale[np.n + 2] = x_scale[2] = 1.0;  // phi
+
   ParallelNumericReport r;
   r.seed = options.seed;
   r.threshold = numeric::thresholds::near_singular;
@@ -140,33 +186,95 @@ ParallelNumericReport verify(const symbolic::ParallelAnalysis& s, const Parallel
   const std::uint64_t samples = std::min<std::uint64_t>(options.samples, kMaxParallelSamples);
   r.requested = static_cast<long long>(options.samples);
   std::vector<std::vector<double>> assembled;
-  std::vector<Poly> inverse_or_combined = np.inverse, direct_or_combined = np.direct;
-  for (std::uint64_t k = 0; k < samples; ++k) {
-    std::vector<double> v = start;
-    for (std::size_t i = 0; i < np.n; ++i) {
-      const double lo = to_double(m.limbs[i].limits.lo, vars), hi = to_double(m.limbs[i].limits.hi, vars);
-      v[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+  const double tol = numeric::thresholds::explained_distance;
+  std::vector<double> lo(np.n), hi(np.n);
+  for (std::size_t i = 0; i < np.n; ++i)
+    lo[i] = to_double(m.limbs[i].limits.lo, vars), hi[i] = to_double(m.limbs[i].limits.hi, vars);
+  const auto close_loop = [&](std::vector<double>& v) {
+    return solve(f_eqs, x_index, v, 1e-13 * f_scale);
+  };
+  const auto sigma_q = [&](const std::vector<double>& v) {
+    return numeric::normalised_sigma_min(evaluate(np.jq, v, q_scale));
+  };
+  const auto sigma_x = [&](const std::vector<double>& v) {
+    return numeric::normalised_sigma_min(evaluate(np.jx, v, x_scale));
+  };
+  // One assembled configuration: each near-singular matrix must lie near a factor of its kind; the
+  // statistics (min_sigma_*) are those of the uniform samples inside the limits. Returns whether
+  // it was near-singular.
+  const auto record = [&](const std::vector<double>& v, bool uniform) {
+    const double sq = sigma_q(v), sx = sigma_x(v);
+    if (uniform) {
+      r.min_sigma_inverse = std::min(r.min_sigma_inverse, sq);
+      r.min_sigma_direct = std::min(r.min_sigma_direct, sx);
     }
-    ++r.samples;
-    if (!solve(f_eqs, x_index, v, 1e-13 * f_scale)) continue;
-    ++r.assembled;
-    if (assembled.size() < 32) assembled.push_back(v);
-    const double sq = numeric::normalised_sigma_min(evaluate(np.jq, v)), sx = numeric::normalised_sigma_min(evaluate(np.jx, v));
-    r.min_sigma_inverse = std::min(r.min_sigma_inverse, sq);
-    r.min_sigma_direct = std::min(r.min_sigma_direct, sx);
-    const double tol = numeric::thresholds::explained_distance;
     if (sq < r.threshold) {
       ++r.near_singular_inverse;
-      if (first_order_distance(inverse_or_combined, v) > tol) ++r.unexplained_near_singular;
+      if (first_order_distance(np.inverse, v, scale) > tol) ++r.unexplained_near_singular;
     }
     if (sx < r.threshold) {
       ++r.near_singular_direct;
-      if (first_order_distance(direct_or_combined, v) > tol) ++r.unexplained_near_singular;
+      if (first_order_distance(np.direct, v, scale) > tol) ++r.unexplained_near_singular;
     }
+    return sq < r.threshold || sx < r.threshold;
+  };
+  for (std::uint64_t k = 0; k < samples; ++k) {
+    std::vector<double> v = start;
+    for (std::size_t i = 0; i < np.n; ++i)
+      v[i] = std::uniform_real_distribution<double>(lo[i], hi[i])(rng);
+    ++r.samples;
+    if (!close_loop(v)) continue;
+    ++r.assembled;
+    if (assembled.size() < 32) assembled.push_back(v);
+    sources.uniform += record(v, true);
+  }
+  // Descent of sigma_min / sigma_max over the actuators (normalised coordinates, central
+  // differences, each step halved until sigma decreases with the loop closed); every near-singular
+  // iterate is recorded. The factors are checked as functions: these points, like the projections
+  // below, may leave the actuators' limits (the uniform samples stay inside them).
+  const auto descend = [&](std::vector<double> v, const auto& sigma) {
+    double value = sigma(v);
+    constexpr double h = 1e-6;
+    for (int step = 0; step < kDescentSteps && value > 1e-3 * r.threshold; ++step) {
+      std::vector<double> grad(np.n);
+      bool ok = true;
+      for (std::size_t i = 0; i < np.n && ok; ++i) {
+        std::vector<double> up = v, down = v;
+        up[i] += h * q_scale[i];
+        down[i] -= h * q_scale[i];
+        ok = close_loop(up) && close_loop(down);
+        if (ok) grad[i] = (sigma(up) - sigma(down)) / (2 * h);
+      }
+      double g2 = 0;
+      for (double g : grad) g2 += g * g;
+      if (!ok || !(g2 > 0)) return;
+      double length =
+          std::min(value / g2, 0.1 / std::sqrt(g2));  // to sigma = 0 to first order, <= 0.1
+      bool improved = false;
+      for (int halvings = 0; halvings < 20 && !improved; ++halvings, length *= 0.5) {
+        std::vector<double> trial = v;
+        for (std::size_t i = 0; i < np.n; ++i) trial[i] -= length * grad[i] * q_scale[i];
+        if (!close_loop(trial)) continue;
+        const double t = sigma(trial);
+        if (t < value) {
+          v = trial;
+          value = t;
+          improved = true;
+        }
+      }
+      if (!improved) return;
+      sources.descent += record(v, false);
+    }
+  };
+  for (std::size_t k = 0; k < std::min(assembled.size(), kDescentStarts); ++k) {
+    descend(assembled[k], sigma_q);
+    descend(assembled[k], sigma_x);
   }
   // Each factor, projected onto {factor = 0, f = 0} from assembled configurations, must be a rank
-  // drop of its matrix there.
-  auto spurious = [&](const std::vector<Poly>& factors, const std::vector<std::vector<Poly>>& matrix) {
+  // drop of its matrix there; actuators moved off those points give samples near the zero set.
+  auto spurious = [&](const std::vector<Poly>& factors,
+                      const std::vector<std::vector<Poly>>& matrix,
+                      const std::vector<double>& column_scale) {
     long long count = 0;
     for (const Poly& p : factors) {
       bool any = false, bad = false;
@@ -174,15 +282,24 @@ ParallelNumericReport verify(const symbolic::ParallelAnalysis& s, const Parallel
       eqs.push_back(&p);
       for (const auto& v0 : assembled) {
         std::vector<double> v = v0;
-        if (!solve(eqs, all_index, v, numeric::thresholds::projection_residual * std::max(f_scale, numeric::coefficient_scale(p)), 80)) continue;
+        if (!solve(eqs, all_index, v, numeric::thresholds::projection_residual * std::max(f_scale, numeric::coefficient_scale(p)), 80))
+          continue;
         any = true;
-        if (numeric::normalised_sigma_min(evaluate(matrix, v)) >= numeric::thresholds::rank_drop) bad = true;
+        if (numeric::normalised_sigma_min(evaluate(matrix, v, column_scale)) >=
+            numeric::thresholds::rank_drop)
+          bad = true;
+        for (double offset : kNearOffsets) {
+          std::vector<double> near = v;
+          for (std::size_t i = 0; i < np.n; ++i)
+            near[i] += offset * q_scale[i] * std::uniform_real_distribution<double>(-1, 1)(rng);
+          if (close_loop(near)) sources.near_factors += record(near, false);
+        }
       }
       if (any && bad) ++count;
     }
     return count;
   };
-  r.spurious_factors = spurious(np.inverse, np.jq) + spurious(np.direct, np.jx);
+  r.spurious_factors = spurious(np.inverse, np.jq, q_scale) + spurious(np.direct, np.jx, x_scale);
   return r;
 }
 
@@ -235,16 +352,28 @@ Analysis analyze_parallel(const ParallelMechanism& m, const AnalyzeOptions& opti
 
   const bool valued = std::all_of(m.parameters.begin(), m.parameters.end(), [](const Parameter& q) { return q.value.has_value(); });
   if (options.numeric && valued && !a.determinant.degenerate) {
-    p.numeric = verify(s, m, *s.variables_chain, options);
+    SampleSources sources;
+    p.numeric = verify(s, m, *s.variables_chain, options, sources);
     const ParallelNumericReport& n = *p.numeric;
     if (n.requested > n.samples)
       a.notes.push_back("numeric verification drew " + std::to_string(n.samples) + " of the " + std::to_string(n.requested) +
                         " requested actuator samples (at most " + std::to_string(kMaxParallelSamples) +
                         ": each closes the loop by Newton's method)");
     if (n.near_singular_inverse + n.near_singular_direct == 0)
-      a.notes.push_back("none of the " + std::to_string(n.assembled) +
-                        " assembled samples was near-singular, so the samples tested no factor; only the projections "
-                        "onto each factor's zero set did");
+      a.notes.push_back(
+          "agreement not tested: none of the " + std::to_string(n.assembled) +
+          " assembled samples, the descents of sigma_min and the points near the factors' zero "
+          "sets was "
+          "near-singular; only the projections onto each factor's zero set were checked");
+    else
+      a.notes.push_back(
+          "near-singular configurations checked against the factors: " +
+          std::to_string(sources.uniform) + " uniform samples, " + std::to_string(sources.descent) +
+          " reached by descending sigma_min / sigma_max from " +
+          std::to_string(std::min<long long>(n.assembled, static_cast<long long>(kDescentStarts))) +
+          " assembled samples, " + std::to_string(sources.near_factors) +
+          " with the actuators moved off the factors' zero sets; lengths in units of the "
+          "mechanism's size");
   }
   else if (options.numeric && !valued) a.notes.push_back("numeric verification skipped: some parameters have no value");
   a.parallel = std::move(p);

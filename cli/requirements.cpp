@@ -65,13 +65,19 @@ RequirementResult judge(const std::string& requirement, const Analysis& a) {
   } else if (requirement == "agreement") {
     if (a.parallel && a.parallel->numeric) {
       const ParallelNumericReport& n = *a.parallel->numeric;
-      r.holds = n.unexplained_near_singular == 0 && n.spurious_factors == 0;
-      r.reasons.push_back(std::to_string(n.unexplained_near_singular) + " unexplained near-singular samples, " +
-                          std::to_string(n.spurious_factors) + " spurious factors in " + std::to_string(n.samples) +
-                          " actuator samples (" + std::to_string(n.requested) + " requested, " + std::to_string(n.assembled) +
-                          " assembled); near-singular Jq " + std::to_string(n.near_singular_inverse) + ", Jx " +
-                          std::to_string(n.near_singular_direct) +
-                          (n.near_singular_inverse + n.near_singular_direct == 0 ? " (the samples tested no factor)" : ""));
+      // No near-singular sample: the samples tested no factor, so agreement is not established.
+      r.holds = n.unexplained_near_singular == 0 && n.spurious_factors == 0 &&
+                n.near_singular_inverse + n.near_singular_direct > 0;
+      r.reasons.push_back(
+          std::to_string(n.unexplained_near_singular) + " unexplained near-singular samples, " +
+          std::to_string(n.spurious_factors) + " spurious factors in " + std::to_string(n.samples) +
+          " actuator samples (" + std::to_string(n.requested) + " requested, " +
+          std::to_string(n.assembled) + " assembled); near-singular Jq " +
+          std::to_string(n.near_singular_inverse) + ", Jx " +
+          std::to_string(n.near_singular_direct) +
+          (n.near_singular_inverse + n.near_singular_direct == 0
+               ? " (not tested: the samples tested no factor)"
+               : ""));
     } else if (a.parallel) {
       r.holds = false;
       r.reasons.push_back("no numeric verification was run (it needs every parameter to have a value)");

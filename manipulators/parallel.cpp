@@ -67,7 +67,8 @@ class ParallelReader {
     const std::string motion = required_scalar(root, "platform");
     if (motion == "translation") m.motion = PlatformMotion::translation;
     else if (motion == "planar") m.motion = PlatformMotion::planar;
-    else error(root["platform"], "unknown platform '" + motion + "'; expected translation or planar");
+    else if (root["platform"] && root["platform"].IsScalar())  // a missing one is reported above
+      error(root["platform"], "unknown platform '" + motion + "'; expected translation or planar");
     if (const YAML::Node params = root["parameters"]) {
       if (!params.IsMap()) error(params, "parameters must be a map of name: value (or ~)");
       else
@@ -98,6 +99,7 @@ class ParallelReader {
 
  private:
   SourceLocation where(const YAML::Node& n) const {
+    if (!n.IsDefined()) return {file_, 1, 1};  // a missing key's node has no mark (Mark() throws)
     const YAML::Mark k = n.Mark();
     return {file_, k.line >= 0 ? k.line + 1 : 1, k.column >= 0 ? k.column + 1 : 1};
   }
@@ -154,7 +156,8 @@ class ParallelReader {
                             did_you_mean(kv.first.Scalar(), keys));
     const std::string type = required_scalar(l, "actuator");
     out.actuator = type == "P" ? JointType::prismatic : JointType::revolute;
-    if (type != "R" && type != "P") error(l["actuator"], "actuator '" + type + "'; expected R or P");
+    if (type != "R" && type != "P" && l["actuator"] && l["actuator"].IsScalar())  // missing: reported above
+      error(l["actuator"], "actuator '" + type + "'; expected R or P");
     out.variable = l["name"] && l["name"].IsScalar() ? l["name"].Scalar()
                                                       : std::string(out.actuator == JointType::revolute ? "theta" : "rho") + std::to_string(index);
     if (!is_identifier(out.variable) || std::find(names_.begin(), names_.end(), out.variable) != names_.end())

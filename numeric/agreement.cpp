@@ -74,7 +74,8 @@ double weighted_norm(std::span<const double> g, std::span<const double> w) {
 
 /// Minimum-norm Newton iteration onto s = 0 in the normalised coordinates (steps at most 0.5
 /// long there); true when |s| <= projection_residual * scale.
-bool project(const NumericTrigPolynomial& s, std::span<const double> w, std::vector<double>& q, int iterations) {
+bool project(const NumericTrigPolynomial& s, std::span<const double> w, std::vector<double>& q,
+             int iterations) {
   const double tolerance = thresholds::projection_residual * std::max(coefficient_scale(s), 1e-300);
   std::vector<double> g(q.size());
   for (int it = 0; it < iterations; ++it) {
@@ -151,15 +152,17 @@ double witness_search(std::span<const NumericTrigPolynomial> factors, std::span<
 }
 
 /// max_j |a_j - b_j| / w_j: the max-norm distance in the normalised coordinates.
-double distance_between(std::span<const double> a, std::span<const double> b, std::span<const double> w) {
+double distance_between(std::span<const double> a, std::span<const double> b,
+                        std::span<const double> w) {
   double d = 0;
   for (std::size_t j = 0; j < a.size(); ++j) d = std::max(d, std::fabs(a[j] - b[j]) / w[j]);
   return d;
 }
 
 /// min_i |s_i(q)| / |grad s_i(q)| in the normalised coordinates (infinite without factors).
-double first_order_distance(std::span<const NumericTrigPolynomial> factors, std::span<const double> q,
-                            std::span<const double> w, std::vector<double>& g) {
+double first_order_distance(std::span<const NumericTrigPolynomial> factors,
+                            std::span<const double> q, std::span<const double> w,
+                            std::vector<double>& g) {
   double best = std::numeric_limits<double>::infinity();
   for (const NumericTrigPolynomial& f : factors) {
     const double v = std::fabs(evaluate(f, q, g));
@@ -176,7 +179,8 @@ void scaled_minors(std::span<const NumericTrigPolynomial> minors, std::span<cons
   for (std::size_t i = 0; i < minors.size(); ++i) {
     const auto r = static_cast<Eigen::Index>(i);
     f(r) = evaluate(minors[i], q, g) / scales[i];
-    for (std::size_t j = 0; j < g.size(); ++j) jf(r, static_cast<Eigen::Index>(j)) = w[j] * g[j] / scales[i];
+    for (std::size_t j = 0; j < g.size(); ++j)
+      jf(r, static_cast<Eigen::Index>(j)) = w[j] * g[j] / scales[i];
   }
 }
 
@@ -185,9 +189,9 @@ void scaled_minors(std::span<const NumericTrigPolynomial> minors, std::span<cons
 /// the step far), each step at most 0.5 long and halved until |F| decreases. Stops at
 /// |F|_inf <= projection_residual, when no step decreases |F|, or beyond `max_distance` from the
 /// start (normalised max-norm).
-void project_onto_minors(std::span<const NumericTrigPolynomial> minors, std::span<const double> scales,
-                         std::span<const double> w, int rank, std::vector<double>& q, int iterations,
-                         double max_distance) {
+void project_onto_minors(std::span<const NumericTrigPolynomial> minors,
+                         std::span<const double> scales, std::span<const double> w, int rank,
+                         std::vector<double>& q, int iterations, double max_distance) {
   const std::size_t n = q.size();
   const auto k = static_cast<Eigen::Index>(minors.size());
   const std::vector<double> start = q;
@@ -205,7 +209,8 @@ void project_onto_minors(std::span<const NumericTrigPolynomial> minors, std::spa
     if (step.norm() > 0.5) step *= 0.5 / step.norm();
     bool improved = false;
     for (int halvings = 0; halvings < 30 && !improved; ++halvings, step *= 0.5) {
-      for (std::size_t j = 0; j < n; ++j) trial[j] = q[j] - w[j] * step(static_cast<Eigen::Index>(j));
+      for (std::size_t j = 0; j < n; ++j)
+        trial[j] = q[j] - w[j] * step(static_cast<Eigen::Index>(j));
       scaled_minors(minors, scales, w, trial, g, ft, unused);
       improved = ft.allFinite() && ft.norm() < f.norm();
     }
@@ -219,8 +224,8 @@ void project_onto_minors(std::span<const NumericTrigPolynomial> minors, std::spa
 /// One steepest-descent step of f (central differences, normalised coordinates) from q with
 /// f(q) = value, halved until f decreases; false if none does.
 template <class F>
-bool descend(F& f, std::span<const double> w, std::vector<double>& q, double& value, std::vector<double>& grad,
-             std::vector<double>& trial) {
+bool descend(F& f, std::span<const double> w, std::vector<double>& q, double& value,
+             std::vector<double>& grad, std::vector<double>& trial) {
   constexpr double h = 1e-7;
   for (std::size_t j = 0; j < q.size(); ++j) {
     const double keep = q[j];
@@ -251,7 +256,8 @@ constexpr int relax_steps = 20;
 
 std::vector<double> coordinate_scales(const CompiledChain& chain) {
   std::vector<double> w;
-  for (const CompiledJoint& j : chain.joints) w.push_back(j.type == JointType::prismatic ? chain.reach : 1.0);
+  for (const CompiledJoint& j : chain.joints)
+    w.push_back(j.type == JointType::prismatic ? chain.reach : 1.0);
   return w;
 }
 
@@ -299,9 +305,11 @@ NonSquareExplanation explain_non_square(const CompiledChain& chain,
     // sigma_min / sigma_max: the ill-conditioned region can be a thin curved slab), the bound
     // the square test puts on a sample's distance to a zero set.
     q.assign(q0.begin(), q0.end());
-    project_onto_minors(minors, scales, w, rank, q, options.newton_iterations, thresholds::slab_path_length);
+    project_onto_minors(minors, scales, w, rank, q, options.newton_iterations,
+                        thresholds::slab_path_length);
     const double distance = distance_between(q0, q, w);
-    bool explained = distance <= thresholds::slab_path_length && normalised_at(q) < options.rank_drop;
+    bool explained =
+        distance <= thresholds::slab_path_length && normalised_at(q) < options.rank_drop;
     double relaxation = 0;
     if (explained && distance > options.explained_distance)
       for (int k = 1; k < options.segment_points && explained; ++k) {

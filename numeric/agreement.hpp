@@ -90,13 +90,14 @@ struct NonSquareExplanation {
   std::uint64_t checked = 0, unexplained = 0;
   std::vector<double> first_unexplained;  ///< a configuration to replay, if any
   std::uint64_t by_projection = 0;        ///< explained by (b) below
-  double max_distance = 0;    ///< worst normalised |q* - q|_inf among those
-  double max_relaxation = 0;  ///< worst normalised move of a segment point to the near-singular region
+  double max_distance = 0;                ///< worst normalised |q* - q|_inf among those
+  double max_relaxation =
+      0;  ///< worst normalised move of a segment point to the near-singular region
 };
 
 /// The unit of each joint coordinate in the agreement tests' distances: 1 for a revolute joint
-/// (radians) and the chain's reach for a prismatic one, so that a distance means the same for an arm
-/// in metres or in millimetres and a prismatic stroke of the arm's size counts like one radian.
+/// (radians) and the chain's reach for a prismatic one, so that a distance means the same for an
+/// arm in metres or in millimetres and a prismatic stroke of the arm's size counts like one radian.
 std::vector<double> coordinate_scales(const CompiledChain& chain);
 
 /// For a non-square J the singular set is where every maximal minor vanishes: codimension

@@ -137,8 +137,8 @@ SINGSCOPE_INLINE void forward_kernel(const CompiledChain& c, const V* ct, const 
   if (c.has_tool_origin) apply_fixed(end, c.tool_origin.origin_rotation, c.tool_origin.origin_position);
 }
 
-/// Selected, scaled Jacobian rows (translational rows / reach, prismatic columns * reach) into jac (column-major, row_count() x joint_count()); n and m
-/// are c.joint_count() and c.row_count().
+/// Selected, scaled Jacobian rows (translational rows / reach, prismatic columns * reach) into jac
+/// (column-major, row_count() x joint_count()); n and m are c.joint_count() and c.row_count().
 template <class V>
 SINGSCOPE_INLINE void jacobian_kernel(const CompiledChain& c, const V* ct, const V* st, const V* q,
                                       V* axes, V* jac, int n, int m) {

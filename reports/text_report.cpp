@@ -130,7 +130,9 @@ void parallel_section(std::string& out, const Analysis& a) {
       out += "  !! DISAGREEMENT: " + std::to_string(n.unexplained_near_singular) + " unexplained near-singular samples, " +
              std::to_string(n.spurious_factors) + " spurious factors\n";
     else if (n.near_singular_inverse + n.near_singular_direct == 0)
-      out += "  agreement: no near-singular sample to test; every factor projected onto is a rank drop\n";
+      out +=
+          "  agreement not tested: no near-singular sample was found; every factor projected onto "
+          "is a rank drop\n";
     else
       out += "  agreement: every near-singular sample lies on a factor of its kind, every factor is a rank drop\n";
   }

@@ -55,3 +55,8 @@ endforeach()
 # The GNU parallel and Slurm command lines of docs/sweeps.md, run locally.
 add_test(NAME sweep_docs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_docs_commands.sh $<TARGET_FILE:singscope> ${PROJECT_SOURCE_DIR})
+
+# The same report alone and with the CPU saturated (deterministic work budgets).
+singscope_add_test(under_load SOURCES test_under_load.cpp LIBS singscope::manipulators nlohmann_json::nlohmann_json)
+target_compile_definitions(test_under_load PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+add_dependencies(test_under_load singscope)

@@ -117,19 +117,20 @@ BOOST_AUTO_TEST_CASE(usage_errors_exit_2) {
   BOOST_TEST(run("list extra").code == 2);
 }
 
-// The verbs that take ROBOT (analyze, jacobian) are the lead's; run the first that exists.
+// The verbs that take ROBOT: every one must read the file the same way; these tests use jacobian
+// (the cheapest) and the loop below checks that the others exist.
 namespace {
 std::string robot_verb() {
   const Run help = run("--help");
   for (const char* verb : {"jacobian", "analyze", "check", "sample"})
-    if (help.out.find(std::string("  ") + verb + " ") != std::string::npos) return verb;
-  return {};
+    BOOST_TEST(help.out.find(std::string("  ") + verb + " ") != std::string::npos,
+               verb << " missing from --help");
+  return "jacobian";
 }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(a_malformed_file_gets_file_line_col_and_exit_2) {
   const std::string verb = robot_verb();
-  if (verb.empty()) return;  // no verb reads a ROBOT yet
   const std::string path = write_file("bad.yaml",
                                       "name: bad\nconvention: standard\nparameters: {a2: 1}\n"
                                       "joints:\n  - {type: R, a: a22}\n  - {type: Q}\n");
@@ -161,7 +162,6 @@ BOOST_AUTO_TEST_CASE(a_malformed_file_gets_file_line_col_and_exit_2) {
 
 BOOST_AUTO_TEST_CASE(an_unknown_built_in_name_or_missing_file_exits_2) {
   const std::string verb = robot_verb();
-  if (verb.empty()) return;
   const Run r = run(verb + " puma650");
   BOOST_TEST(r.code == 2);
   BOOST_TEST(r.err.find("error: unknown robot 'puma650'") != std::string::npos, r.err);

@@ -41,7 +41,14 @@ BOOST_AUTO_TEST_CASE(every_catalogue_arm_reports_valid_json_with_numeric_agreeme
           if (c["real"] == true) BOOST_TEST(!c["witness"].empty());
       }
       // Non-square arms (panda) too: their samples are explained by the maximal minors' zero set.
-      if (j.contains("numeric")) {
+      // The agreement is tested, not vacuous: near-singular samples were seen, except on the two
+      // arms with no singular configuration inside their limits (cartesian: det J is constant;
+      // cylindrical: its factor q3 is zero only outside the stroke [0.2, 1]), which must see none.
+      BOOST_TEST_REQUIRE(j.contains("numeric"));
+      {
+        const bool singularity_free = e.name == "cartesian" || e.name == "cylindrical";
+        const long near = j["numeric"]["near_singular"].get<long>();
+        BOOST_TEST((singularity_free ? near == 0 : near > 0), near << " near-singular samples");
         BOOST_TEST(j["numeric"]["unexplained_near_singular"].get<long>() == 0);
         BOOST_TEST(j["numeric"]["spurious_factors"].get<long>() == 0);
       }
@@ -143,6 +150,10 @@ BOOST_AUTO_TEST_CASE(parallel_mechanisms_report_the_parallel_key) {
       BOOST_TEST(!j["parallel"]["direct"]["factors"].empty());
       BOOST_TEST(j["parallel"]["numeric"]["unexplained_near_singular"].get<long>() == 0);
       BOOST_TEST(j["parallel"]["numeric"]["spurious_factors"].get<long>() == 0);
+      // The sampler reaches near-singular configurations of both kinds (descent of sigma_min and
+      // points near the factors' zero sets), so the agreement above tested something.
+      BOOST_TEST(j["parallel"]["numeric"]["near_singular_inverse"].get<long>() > 0);
+      BOOST_TEST(j["parallel"]["numeric"]["near_singular_direct"].get<long>() > 0);
       const auto path = dir.path() / (std::string(name) + ".json");
       write_file(path, r.out);
       const CommandResult v = run("/usr/bin/python3 " + quoted(source_dir() / "tests/reports/validate_report.py") + " " +

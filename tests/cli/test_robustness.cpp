@@ -1,6 +1,8 @@
 // Limits that hold and reports that validate (issue 8): every JSON report of seeded random arms
-// validates against the schema, --timeout ends even a non-interruptible stage with exit 3 and the
-// contract's message, and the expression-size limit is exit 3 naming what was reached.
+// validates against the schema and agrees with its numeric check (no unexplained near-singular
+// sample, no spurious factor, a bounded share of undecided verdicts), --timeout ends even a
+// non-interruptible stage with exit 3 and the contract's message, and the expression-size limit is
+// exit 3 naming what was reached.
 //
 // Command line (after `--`): `--seed S` and `--count N` for the random arms (defaults 1 and 40),
 // e.g. `test_robustness -- --seed 9 --count 200`.
@@ -81,6 +83,8 @@ BOOST_AUTO_TEST_CASE(every_report_of_random_arms_validates_against_the_schema) {
   std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
   ScratchDir dir("singscope-robust");
   std::string reports;
+  long verdicts = 0, undecided = 0, conditional = 0, numeric_checked = 0, near_singular = 0,
+       non_degenerate = 0;
   for (long k = 0; k < count; ++k) {
     const int joints = 2 + static_cast<int>(rng() % 2);  // 2 or 3 joints, tasks of matching size
     const std::string yaml = random_arm(rng, joints);
@@ -97,14 +101,56 @@ BOOST_AUTO_TEST_CASE(every_report_of_random_arms_validates_against_the_schema) {
       }
       const auto j = nlohmann::json::parse(read_file(report));
       BOOST_TEST(j["complete"].get<bool>() == (r.status == 0));
-      // The exact genericity verdicts agree with the numeric witness search.
-      if (j.contains("numeric")) BOOST_TEST(j["numeric"]["genericity_disagreements"].get<long>() == 0);
+      // The exact genericity verdicts agree with the numeric witness search, and the factors with
+      // the sampled SVD both ways.
+      if (j.contains("numeric") && r.status == 0) {
+        const auto& n = j["numeric"];
+        BOOST_TEST(n["genericity_disagreements"].get<long>() == 0);
+        BOOST_TEST(n["unexplained_near_singular"].get<long>() == 0);
+        BOOST_TEST(n["spurious_factors"].get<long>() == 0);
+        ++numeric_checked;
+        near_singular += n["near_singular"].get<long>() > 0;
+      }
+      // A conditional verdict needs a parameter without a value (M); an undecided one says why.
+      const bool free_parameter = yaml.find("M: ~") != std::string::npos;
+      const bool degenerate = j["determinant"]["degenerate"].get<bool>();
+      // A full-rank arm gets a verdict, and a numeric check when every parameter has a value.
+      if (!degenerate && r.status == 0) {
+        ++non_degenerate;
+        BOOST_TEST(!j["genericity"].empty());
+        BOOST_TEST((free_parameter || j.contains("numeric")));
+      }
+      for (const auto& g : j["genericity"]) {
+        ++verdicts;
+        if (g["verdict"] == "conditional") {
+          ++conditional;
+          BOOST_TEST(free_parameter,
+                     "conditional verdict on an arm whose parameters all have values");
+          BOOST_TEST(!g["conditions"].empty());
+        }
+        if (g["verdict"] == "undecided") {
+          ++undecided;
+          BOOST_TEST(!g["method"].get<std::string>().empty());
+        }
+      }
       reports += " " + quoted(report);
     }
   }
   const CommandResult v = run("/usr/bin/python3 " + quoted(source_dir() / "tests/reports/validate_report.py") + " " +
                               quoted(source_dir() / "reports/schema/singscope.report.schema.json") + reports);
   BOOST_TEST(v.status == 0, "seed " << seed << ": " << v.output);
+  // 2- and 3-joint arms are decided by Groebner bases well inside the work budgets: undecided
+  // verdicts stay rare, and the numeric agreement saw near-singular samples on most arms it checked
+  // (a run where no sample ever came near a singularity would test nothing). Many random arms
+  // with zero lengths have det J = 0 identically; a fifth at least must not (seed 1: 14 of 40).
+  BOOST_TEST_MESSAGE("seed " << seed << ": " << non_degenerate << " full-rank arms, " << verdicts
+                             << " verdicts, " << undecided << " undecided, " << conditional
+                             << " conditional; numeric on " << numeric_checked
+                             << " arms, near-singular samples on " << near_singular);
+  BOOST_TEST(non_degenerate * 5 >= count);
+  BOOST_TEST(verdicts >= non_degenerate);
+  BOOST_TEST(undecided * 10 <= verdicts, undecided << " undecided of " << verdicts);
+  BOOST_TEST(near_singular * 4 >= numeric_checked * 3, near_singular << " of " << numeric_checked);
 }
 
 BOOST_AUTO_TEST_CASE(timeout_ends_a_determinant_that_cannot_be_interrupted) {

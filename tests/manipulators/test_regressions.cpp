@@ -4,7 +4,7 @@
 // the microseconds the parse takes; it only turns a regression into a failure instead of a hang).
 #define BOOST_TEST_MODULE regressions
 #include <boost/test/unit_test.hpp>
-
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,7 +13,9 @@
 #include "manipulators/dh_file.hpp"
 #include "manipulators/errors.hpp"
 #include "manipulators/expression.hpp"
+#include "manipulators/parallel.hpp"
 #include "manipulators/symbols.hpp"
+#include "manipulators/urdf_file.hpp"
 
 using namespace singscope;
 namespace fs = std::filesystem;
@@ -139,11 +141,46 @@ BOOST_AUTO_TEST_CASE(combined_exponent_does_not_read_back) {
   }
 }
 
+// A limb without `actuator` (or a file without `platform`) was reported missing, then its value was
+// checked against R/P through the missing key's node, whose source mark yaml-cpp refuses:
+// YAML::InvalidNode escaped parse_parallel() (terminate; the CLI would have exited 70). Found by
+// fuzz_parallel in its first 12 inputs.
+BOOST_AUTO_TEST_CASE(missing_key_reported_through_an_invalid_node) {
+  const std::string found = contents(regressions / "parallel/missing_key_reported_through_an_invalid_node");
+  BOOST_REQUIRE(!found.empty());
+  const auto errors = [](const std::string& text) {
+    try {
+      parse_parallel(text, "m.yaml");
+    } catch (const InputError& e) {
+      return e.diagnostics();
+    }
+    BOOST_FAIL("no InputError");
+    return std::vector<Diagnostic>{};
+  };
+  const auto ds = errors(found);
+  BOOST_REQUIRE(!ds.empty());
+  bool actuator = false;
+  for (const Diagnostic& d : ds) {
+    BOOST_TEST_MESSAGE(d.format());
+    if (d.message.find("missing or non-scalar 'actuator'") != std::string::npos) {
+      actuator = true;
+      BOOST_TEST(d.where.line == 7);  // the limb's map
+    }
+  }
+  BOOST_TEST(actuator);
+  const auto platform = errors("kind: parallel\nname: x\nlimbs: [{actuator: P, base: [0, 0, 0], platform: [0, 0, 0]}]\n");
+  BOOST_TEST(std::any_of(platform.begin(), platform.end(), [](const Diagnostic& d) {
+    return d.message.find("missing or non-scalar 'platform'") != std::string::npos;
+  }));
+}
+
 // Every reproducer file, through the same check its fuzz target applies.
 BOOST_AUTO_TEST_CASE(every_reproducer_is_handled, *utf::timeout(120)) {
   int count = 0;
   for (const auto& [target, check] :
-       {std::pair{"dh_file", &fuzz::dh_file_failure}, std::pair{"expression", &fuzz::expression_failure}}) {
+       {std::pair{"dh_file", &fuzz::dh_file_failure},
+        std::pair{"expression", &fuzz::expression_failure}, std::pair{"urdf", &fuzz::urdf_failure},
+        std::pair{"parallel", &fuzz::parallel_failure}}) {
     if (!fs::is_directory(regressions / target)) continue;
     for (const auto& entry : fs::directory_iterator(regressions / target)) {
       BOOST_TEST_CONTEXT(entry.path().filename().string()) {
@@ -155,4 +192,34 @@ BOOST_AUTO_TEST_CASE(every_reproducer_is_handled, *utf::timeout(120)) {
     }
   }
   BOOST_TEST(count >= 1);
+}
+
+// The committed seed corpora (fuzz/corpus/) pass the same checks, and the valid seeds are accepted:
+// the URDF and parallel checks see real mechanisms, not only errors.
+BOOST_AUTO_TEST_CASE(every_seed_input_is_handled_and_the_valid_ones_parse, *utf::timeout(120)) {
+  const fs::path corpus = fs::path(SINGSCOPE_SOURCE_DIR) / "fuzz/corpus";
+  for (const auto& [target, check] :
+       {std::pair{"dh_file", &fuzz::dh_file_failure},
+        std::pair{"expression", &fuzz::expression_failure}, std::pair{"urdf", &fuzz::urdf_failure},
+        std::pair{"parallel", &fuzz::parallel_failure}}) {
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(corpus / target)) {
+      BOOST_TEST_CONTEXT(target << "/" << entry.path().filename().string()) {
+        std::optional<std::string> why;
+        BOOST_CHECK_NO_THROW(why = check(contents(entry.path())));
+        BOOST_TEST(!why, (why ? *why : ""));
+        ++count;
+      }
+    }
+    BOOST_TEST(count >= 4, target);
+  }
+  for (const char* name :
+       {"ur5.urdf", "puma560.urdf", "srs7-truncated.urdf", "prismatic-continuous-fixed.urdf"})
+    BOOST_CHECK_NO_THROW(parse_urdf(contents(corpus / "urdf" / name), name));
+  BOOST_TEST(parse_urdf(contents(corpus / "urdf/prismatic-continuous-fixed.urdf")).joints.size() ==
+             3u);
+  for (const char* name : {"delta.yaml", "rpr3.yaml", "planar-revolute.yaml"})
+    BOOST_TEST(parse_parallel(contents(corpus / "parallel" / name), name).limbs.size() == 3u);
+  BOOST_CHECK_THROW(parse_parallel(contents(corpus / "parallel/errors.yaml")), InputError);
+  BOOST_CHECK_THROW(parse_urdf(contents(corpus / "urdf/mimic-and-tree.urdf")), InputError);
 }

@@ -114,7 +114,8 @@ BOOST_AUTO_TEST_CASE(jacobian_matches_finite_differences) {
       for (int r = 0; r < c.row_count(); ++r)
         expected.row(r) = fd.row(c.rows[r]) / (c.rows[r] < 3 ? c.reach : 1.0);
       for (int col = 0; col < c.joint_count(); ++col)  // prismatic columns per length / reach
-        if (arm.joints[static_cast<std::size_t>(col)].type == singscope::JointType::prismatic) expected.col(col) *= c.reach;
+        if (arm.joints[static_cast<std::size_t>(col)].type == singscope::JointType::prismatic)
+          expected.col(col) *= c.reach;
       if (c.joint_count() <= 6) {
         sn::jacobian(c, q, ws, j);
         BOOST_TEST_INFO(arm.name << " sample " << k << "\n" << Eigen::MatrixXd(j) << "\nvs\n" << expected);

@@ -5,14 +5,13 @@
 // unexplained, a fake one must be spurious, and the same arm written in millimetres must give the
 // same counts as in metres (the distances are in normalised coordinates).
 #define BOOST_TEST_MODULE agreement_catalogue
-#include <boost/test/unit_test.hpp>
+#include <unistd.h>
 
+#include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <unistd.h>
 
 #include "manipulators/catalogue.hpp"
 #include "numeric/agreement.hpp"
@@ -50,12 +49,14 @@ Checked check(Chain chain, std::uint64_t samples = 20000) {
     c.options.multiplicities.push_back(f.multiplicity);
   }
   for (const auto& m : c.arm.det.minors)
-    if (!m.is_zero()) c.minors.push_back(symbolic::to_numeric_polynomial(m, *c.arm.ring, *c.arm.chain));
+    if (!m.is_zero())
+      c.minors.push_back(symbolic::to_numeric_polynomial(m, *c.arm.ring, *c.arm.chain));
   return c;
 }
 
 Chain from_yaml(const std::string& name, const std::string& text) {
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()) + ".yaml");
+  const std::filesystem::path p =
+      std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(p) << text;
   Chain c = load_robot(p.string());
   std::filesystem::remove(p);
@@ -73,7 +74,8 @@ NumericTrigPolynomial trig(int joints, int j, char kind, double coefficient = 1)
   return {joints, {t}};
 }
 
-sn::AgreementResult agree(const Checked& c, std::vector<NumericTrigPolynomial> factors, std::vector<int> mult) {
+sn::AgreementResult agree(const Checked& c, std::vector<NumericTrigPolynomial> factors,
+                          std::vector<int> mult) {
   sn::AgreementOptions o = c.options;
   o.multiplicities = std::move(mult);
   return sn::check_agreement(c.chain, factors, c.samples, o);
@@ -102,7 +104,8 @@ void dropped_and_fake(const Checked& c, const NumericTrigPolynomial& fake) {
       double others = INFINITY;
       for (const auto& o : f) {
         std::vector<double> go(n);
-        others = std::min(others, std::fabs(sn::evaluate(o, q, go)) / std::max(1e-300, sn::coefficient_scale(o)));
+        others = std::min(
+            others, std::fabs(sn::evaluate(o, q, go)) / std::max(1e-300, sn::coefficient_scale(o)));
       }
       near += v / sn::coefficient_scale(c.factors[drop]) < 1e-2 && others > 0.2;
     }
@@ -195,7 +198,8 @@ BOOST_AUTO_TEST_CASE(scara_dropped_and_fake_factors_are_caught) {
 }
 
 BOOST_AUTO_TEST_CASE(prismatic_factor_is_checked_in_arm_units) {
-  // The planar RPR arm is singular where its prismatic extension q2 is 0 (joint 3 on joint 1's axis).
+  // The planar RPR arm is singular where its prismatic extension q2 is 0 (joint 3 on joint 1's
+  // axis).
   const Checked c = check(from_yaml("rpr", rpr_metres));
   BOOST_TEST_REQUIRE(c.factors.size() == 1u);
   dropped_and_fake(c, trig(3, 2, 's'));
@@ -205,22 +209,27 @@ BOOST_AUTO_TEST_CASE(panda_minors_and_a_fake_factor_are_checked) {
   const Checked c = check(builtin("panda"), 4000);
   BOOST_TEST_REQUIRE(!c.arm.det.square);
   BOOST_TEST_REQUIRE(c.samples.near_singular > 10u);
-  const sn::NonSquareExplanation good = sn::explain_non_square(c.chain, c.factors, c.minors, c.samples, c.options);
-  BOOST_TEST_MESSAGE("Panda: " << good.checked << " near-singular, " << good.by_projection << " by projection, farthest "
-                               << good.max_distance << ", relaxation " << good.max_relaxation);
+  const sn::NonSquareExplanation good =
+      sn::explain_non_square(c.chain, c.factors, c.minors, c.samples, c.options);
+  BOOST_TEST_MESSAGE("Panda: " << good.checked << " near-singular, " << good.by_projection
+                               << " by projection, farthest " << good.max_distance
+                               << ", relaxation " << good.max_relaxation);
   BOOST_TEST(good.checked == c.samples.near_singular);
   BOOST_TEST(good.unexplained == 0u);
   BOOST_TEST(good.max_distance <= sn::thresholds::slab_path_length);
   BOOST_TEST(good.max_relaxation <= sn::thresholds::explained_distance);
   // Without the minors (a dropped singular set), every sample is unexplained.
-  BOOST_TEST(sn::explain_non_square(c.chain, c.factors, {}, c.samples, c.options).unexplained == good.checked);
+  BOOST_TEST(sn::explain_non_square(c.chain, c.factors, {}, c.samples, c.options).unexplained ==
+             good.checked);
   // Each minor plus (its scale) cos(q1): their common zeros are no longer the singular set.
   std::vector<NumericTrigPolynomial> wrong = c.minors;
   for (auto& m : wrong) m.terms.push_back(trig(7, 0, 'c', sn::coefficient_scale(m)).terms[0]);
-  const sn::NonSquareExplanation bad = sn::explain_non_square(c.chain, c.factors, wrong, c.samples, c.options);
+  const sn::NonSquareExplanation bad =
+      sn::explain_non_square(c.chain, c.factors, wrong, c.samples, c.options);
   BOOST_TEST(bad.unexplained > 0u);
   // A fake factor cos(q7) (the flange roll) shows no rank drop on its zero set.
-  const sn::AgreementResult fake = sn::check_agreement(c.chain, std::vector{trig(7, 6, 'c')}, c.samples, {});
+  const sn::AgreementResult fake =
+      sn::check_agreement(c.chain, std::vector{trig(7, 6, 'c')}, c.samples, {});
   BOOST_TEST(fake.spurious_factors == 1);
 }
 
@@ -256,7 +265,8 @@ BOOST_AUTO_TEST_CASE(millimetres_give_the_counts_of_metres) {
       BOOST_TEST(rm.unexplained_near_singular == rmm.unexplained_near_singular);
       BOOST_TEST(rm.spurious_factors == rmm.spurious_factors);
       BOOST_TEST(std::fabs(rm.max_explained_distance - rmm.max_explained_distance) < 1e-6);
-      for (std::size_t i = 0; i < rm.factors.size(); ++i) BOOST_TEST(rm.factors[i].projected == rmm.factors[i].projected);
+      for (std::size_t i = 0; i < rm.factors.size(); ++i)
+        BOOST_TEST(rm.factors[i].projected == rmm.factors[i].projected);
     }
   }
 }

@@ -37,8 +37,9 @@ numeric::CompiledChain compiled(const Chain& c) {
 
 /// The geometric Jacobian in the base frame (compiled J has its v rows divided by the reach).
 Eigen::MatrixXd geometric_jacobian(const numeric::CompiledChain& c, const std::vector<double>& q) {
-  Eigen::MatrixXd j = numeric::jacobian(c, q);
-  j.topRows(3) *= c.reach;
+  Eigen::MatrixXd j = numeric::jacobian(c, q);  // v rows / reach, prismatic columns * reach
+  for (int col = 0; col < c.joint_count(); ++col)
+    if (c.joints[static_cast<std::size_t>(col)].type == JointType::revolute) j.col(col).head(3) *= c.reach;
   return j;
 }
 

@@ -326,7 +326,6 @@ std::string random_arm(const std::string& types, std::mt19937_64& random) {
 
 BOOST_AUTO_TEST_CASE(catalogue_is_decided_everywhere) {
   for (const auto& name : builtin_names()) {
-    if (name == "cartesian") continue;  // factor_trig crashes on its constant determinant (reported)
     const Analysis a = run(builtin(name));
     for (const auto& g : a.genericity) {
       BOOST_TEST_MESSAGE(name << ": " << describe(g));
@@ -341,7 +340,16 @@ BOOST_AUTO_TEST_CASE(catalogue_is_decided_everywhere) {
       BOOST_TEST(g.verdict != VerdictKind::undecided, name << ": " << describe(g));
     }
     for (const auto& n : a.notes) BOOST_TEST_MESSAGE(name << " note: " << n);
+    BOOST_TEST(!a.genericity.empty(), name << " has no verdict");
   }
+  // The gantry (once skipped: factoring its constant det J crashed) is generic with no singular
+  // configuration at all.
+  const Analysis cartesian = run(builtin("cartesian"));
+  const auto* g = entry(cartesian, "whole arm");
+  BOOST_REQUIRE(g != nullptr);
+  BOOST_TEST(g->verdict == VerdictKind::generic);
+  BOOST_TEST(g->method.find("no singular configuration") != std::string::npos, describe(*g));
+  BOOST_TEST(cartesian.determinant.factors.empty());
 }
 
 BOOST_AUTO_TEST_CASE(puma560_and_kr6_positioning_non_generic_orienting_generic) {

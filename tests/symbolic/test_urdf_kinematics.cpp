@@ -140,7 +140,8 @@ void check_kinematics(const Chain& c, int configurations) {
       for (Eigen::Index col = 0; col < ref.J.cols(); ++col) {
         const double expected = ref.J(r, col);
         // the compiled J divides v rows by the reach and multiplies prismatic columns by it
-        const bool revolute = compiled.joints[static_cast<std::size_t>(col)].type == JointType::revolute;
+        const bool revolute =
+            compiled.joints[static_cast<std::size_t>(col)].type == JointType::revolute;
         const double scale = r < 3 && revolute ? compiled.reach : 1.0;
         BOOST_TEST(std::abs(evaluate(js.m[static_cast<std::size_t>(r)][static_cast<std::size_t>(col)], point) - expected) <= 1e-12,
                    c.name << " J" << r << col);
@@ -366,7 +367,8 @@ BOOST_AUTO_TEST_CASE(every_catalogue_arm_written_as_urdf_has_the_same_jacobian) 
           BOOST_TEST(std::abs(evaluate(ju.m[r][col], pu) - expected) <= 1e-12, e.name << " J" << r << col);
           const auto R = static_cast<Eigen::Index>(r), C = static_cast<Eigen::Index>(col);
           const bool revolute = cd.joints[col].type == JointType::revolute;
-          BOOST_TEST(std::abs(nu(R, C) * (r < 3 && revolute ? cu.reach : 1.0) - nd(R, C) * (r < 3 && revolute ? cd.reach : 1.0)) <= 1e-12,
+          BOOST_TEST(std::abs(nu(R, C) * (r < 3 && revolute ? cu.reach : 1.0) -
+                              nd(R, C) * (r < 3 && revolute ? cd.reach : 1.0)) <= 1e-12,
                      e.name << " compiled J" << r << col);
         }
     }

@@ -1,0 +1,17 @@
+<?xml version="1.0"?>
+<robot name="tree">
+  <link name="a"/><link name="b"/><link name="c"/><link name="d"/>
+  <joint name="j1" type="revolute">
+    <parent link="a"/><child link="b"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+  <joint name="j2" type="revolute">
+    <parent link="b"/><child link="c"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+    <mimic joint="j1"/>
+  </joint>
+  <joint name="j3" type="prismatic">
+    <parent link="b"/><child link="d"/>
+    <limit lower="0" upper="0.04" effort="1" velocity="1"/>
+  </joint>
+</robot>

@@ -1,0 +1,19 @@
+// libFuzzer target: parse_urdf() on arbitrary bytes. Bad input must end in an InputError (exit 2);
+// anything else escaping, a crash, a sanitizer report or a hang is a bug. What an accepted input
+// must satisfy is in checks.hpp (the round trip through to_urdf()).
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+
+#include "fuzz/checks.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size > singscope::max_dh_file_bytes) return 0;  // the file readers refuse these (LimitError)
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  if (const auto why = singscope::fuzz::urdf_failure(text)) {
+    std::fprintf(stderr, "%s\n", why->c_str());
+    std::abort();
+  }
+  return 0;
+}
