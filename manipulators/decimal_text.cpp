@@ -7,7 +7,7 @@
 
 namespace singscope {
 
-std::string to_decimal_string(const GiNaC::ex& e) {
+std::string to_decimal_string(const GiNaC::ex& e, int max_digits) {
   if (!GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::ex_to<GiNaC::numeric>(e).is_rational() ||
       GiNaC::ex_to<GiNaC::numeric>(e).is_integer())
     return to_expression_string(e);
@@ -18,7 +18,7 @@ std::string to_decimal_string(const GiNaC::ex& e) {
   while (GiNaC::irem(q, 2).is_zero()) q = q / 2, ++twos;
   while (GiNaC::irem(q, 5).is_zero()) q = q / 5, ++fives;
   const int k = std::max(twos, fives);
-  if (!q.is_equal(1) || k > max_decimal_digits) return to_expression_string(e);
+  if (!q.is_equal(1) || k > max_digits) return to_expression_string(e);
   const GiNaC::numeric scaled = GiNaC::abs(v) * GiNaC::numeric(10).power(k);  // an integer
   std::ostringstream os;
   os << scaled;

@@ -9,11 +9,11 @@
 
 namespace singscope {
 
-/// The finite decimal of `e` if it is a rational p/q with q = 2^a 5^b and at most
-/// max_decimal_digits digits after the point, else to_expression_string(e).
-std::string to_decimal_string(const GiNaC::ex& e);
-
-/// Most digits after the decimal point to_decimal_string writes.
+/// Most digits after the decimal point to_decimal_string writes by default.
 inline constexpr int max_decimal_digits = 30;
+
+/// The finite decimal of `e` if it is a rational p/q with q = 2^a 5^b and at most `max_digits`
+/// digits after the point, else to_expression_string(e).
+std::string to_decimal_string(const GiNaC::ex& e, int max_digits = max_decimal_digits);
 
 }  // namespace singscope

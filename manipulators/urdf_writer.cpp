@@ -19,12 +19,18 @@ class Numbers {
  public:
   explicit Numbers(const Chain& chain) : chain_(chain), values_(chain.parameter_values()) {}
 
-  /// The number `e` (after parameter values) as URDF text; `what` names it if it is rounded.
+  /// The number `e` (after parameter values) as URDF text; `what` names it if it is rounded. A
+  /// finite decimal is written whole while parse_urdf can read it back (max_literal_digits
+  /// significant digits), however many digits it has after the point.
   std::string operator()(const ex& e, const std::string& what) {
     const ex v = e.subs(values_).expand();
     if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_rational()) {
-      const std::string text = to_decimal_string(v);
-      if (text.find('/') == std::string::npos) return text;
+      const std::string text = to_decimal_string(v, max_literal_digits);
+      std::size_t significant = 0;
+      for (std::size_t i = text.find_first_not_of("-0."); i < text.size(); ++i)
+        significant += text[i] != '.';
+      if (text.find('/') == std::string::npos && significant <= static_cast<std::size_t>(max_literal_digits))
+        return text;
     }
     const ex f = GiNaC::evalf(v);
     if (!GiNaC::is_a<GiNaC::numeric>(f) || !GiNaC::ex_to<GiNaC::numeric>(f).is_real()) {
@@ -44,6 +50,24 @@ class Numbers {
 
   std::string vec(const Vec3& v, const std::string& what) {
     return (*this)(v[0], what) + " " + (*this)(v[1], what) + " " + (*this)(v[2], what);
+  }
+
+  /// A unit axis with rational components that are not all finite decimals (3 4 12 read as 3/13
+  /// 4/13 12/13) as the integer direction common-denominator * axis, which parse_urdf divides by
+  /// its (rational) length back to the same unit axis; other axes as vec().
+  std::string axis(const Vec3& v, const std::string& what) {
+    GiNaC::numeric denominator = 1;
+    bool decimal = true;
+    for (const ex& c : v) {
+      const ex x = c.subs(values_).expand();
+      if (!GiNaC::is_a<GiNaC::numeric>(x) || !GiNaC::ex_to<GiNaC::numeric>(x).is_rational()) return vec(v, what);
+      const GiNaC::numeric q = GiNaC::ex_to<GiNaC::numeric>(x);
+      denominator = GiNaC::lcm(denominator, q.denom());
+      decimal = decimal && to_decimal_string(q, max_literal_digits).find('/') == std::string::npos;
+    }
+    if (decimal) return vec(v, what);
+    return vec(Vec3{v[0].subs(values_) * denominator, v[1].subs(values_) * denominator, v[2].subs(values_) * denominator},
+               what);
   }
 
   const std::set<std::string>& rounded() const { return rounded_; }
@@ -105,7 +129,7 @@ std::string to_urdf(const Chain& chain) {
     link(child);
     body << "  <joint name=\"" << j.variable << "\" type=\"" << (prismatic ? "prismatic" : "revolute") << "\">\n    <parent link=\""
          << parent << "\"/>\n    <child link=\"" << child << "\"/>\n" << origin(own, "joint " + j.variable) << "    <axis xyz=\""
-         << num.vec(axis, "joint " + j.variable + " axis") << "\"/>\n    <limit lower=\"" << num(j.limits.lo, "the limits")
+         << num.axis(axis, "joint " + j.variable + " axis") << "\"/>\n    <limit lower=\"" << num(j.limits.lo, "the limits")
          << "\" upper=\"" << num(j.limits.hi, "the limits") << "\" effort=\"0\" velocity=\"0\"/>\n  </joint>\n";
     parent = child;
     if (j.origin_axis) continue;

@@ -16,6 +16,7 @@
 #include "manipulators/parallel.hpp"
 #include "manipulators/symbols.hpp"
 #include "manipulators/urdf_file.hpp"
+#include "manipulators/urdf_writer.hpp"
 
 using namespace singscope;
 namespace fs = std::filesystem;
@@ -172,6 +173,32 @@ BOOST_AUTO_TEST_CASE(missing_key_reported_through_an_invalid_node) {
   BOOST_TEST(std::any_of(platform.begin(), platform.end(), [](const Diagnostic& d) {
     return d.message.find("missing or non-scalar 'platform'") != std::string::npos;
   }));
+}
+
+// to_urdf() wrote a decimal with more than 30 digits after the point (parse_urdf reads up to 60
+// significant digits exactly) rounded to 17 digits, so the written URDF was another arm:
+// xyz="0 0 0.222222222222222222222222222222222239225" came back as 0.22222222222222221. And an
+// axis such as 1 2 2 (read as the unit axis 1/3 2/3 2/3) was written rounded, which parse_urdf
+// then refused (its length is no longer rational). Found by fuzz_urdf (seed 1).
+BOOST_AUTO_TEST_CASE(long_decimal_rounded_by_the_writer) {
+  const std::string found = contents(regressions / "urdf/long_decimal_rounded_by_the_writer");
+  const Chain c = parse_urdf(found, "found.urdf");
+  BOOST_REQUIRE(c.joints.size() >= 4u);
+  const GiNaC::ex z = c.joints[3].origin_axis->xyz[2];
+  BOOST_TEST(z.is_equal(GiNaC::numeric("222222222222222222222222222222222239225/1000000000000000000000000000000000000000")));
+  const std::string written = to_urdf(c);
+  BOOST_TEST(written.find("0.222222222222222222222222222222222239225") != std::string::npos, written);
+  BOOST_TEST(parse_urdf(written).joints[3].origin_axis->xyz[2].is_equal(z));
+  const std::string tilted =
+      "<robot name=\"t\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"continuous\">"
+      "<parent link=\"a\"/><child link=\"b\"/><axis xyz=\"1 2 2\"/></joint></robot>";
+  const Chain t = parse_urdf(tilted);
+  BOOST_TEST(t.joints[0].origin_axis->axis[0].is_equal(GiNaC::numeric(1, 3)));
+  const std::string again = to_urdf(t);
+  BOOST_TEST(again.find("<axis xyz=\"1 2 2\"/>") != std::string::npos, again);
+  const Chain back = parse_urdf(again);
+  for (int k = 0; k < 3; ++k) BOOST_TEST(back.joints[0].origin_axis->axis[k].is_equal(t.joints[0].origin_axis->axis[k]));
+  BOOST_TEST(!fuzz::urdf_failure(tilted));
 }
 
 // Every reproducer file, through the same check its fuzz target applies.
