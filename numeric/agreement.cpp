@@ -424,7 +424,7 @@ AgreementResult check_agreement(const CompiledChain& chain,
     bool duplicate = false;
     for (const Witness& other : r.witnesses) {
       double d = 0;
-      for (int j = 0; j < n; ++j) d = std::max(d, std::fabs(other.q[j] - q[j]));
+      for (int j = 0; j < n; ++j) d = std::max(d, std::fabs(other.q[j] - q[j]) / w[static_cast<std::size_t>(j)]);
       duplicate |= d < thresholds::witness_merge_distance;
     }
     if (duplicate) continue;

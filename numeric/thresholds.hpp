@@ -46,11 +46,12 @@ inline constexpr double slab_path_length = 1.6;
 inline constexpr double projection_residual = 1e-14;
 
 /// Witness search (Gauss-Newton on det = 0, grad det = 0) reports a candidate when the scaled
-/// residual |(det, grad det)| / scale is below this.
+/// residual |(det, grad det)| / scale is below this, scale being the product over the factors of
+/// (sum of |coefficients|)^multiplicity (unitless: the factors' own size).
 inline constexpr double witness_residual = 1e-9;
 
-/// Two witness candidates closer than this (max-norm, joint units: rad or the arm's length unit)
-/// are the same point.
+/// Two witness candidates closer than this (max-norm in the normalised coordinates above) are the
+/// same point.
 inline constexpr double witness_merge_distance = 1e-6;
 
 /// One-sided Jacobi: a column pair counts as orthogonal when |a_p . a_q| <= this * length *
