@@ -4,7 +4,7 @@
 // the microseconds the parse takes; it only turns a regression into a failure instead of a hang).
 #define BOOST_TEST_MODULE regressions
 #include <boost/test/unit_test.hpp>
-
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,7 +13,10 @@
 #include "manipulators/dh_file.hpp"
 #include "manipulators/errors.hpp"
 #include "manipulators/expression.hpp"
+#include "manipulators/parallel.hpp"
 #include "manipulators/symbols.hpp"
+#include "manipulators/urdf_file.hpp"
+#include "manipulators/urdf_writer.hpp"
 
 using namespace singscope;
 namespace fs = std::filesystem;
@@ -139,11 +142,72 @@ BOOST_AUTO_TEST_CASE(combined_exponent_does_not_read_back) {
   }
 }
 
+// A limb without `actuator` (or a file without `platform`) was reported missing, then its value was
+// checked against R/P through the missing key's node, whose source mark yaml-cpp refuses:
+// YAML::InvalidNode escaped parse_parallel() (terminate; the CLI would have exited 70). Found by
+// fuzz_parallel in its first 12 inputs.
+BOOST_AUTO_TEST_CASE(missing_key_reported_through_an_invalid_node) {
+  const std::string found = contents(regressions / "parallel/missing_key_reported_through_an_invalid_node");
+  BOOST_REQUIRE(!found.empty());
+  const auto errors = [](const std::string& text) {
+    try {
+      parse_parallel(text, "m.yaml");
+    } catch (const InputError& e) {
+      return e.diagnostics();
+    }
+    BOOST_FAIL("no InputError");
+    return std::vector<Diagnostic>{};
+  };
+  const auto ds = errors(found);
+  BOOST_REQUIRE(!ds.empty());
+  bool actuator = false;
+  for (const Diagnostic& d : ds) {
+    BOOST_TEST_MESSAGE(d.format());
+    if (d.message.find("missing or non-scalar 'actuator'") != std::string::npos) {
+      actuator = true;
+      BOOST_TEST(d.where.line == 7);  // the limb's map
+    }
+  }
+  BOOST_TEST(actuator);
+  const auto platform = errors("kind: parallel\nname: x\nlimbs: [{actuator: P, base: [0, 0, 0], platform: [0, 0, 0]}]\n");
+  BOOST_TEST(std::any_of(platform.begin(), platform.end(), [](const Diagnostic& d) {
+    return d.message.find("missing or non-scalar 'platform'") != std::string::npos;
+  }));
+}
+
+// to_urdf() wrote a decimal with more than 30 digits after the point (parse_urdf reads up to 60
+// significant digits exactly) rounded to 17 digits, so the written URDF was another arm:
+// xyz="0 0 0.222222222222222222222222222222222239225" came back as 0.22222222222222221. And an
+// axis such as 1 2 2 (read as the unit axis 1/3 2/3 2/3) was written rounded, which parse_urdf
+// then refused (its length is no longer rational). Found by fuzz_urdf (seed 1).
+BOOST_AUTO_TEST_CASE(long_decimal_rounded_by_the_writer) {
+  const std::string found = contents(regressions / "urdf/long_decimal_rounded_by_the_writer");
+  const Chain c = parse_urdf(found, "found.urdf");
+  BOOST_REQUIRE(c.joints.size() >= 4u);
+  const GiNaC::ex z = c.joints[3].origin_axis->xyz[2];
+  BOOST_TEST(z.is_equal(GiNaC::numeric("222222222222222222222222222222222239225/1000000000000000000000000000000000000000")));
+  const std::string written = to_urdf(c);
+  BOOST_TEST(written.find("0.222222222222222222222222222222222239225") != std::string::npos, written);
+  BOOST_TEST(parse_urdf(written).joints[3].origin_axis->xyz[2].is_equal(z));
+  const std::string tilted =
+      "<robot name=\"t\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"continuous\">"
+      "<parent link=\"a\"/><child link=\"b\"/><axis xyz=\"1 2 2\"/></joint></robot>";
+  const Chain t = parse_urdf(tilted);
+  BOOST_TEST(t.joints[0].origin_axis->axis[0].is_equal(GiNaC::numeric(1, 3)));
+  const std::string again = to_urdf(t);
+  BOOST_TEST(again.find("<axis xyz=\"1 2 2\"/>") != std::string::npos, again);
+  const Chain back = parse_urdf(again);
+  for (int k = 0; k < 3; ++k) BOOST_TEST(back.joints[0].origin_axis->axis[k].is_equal(t.joints[0].origin_axis->axis[k]));
+  BOOST_TEST(!fuzz::urdf_failure(tilted));
+}
+
 // Every reproducer file, through the same check its fuzz target applies.
 BOOST_AUTO_TEST_CASE(every_reproducer_is_handled, *utf::timeout(120)) {
   int count = 0;
   for (const auto& [target, check] :
-       {std::pair{"dh_file", &fuzz::dh_file_failure}, std::pair{"expression", &fuzz::expression_failure}}) {
+       {std::pair{"dh_file", &fuzz::dh_file_failure},
+        std::pair{"expression", &fuzz::expression_failure}, std::pair{"urdf", &fuzz::urdf_failure},
+        std::pair{"parallel", &fuzz::parallel_failure}}) {
     if (!fs::is_directory(regressions / target)) continue;
     for (const auto& entry : fs::directory_iterator(regressions / target)) {
       BOOST_TEST_CONTEXT(entry.path().filename().string()) {
@@ -155,4 +219,34 @@ BOOST_AUTO_TEST_CASE(every_reproducer_is_handled, *utf::timeout(120)) {
     }
   }
   BOOST_TEST(count >= 1);
+}
+
+// The committed seed corpora (fuzz/corpus/) pass the same checks, and the valid seeds are accepted:
+// the URDF and parallel checks see real mechanisms, not only errors.
+BOOST_AUTO_TEST_CASE(every_seed_input_is_handled_and_the_valid_ones_parse, *utf::timeout(120)) {
+  const fs::path corpus = fs::path(SINGSCOPE_SOURCE_DIR) / "fuzz/corpus";
+  for (const auto& [target, check] :
+       {std::pair{"dh_file", &fuzz::dh_file_failure},
+        std::pair{"expression", &fuzz::expression_failure}, std::pair{"urdf", &fuzz::urdf_failure},
+        std::pair{"parallel", &fuzz::parallel_failure}}) {
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(corpus / target)) {
+      BOOST_TEST_CONTEXT(target << "/" << entry.path().filename().string()) {
+        std::optional<std::string> why;
+        BOOST_CHECK_NO_THROW(why = check(contents(entry.path())));
+        BOOST_TEST(!why, (why ? *why : ""));
+        ++count;
+      }
+    }
+    BOOST_TEST(count >= 4, target);
+  }
+  for (const char* name :
+       {"ur5.urdf", "puma560.urdf", "srs7-truncated.urdf", "prismatic-continuous-fixed.urdf"})
+    BOOST_CHECK_NO_THROW(parse_urdf(contents(corpus / "urdf" / name), name));
+  BOOST_TEST(parse_urdf(contents(corpus / "urdf/prismatic-continuous-fixed.urdf")).joints.size() ==
+             3u);
+  for (const char* name : {"delta.yaml", "rpr3.yaml", "planar-revolute.yaml"})
+    BOOST_TEST(parse_parallel(contents(corpus / "parallel" / name), name).limbs.size() == 3u);
+  BOOST_CHECK_THROW(parse_parallel(contents(corpus / "parallel/errors.yaml")), InputError);
+  BOOST_CHECK_THROW(parse_urdf(contents(corpus / "urdf/mimic-and-tree.urdf")), InputError);
 }
