@@ -96,22 +96,26 @@ DeterminantReport determinant_report(const symbolic::DeterminantAnalysis& d, con
     for (int j : f.joints) fr.variables.push_back(chain.joints[static_cast<std::size_t>(j)].variable);
     fr.klass = f.klass;
     fr.meaning = f.meaning;
+    fr.evidence = f.evidence;
     if (f.components.size() > 1) fr.components = f.components;  // one component says nothing new
     r.factors.push_back(std::move(fr));
   }
   return r;
 }
 
-/// Decides for each factor whether it has a real zero; a factor without one is said to be never
-/// zero instead of given a singularity meaning.
-void add_real_zeros(DeterminantReport& r, const symbolic::DeterminantAnalysis& d, const Chain& chain,
+/// Decides for each factor whether it has a real zero; a factor without one has class `none` and
+/// is said to be never zero, with the certificate, instead of given a singularity meaning.
+void add_real_zeros(DeterminantReport& r, symbolic::DeterminantAnalysis& d, const Chain& chain,
                     const symbolic::TrigRing& ring, const symbolic::Deadline& deadline) {
   for (std::size_t i = 0; i < d.factors.size() && i < r.factors.size(); ++i) {
     const symbolic::FactorRealZeros z = symbolic::factor_real_zeros(d.factors[i].expression, chain, ring, deadline);
     FactorReport& f = r.factors[i];
     f.real = z.real;
     f.real_certificate = z.certificate;
-    if (z.real == false) f.meaning = "never zero (no real configuration): " + z.certificate;
+    if (z.real != false) continue;
+    f.klass = d.factors[i].klass = FactorClass::none;
+    f.meaning = d.factors[i].meaning = "never zero (no real configuration): " + z.certificate;
+    f.evidence = d.factors[i].evidence = "no class: the factor has no real zero (" + z.certificate + ")";
   }
 }
 
@@ -129,7 +133,7 @@ Analysis analyze(const Chain& input, const AnalyzeOptions& options) {
   symbolic::TrigRing ring(chain);
   symbolic::Kinematics kin(chain, ring);
   const std::vector<TaskRow> rows = symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0));
-  const symbolic::DeterminantAnalysis det = symbolic::analyze_determinant(kin, rows);
+  symbolic::DeterminantAnalysis det = symbolic::analyze_determinant(kin, rows);
 
   Analysis a;
   a.manipulator = manipulator_report(chain);

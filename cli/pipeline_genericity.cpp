@@ -23,6 +23,9 @@ GenericityReport report_of(const symbolic::PartGenericity& p, const Chain& chain
   for (const auto& w : p.design.witness) g.witness[w.joint] = w.text;
   if (p.design.kind == VerdictKind::non_generic && !p.design.witness_point.empty()) {
     g.witness_rank = p.witness_rank;
+    g.witness_rank_bounds = p.witness_rank_bounds;
+    g.witness_rank_method = p.witness_rank_method;
+    g.witness_exact = p.witness_exact;
     g.witness_inside_limits = p.design.witness_inside_limits;
   }
   if (!p.limit_reached)

@@ -1,12 +1,12 @@
 // Singular-set section of a non-square arm's report: symbolic::singular_set decomposes
 // {rank J < full}, this file copies the families into the report with their meaning (the
-// factor's class for a codimension-one family, collinear axes at the witness for the others)
+// factor's class for a codimension-one family, the geometric tests at the witness for the others)
 // and adds the whole arm's genericity entry from Pai & Leu's codimension count.
 #include <algorithm>
 
 #include "cli/pipeline_detail.hpp"
 #include "manipulators/errors.hpp"
-#include "symbolic/component_geometry.hpp"
+#include "symbolic/factor_geometry.hpp"
 #include "symbolic/compound_angles.hpp"
 #include "symbolic/singular_set.hpp"
 
@@ -16,7 +16,7 @@ namespace {
 
 /// Class and meaning of one family.
 void describe(SingularComponentReport& out, const symbolic::SingularComponent& c,
-              const Chain& chain, const symbolic::TrigRing& ring, const symbolic::Kinematics& kin,
+              const symbolic::TrigRing& ring, const symbolic::Kinematics& kin,
               const symbolic::DeterminantAnalysis& det) {
   if (c.codimension_one && c.equations.size() == 1) {
     for (const auto& f : det.factors)
@@ -24,26 +24,21 @@ void describe(SingularComponentReport& out, const symbolic::SingularComponent& c
           ring.normal_form(f.expression + c.equations[0]).is_zero()) {
         out.klass = f.klass;
         out.meaning = f.meaning;
+        out.evidence = f.evidence;
         return;
       }
   }
   if (c.witness) {
-    if (const auto pair =
-            symbolic::collinear_revolute_axes(kin, c.witness->point, c.witness->exact)) {
-      out.klass = FactorClass::wrist;
-      out.meaning = "the axes of " + chain.joints[static_cast<std::size_t>(pair->first)].variable +
-                    " and " + chain.joints[static_cast<std::size_t>(pair->second)].variable +
-                    " are collinear at the witness" + (c.witness->exact ? "" : " (to 20 digits)") +
-                    ", so the two joints turn the tool about the same line";
-      return;
-    }
+    const symbolic::ArmGeometry geometry(kin, det.rows, det.wrist_frame);
+    const symbolic::GeometricClass g =
+        geometry.classify_at({symbolic::ZeroSetPoint{c.witness->point, c.witness->exact}}, "the witness");
+    out.klass = g.klass;
+    out.meaning = "J drops to rank " + std::to_string(c.rank_on_component) + " here. " + g.meaning;
+    out.evidence = g.evidence;
+    return;
   }
   out.klass = FactorClass::coupled;
-  out.meaning =
-      c.witness
-          ? "J drops to rank " + std::to_string(c.rank_on_component) +
-                " without two collinear revolute axes at the witness (a coupled loss of mobility)"
-          : "no real point of this family was found";
+  out.meaning = "no real point of this family was found, so its class is not checked";
 }
 
 SingularComponentReport report_of(const symbolic::SingularComponent& c, const Chain& chain,
@@ -61,7 +56,7 @@ SingularComponentReport report_of(const symbolic::SingularComponent& c, const Ch
     for (const auto& w : c.witness->values) r.witness[w.joint] = w.text;
   r.witness_exact = c.witness_exact;
   for (int j : c.joints) r.joints.push_back(chain.joints[static_cast<std::size_t>(j)].variable);
-  describe(r, c, chain, ring, kin, det);
+  describe(r, c, ring, kin, det);
   return r;
 }
 
@@ -79,6 +74,7 @@ GenericityReport whole_arm_entry(const symbolic::SingularSet& set, const Singula
       g.verdict = VerdictKind::non_generic;
       g.witness = report.components[i].witness;
       g.witness_rank = c.rank_on_component;
+      g.witness_exact = report.components[i].witness_exact;
       g.method = "the singular-set family " +
                  [&] {
                    std::string eq;

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vocabulary/outcomes.hpp"
@@ -90,6 +91,10 @@ struct FactorReport {
   std::vector<std::string> variables;
   FactorClass klass = FactorClass::coupled;
   std::string meaning;  ///< one sentence
+  /// What was checked at real points of the zero set to decide the class (which axes are
+  /// collinear, which distance vanishes, where, with which tolerance); for a factor that is never
+  /// zero, why.
+  std::string evidence;
   std::vector<std::string> components;  ///< irreducible components (half-angle form)
   std::optional<DirectionReport> direction;
   /// Whether the factor vanishes at a real configuration of the design (joint limits ignored);
@@ -132,7 +137,11 @@ struct GenericityReport {
   std::vector<std::string> conditions;     ///< parameter equations under which non-generic
   std::vector<std::string> degenerate_if;  ///< parameter equations making det vanish identically
   std::map<std::string, std::string> witness;  ///< variable -> exact value (expression syntax)
-  std::optional<int> witness_rank;
+  std::optional<int> witness_rank;  ///< exact, or certified (both bounds equal)
+  /// An approximate witness: certified lower and upper bounds on the rank of J at the true point.
+  std::optional<std::pair<int, int>> witness_rank_bounds;
+  std::string witness_rank_method;  ///< how the rank or its bounds were obtained
+  bool witness_exact = false;       ///< the witness is exact (else decimals of an isolated point)
   std::optional<bool> witness_inside_limits;
   std::string method;       ///< how the verdict was reached
   std::string certificate;  ///< e.g. "Groebner basis {1}"
@@ -150,6 +159,7 @@ struct SingularComponentReport {
   bool witness_exact = false;
   FactorClass klass = FactorClass::coupled;
   std::string meaning;           ///< in words
+  std::string evidence;          ///< what was checked at the witness for the class
   std::vector<std::string> joints;
 };
 

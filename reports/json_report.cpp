@@ -156,6 +156,7 @@ Json determinant_json(const DeterminantReport& d, const std::vector<std::string>
     factor["class"] = std::string(to_string(f.klass));
     factor["tex"] = f.expression.tex;
     factor["meaning"] = f.meaning;
+    if (!f.evidence.empty()) factor["evidence"] = f.evidence;
     factor["components"] = strings(f.components);
     if (f.direction) factor["direction"] = direction_json(*f.direction, variables);
     if (f.real) factor["real"] = *f.real;
@@ -229,6 +230,10 @@ Json genericity_json(const GenericityReport& g, const std::vector<std::string>& 
   out["part"] = std::string(to_string(g.part));
   out["degenerate_if"] = strings(g.degenerate_if);
   if (g.witness_rank) out["witness_rank"] = *g.witness_rank;
+  if (g.witness_rank_bounds)
+    out["witness_rank_bounds"] = Json::array({g.witness_rank_bounds->first, g.witness_rank_bounds->second});
+  if (!g.witness_rank_method.empty()) out["witness_rank_method"] = g.witness_rank_method;
+  if (!g.witness.empty()) out["witness_exact"] = g.witness_exact;
   if (g.witness_inside_limits) out["witness_inside_limits"] = *g.witness_inside_limits;
   out["certificate"] = g.certificate;
   out["explanation"] = detail::genericity_explanation(g);
@@ -256,6 +261,7 @@ Json singular_set_json(const SingularSetReport& s, const std::vector<std::string
     out["witness_exact"] = c.witness_exact;
     out["class"] = std::string(to_string(c.klass));
     out["meaning"] = c.meaning;
+    if (!c.evidence.empty()) out["evidence"] = c.evidence;
     out["joints"] = strings(c.joints);
     components.push_back(out);
   }
@@ -525,6 +531,7 @@ FactorReport read_factor(const Node& item) {
   f.variables = item.at("variables").strings();
   f.klass = read_class(item.at("class"));
   f.meaning = item.string_or("meaning");
+  f.evidence = item.string_or("evidence");
   f.components = item.strings_or("components");
   if (item.has("direction")) f.direction = read_direction(item.at("direction"));
   if (item.has("real")) f.real = item.at("real").boolean();
@@ -571,6 +578,13 @@ GenericityReport read_genericity(const Node& node) {
   }
   g.degenerate_if = node.strings_or("degenerate_if");
   if (node.has("witness_rank")) g.witness_rank = node.at("witness_rank").small_integer();
+  if (node.has("witness_rank_bounds")) {
+    const auto bounds = node.at("witness_rank_bounds").items();
+    if (bounds.size() != 2) node.at("witness_rank_bounds").fail("expected [lower, upper]");
+    g.witness_rank_bounds = std::pair{bounds[0].small_integer(), bounds[1].small_integer()};
+  }
+  g.witness_rank_method = node.string_or("witness_rank_method");
+  if (node.has("witness_exact")) g.witness_exact = node.at("witness_exact").boolean();
   if (node.has("witness_inside_limits")) g.witness_inside_limits = node.at("witness_inside_limits").boolean();
   g.certificate = node.string_or("certificate");
   if (node.has("rank_strata")) {
@@ -681,6 +695,7 @@ SingularSetReport read_singular_set(const Node& node) {
     c.witness_exact = item.has("witness_exact") && item.at("witness_exact").boolean();
     c.klass = read_class(item.at("class"));
     c.meaning = item.string_or("meaning");
+    c.evidence = item.string_or("evidence");
     c.joints = item.strings_or("joints");
     s.components.push_back(std::move(c));
   }

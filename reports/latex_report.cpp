@@ -336,6 +336,7 @@ void determinant_section(std::string& out, const Analysis& a) {
     if (!f.meaning.empty()) out += escape(f.meaning) + "\n";
     out += "\\begin{itemize}\n";
     out += "\\item expression: " + tt(f.expression.text) + "\n";
+    if (!f.evidence.empty()) out += "\\item evidence: " + escape(f.evidence) + "\n";
     if (!f.components.empty()) {
       std::vector<std::string> c;
       for (const auto& e : f.components) c.push_back(tt(e));
@@ -418,6 +419,9 @@ void genericity_section(std::string& out, const Analysis& a) {
         w.push_back("$" + variable_tex(name) + "$ = " + tt(value));
       std::string extra;
       if (g.witness_rank) extra += "; rank of $J$ there: " + std::to_string(*g.witness_rank);
+      else if (g.witness_rank_bounds)
+        extra += "; rank of $J$ there between " + std::to_string(g.witness_rank_bounds->first) + " and " +
+                 std::to_string(g.witness_rank_bounds->second);
       if (g.witness_inside_limits) extra += *g.witness_inside_limits ? "; inside the joint limits" : "; outside the joint limits";
       out += "\\item witness ($\\det J = 0$, $\\nabla \\det J = 0$): " + join(w, ", ") + extra + "\n";
     }
@@ -459,6 +463,7 @@ void singular_set_section(std::string& out, const Analysis& a) {
     const auto& c = s.components[i];
     const std::string w = detail::component_witness_text(c, a.manipulator.variables);
     out += "\\item $F_{" + std::to_string(i + 1) + "}$: " + escape(c.meaning) +
+           (c.evidence.empty() ? std::string() : " Evidence: " + escape(c.evidence) + ".") +
            (w.empty() ? std::string() : " Witness" + std::string(c.witness_exact ? " (exact)" : "") + ": " + tt(w) + ".") + "\n";
   }
   if (!s.method.empty()) out += "\\item method: " + escape(s.method) + "\n";

@@ -159,6 +159,7 @@ void determinant_section(std::string& out, const Analysis& a, const RenderOption
                        prose(detail::factor_class_text(f)));
     if (!f.meaning.empty()) out += prose(f.meaning) + "\n\n";
     out += "- expression: " + code(f.expression.text) + "\n";
+    if (!f.evidence.empty()) out += "- evidence: " + prose(f.evidence) + "\n";
     if (!f.components.empty()) {
       const auto c = codes(f.components);
       out += "- irreducible components: " + join(c, ", ") + "\n";
@@ -235,6 +236,9 @@ void genericity_section(std::string& out, const Analysis& a) {
       for (const auto& [name, value] : detail::ordered_entries(g.witness, a.manipulator.variables)) w.push_back(name + " = " + value);
       std::string extra;
       if (g.witness_rank) extra += "; rank of J there: " + std::to_string(*g.witness_rank);
+      else if (g.witness_rank_bounds)
+        extra += "; rank of J there between " + std::to_string(g.witness_rank_bounds->first) + " and " +
+                 std::to_string(g.witness_rank_bounds->second);
       if (g.witness_inside_limits) extra += *g.witness_inside_limits ? "; inside the joint limits" : "; outside the joint limits";
       out += "- witness (det J = 0 and ∇det J = 0): " + code(join(w, ", ")) + extra + "\n";
     }
@@ -271,7 +275,8 @@ void singular_set_section(std::string& out, const Analysis& a) {
   }
   out += "\n";
   for (std::size_t i = 0; i < s.components.size(); ++i)
-    out += "- F" + std::to_string(i + 1) + ": " + prose(s.components[i].meaning) + "\n";
+    out += "- F" + std::to_string(i + 1) + ": " + prose(s.components[i].meaning) +
+           (s.components[i].evidence.empty() ? "" : " Evidence: " + prose(s.components[i].evidence) + ".") + "\n";
   if (!s.method.empty()) out += "- method: " + prose(s.method) + "\n";
   out += "\n";
 }

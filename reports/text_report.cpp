@@ -86,8 +86,9 @@ void determinant_section(std::string& out, const Analysis& a) {
   if (!d.factors.empty()) out += detail::aligned_table(rows, "  ");
   for (std::size_t i = 0; i < d.factors.size(); ++i) {
     const auto& f = d.factors[i];
-    if (f.meaning.empty() && f.components.empty() && !f.direction) continue;
+    if (f.meaning.empty() && f.evidence.empty() && f.components.empty() && !f.direction) continue;
     out += "  " + detail::factor_label(i) + ": " + (f.meaning.empty() ? f.expression.text : f.meaning) + "\n";
+    if (!f.evidence.empty()) out += "      evidence: " + f.evidence + "\n";
     if (!f.components.empty()) out += "      components: " + join(f.components, "; ") + "\n";
     if (f.direction) {
       const auto& r = *f.direction;
@@ -151,6 +152,9 @@ void genericity_section(std::string& out, const Analysis& a) {
       for (const auto& [name, value] : detail::ordered_entries(g.witness, a.manipulator.variables)) w.push_back(name + " = " + value);
       std::string extra;
       if (g.witness_rank) extra += ", rank " + std::to_string(*g.witness_rank);
+      else if (g.witness_rank_bounds)
+        extra += ", rank between " + std::to_string(g.witness_rank_bounds->first) + " and " +
+                 std::to_string(g.witness_rank_bounds->second);
       if (g.witness_inside_limits) extra += *g.witness_inside_limits ? ", inside the joint limits" : ", outside the joint limits";
       out += "      witness: " + join(w, ", ") + extra + "\n";
     }
@@ -182,6 +186,7 @@ void singular_set_section(std::string& out, const Analysis& a) {
   for (std::size_t i = 0; i < s.components.size(); ++i) {
     const auto& c = s.components[i];
     out += "  F" + std::to_string(i + 1) + ": " + join(c.equations, " = 0, ") + " = 0\n      " + c.meaning + "\n";
+    if (!c.evidence.empty()) out += "      evidence: " + c.evidence + "\n";
     const std::string w = detail::component_witness_text(c, a.manipulator.variables);
     if (!w.empty()) out += "      witness" + std::string(c.witness_exact ? " (exact)" : "") + ": " + w + "\n";
   }

@@ -5,10 +5,11 @@ add_library(singscope_symbolic
   real_roots.cpp
   genericity.cpp
   factor_real_zeros.cpp
+  factor_geometry.cpp
+  certified_rank.cpp
   rank_strata.cpp
   decoupling.cpp
   genericity_analysis.cpp
-  component_geometry.cpp
   trig_ring.cpp
   ring_arithmetic.cpp
   kinematics.cpp

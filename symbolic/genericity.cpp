@@ -1,6 +1,8 @@
 // Pai & Leu's Theorem 2 decided with Groebner bases, elimination and certified real roots
 // (genericity.hpp states the method; the rule: no verdict without a reason).
 #include "symbolic/genericity.hpp"
+
+#include "symbolic/certified_rank.hpp"
 #include "symbolic/factor_real_zeros.hpp"
 
 #include <algorithm>
@@ -67,6 +69,9 @@ struct RealSearch {
   bool exact = false;   ///< found: point is exact (rational)
   std::string reason;   ///< none: the certificate; unknown: why not decided
   GiNaC::exset exact_coordinates;  ///< found, not exact: the variables whose values are exact
+  /// found, not exact: a proved bound on |value - true value| in every coordinate; negative when
+  /// the search that made the point did not bound it.
+  numeric distance = -1;
 };
 
 RealSearch none_because(std::string reason) {
@@ -401,9 +406,16 @@ AllRealPoints zero_dimensional_real_points(const std::vector<ex>& generators, co
         t0 = (refined.lower + refined.upper) / 2;
       }
       RealSearch point = found_at({}, exact);
+      point.distance = 0;
       for (const auto& [x, g] : parametrisation) {
         point.point[x] = g.subs(t == t0).expand();
         if (!g.has(t)) point.exact_coordinates.insert(x);
+        // |t* - t0| <= half the refined interval's width; x = g(t) moves by at most this much.
+        if (!exact) {
+          const auto moved = polynomial_perturbation(g, GiNaC::exmap{{t, t0}}, numeric(1, 2) * numeric(1, 10).power(45));
+          point.distance = moved ? std::max(point.distance, *moved) : numeric(-1);
+          if (!moved) break;
+        }
       }
       all.points.push_back(point);
     }
@@ -614,6 +626,7 @@ void set_witness(Verdict& verdict, const RealSearch& point, const std::vector<Ge
   verdict.witness.clear();
   verdict.witness_exact = point.exact;
   verdict.witness_point = point.point;
+  verdict.witness_distance = point.exact ? numeric(0) : point.distance;
   for (const auto& j : joints) {
     WitnessValue w{j.name, "0", true};
     if (j.type == JointType::revolute) {
@@ -1307,6 +1320,9 @@ void shift_back(Verdict& v, const std::vector<Offset>& offsets, const std::vecto
     v.witness_point[j.cos] = rational ? c.expand() : GiNaC::evalf(c);
     v.witness_point[j.sin] = rational ? s.expand() : GiNaC::evalf(s);
     if (!rational) v.witness_exact = false;
+    // A rotation by a rational (cos, sin) moves an error d in (c1, s1) by at most 2d.
+    if (!rational) v.witness_distance = -1;
+    else if (v.witness_distance > 0) v.witness_distance *= 2;
   }
 }
 

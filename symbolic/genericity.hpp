@@ -94,6 +94,10 @@ struct Verdict {
   /// rationals when `witness_exact`, else rational approximations within 1e-40.
   GiNaC::exmap witness_point;
   bool witness_exact = false;
+  /// Not exact: a proved bound on the distance of every coordinate of witness_point from the
+  /// true witness's (from the isolating interval of the root it was computed from); negative:
+  /// not bounded.
+  GiNaC::numeric witness_distance = -1;
   /// Parameter conditions under which the family is non-generic, as alternatives: each entry
   /// one equation ("a2 = 0") or a conjunction ("a3 = 0 and d4 = 0"), one per piece of the zero
   /// set of the elimination ideal (zero_set_pieces), in docs/dh-files.md expression syntax.

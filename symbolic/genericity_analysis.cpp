@@ -6,6 +6,7 @@
 #include "manipulators/errors.hpp"
 #include "manipulators/symbols.hpp"
 #include "manipulators/to_numeric.hpp"
+#include "symbolic/certified_rank.hpp"
 #include "symbolic/expression_text.hpp"
 #include "symbolic/trig_factorization.hpp"
 
@@ -96,15 +97,30 @@ PartGenericity decide(const SubManipulator& p, const Chain& chain, const TrigRin
                          " have no algebraic cosine and sine: both are kept as named constants with cos^2 + sin^2 = "
                          "1, so this verdict is the family's over that angle";
   }
-  // Computed at the witness point as given; for an approximate witness (a rational point
-  // within 1e-40 of it) this rank is not proved (issue 16: certify it or refine the point).
+  // The rank at the witness: exact at an exact witness; at an approximate one the rank of the
+  // rational approximation proves nothing, so a lower bound is certified (certified_rank.hpp)
+  // and det J = 0 at the true witness bounds it by size - 1; the rank is given when they meet.
   if (out.design.kind == VerdictKind::non_generic && !out.design.witness_point.empty()) {
     const auto size = static_cast<unsigned>(p.block.size());
     GiNaC::matrix M(size, size);
     const GiNaC::exmap values = chain.parameter_values();
     for (unsigned r = 0; r < size; ++r)
       for (unsigned c = 0; c < size; ++c) M(r, c) = p.block[r][c].subs(values);
-    out.witness_rank = exact_rank_at(M, out.design.witness_point);
+    out.witness_exact = out.design.witness_exact;
+    if (out.design.witness_exact) {
+      out.witness_rank = exact_rank_at(M, out.design.witness_point);
+      if (out.witness_rank) out.witness_rank_method = "exact rank of J at the exact witness";
+    } else if (out.design.witness_distance <= 0) {
+      out.witness_rank_method = "rank not certified: the approximate witness has no proved distance bound";
+    } else if (const auto b = certified_rank_lower_bound(M, out.design.witness_point, out.design.witness_distance)) {
+      const int upper = static_cast<int>(size) - 1;
+      out.witness_rank_bounds = std::pair{std::min(b->lower, upper), upper};
+      out.witness_rank_method = b->method + "; rank <= " + std::to_string(upper) +
+                                " because det J = 0 at the exact witness";
+      if (b->lower >= upper) out.witness_rank = upper;
+    } else {
+      out.witness_rank_method = "rank not certified: J has constants that are not rational at the witness";
+    }
   }
   return out;
 }

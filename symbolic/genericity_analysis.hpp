@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "manipulators/chain.hpp"
@@ -24,9 +25,13 @@ struct PartGenericity {
   Verdict design;
   /// The family's (parameters free) conditions for non-genericity and for det J = 0 identically.
   std::vector<std::string> conditions, degenerate_if;
-  /// Rank of the sub-manipulator's Jacobian at Verdict::witness_point (non_generic only):
-  /// exact when the witness is, else the rank at its rational approximation.
+  /// Rank of the sub-manipulator's Jacobian at the witness (non_generic only): exact at an exact
+  /// witness; at an approximate one only when the certified bounds meet.
   std::optional<int> witness_rank;
+  /// Approximate witness: certified lower and upper bounds on that rank.
+  std::optional<std::pair<int, int>> witness_rank_bounds;
+  std::string witness_rank_method;  ///< how the rank (or its bounds) was obtained
+  bool witness_exact = false;
   /// A limit (--timeout or an expression-size limit) stopped this part; the verdict is undecided.
   bool limit_reached = false;
 };

@@ -5,6 +5,7 @@
 
 #include "symbolic/compound_angles.hpp"
 #include "symbolic/determinant.hpp"
+#include "symbolic/factor_geometry.hpp"
 #include "symbolic/field_view.hpp"
 
 namespace singscope::symbolic {
@@ -15,47 +16,6 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-bool subset(const std::vector<int>& a, const std::vector<int>& b) {
-  return std::all_of(a.begin(), a.end(), [&](int x) { return std::find(b.begin(), b.end(), x) != b.end(); });
-}
-
-std::string variable_list(const std::vector<int>& joints, const Chain& chain) {
-  std::string out;
-  for (std::size_t k = 0; k < joints.size(); ++k) {
-    if (k) out += k + 1 == joints.size() ? " and " : ", ";
-    out += chain.joints[static_cast<std::size_t>(joints[k])].variable;
-  }
-  return out;
-}
-
-void classify(SingularityFunction& f, const JointRoles& roles, const Chain& chain) {
-  const std::string vars = variable_list(f.joints, chain);
-  const bool all_prismatic = std::all_of(f.joints.begin(), f.joints.end(), [&](int j) {
-    return chain.joints[static_cast<std::size_t>(j)].type == JointType::prismatic;
-  });
-  if (!roles.wrist.empty() && subset(f.joints, roles.wrist)) {
-    f.klass = FactorClass::wrist;
-    f.meaning = "Wrist singularity (" + vars + "): two wrist axes line up, so the wrist loses one "
-                "rotation and the aligned joints can turn against each other without moving the tool.";
-  } else if (all_prismatic) {
-    f.klass = FactorClass::prismatic;
-    f.meaning = "Prismatic stroke singularity (" + vars + "): at this extension the sliding joint no "
-                "longer adds an independent direction (e.g. the wrist centre reaches the shoulder axes).";
-  } else if (roles.elbow && f.joints == std::vector<int>{*roles.elbow}) {
-    f.klass = FactorClass::elbow;
-    f.meaning = "Elbow singularity (" + vars + "): the arm is fully stretched or folded, so the wrist "
-                "centre is on the boundary of the workspace and cannot move along the arm.";
-  } else if (subset(f.joints, roles.arm)) {
-    f.klass = FactorClass::shoulder;
-    f.meaning = "Shoulder singularity (" + vars + "): the wrist centre lies over the first joint's "
-                "axis, so turning the first joint no longer moves it in a new direction.";
-  } else {
-    f.klass = FactorClass::coupled;
-    f.meaning = "Coupled singularity (" + vars + "): arm and wrist joints together lose a direction "
-                "(a wrist offset couples them, as in the d5 term of UR arms).";
-  }
 }
 
 }  // namespace
@@ -118,6 +78,8 @@ DeterminantAnalysis analyze_determinant(const Kinematics& kin, const std::vector
     out.loose_components = f.loose_components;
   }
   out.degenerate = f.zero;
+  const ArmGeometry geometry(kin, rows, out.wrist_frame);
+  double classify = 0;
   for (const TrigFactor& t : f.factors) {
     SingularityFunction s;
     s.expression = t.expression;
@@ -125,11 +87,17 @@ DeterminantAnalysis analyze_determinant(const Kinematics& kin, const std::vector
     s.multiplicity = t.multiplicity;
     s.joints = ring.joints_in(t.expression);
     s.components = t.components;
-    classify(s, out.roles, chain);
+    const auto t1 = std::chrono::steady_clock::now();
+    const GeometricClass g = geometry.classify_factor(t.expression);
+    classify += seconds_since(t1);
+    s.klass = g.klass;
+    s.meaning = g.meaning;
+    s.evidence = g.evidence;
     out.factors.push_back(std::move(s));
   }
   evaluate_in_field(out, ring);
   out.factor_seconds = seconds_since(t0);
+  out.classify_seconds = classify;
   return out;
 }
 

@@ -21,8 +21,11 @@ struct SingularityFunction {
                          ///< constant angles at their exact values (sqrt(3)/2)
   int multiplicity = 1;
   std::vector<int> joints;  ///< 0-based joints whose variables it contains
-  FactorClass klass = FactorClass::coupled;  ///< wrist | elbow | shoulder | coupled | prismatic
+  /// wrist | elbow | shoulder | coupled | prismatic, decided at real points of the zero set
+  /// (factor_geometry.hpp)
+  FactorClass klass = FactorClass::coupled;
   std::string meaning;      ///< one plain sentence
+  std::string evidence;     ///< what was checked for the class, where, with which tolerance
   std::vector<std::string> components;  ///< irreducible components (half-angle form)
 };
 
@@ -51,6 +54,7 @@ struct DeterminantAnalysis {
   std::optional<int> wrist_frame;  ///< frame whose origin is the wrist centre, if any
   JointRoles roles;
   double jacobian_seconds = 0, determinant_seconds = 0, factor_seconds = 0;
+  double classify_seconds = 0;  ///< of factor_seconds: the geometric classification
 };
 
 /// Arm joints: the first k, k = min(3, n, linear rows of the task); wrist joints: the rest.

@@ -4,6 +4,8 @@
 #define BOOST_TEST_MODULE end_to_end
 #include <boost/test/unit_test.hpp>
 
+#include <map>
+
 #include <nlohmann/json.hpp>
 
 #include "manipulators/catalogue.hpp"
@@ -307,11 +309,17 @@ BOOST_AUTO_TEST_CASE(a_factor_without_real_zeros_is_reported_never_zero_in_every
       if (f["expression"] == "a2+a3*cos(q3)") {
         ++never_zero;
         BOOST_TEST(f["real"] == false);
+        BOOST_TEST(f["class"] == "none");
+        BOOST_TEST(f["evidence"].get<std::string>().find("no real zero") != std::string::npos);
         BOOST_TEST(f["meaning"].get<std::string>().find("never zero (no real configuration)") == 0u);
         BOOST_TEST(f["real_certificate"].get<std::string>().find("no real root") != std::string::npos);
         BOOST_TEST(!f.contains("direction"));  // no Newton projection reached it
       } else {
         BOOST_TEST(f["real"] == true);
+        BOOST_TEST(f["class"] != "none");
+        BOOST_TEST(f["evidence"].get<std::string>().find("checked at") != std::string::npos);
+        // A 3R arm has a tool point, not a wrist centre.
+        BOOST_TEST(f["meaning"].get<std::string>().find("wrist centre") == std::string::npos);
         BOOST_TEST(f.contains("direction"));  // and numerically: a projected singular point
       }
     }
@@ -340,6 +348,34 @@ BOOST_AUTO_TEST_CASE(a_factor_without_real_zeros_is_reported_never_zero_in_every
   const auto real_report = nlohmann::json::parse(r.out);  // a named value: a temporary would die before the loop
   for (const auto& f : real_report["determinant"]["factors"]) BOOST_TEST(f["real"] == true);
   BOOST_TEST(r.out.find("never zero") == std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(an_anthropomorphic_urdf_arm_gets_classes_backed_by_evidence) {
+  // Shoulder pitch, roll and yaw about one point, an elbow, a forearm yaw and a wrist pitch.
+  ScratchDir dir("singscope-e2e");
+  const std::string arm = quoted(source_dir() / "tests/cli/arms/humanoid-arm6.urdf");
+  const SplitResult r = run_singscope("analyze " + arm + " --format json --no-numeric", dir);
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  const auto report = nlohmann::json::parse(r.out);
+  std::map<std::string, std::pair<std::string, std::string>> classes;
+  for (const auto& f : report["determinant"]["factors"]) {
+    BOOST_TEST_CONTEXT(f.dump()) {
+      BOOST_TEST(f["real"] == true);
+      BOOST_TEST(f["evidence"].get<std::string>().find("checked at") != std::string::npos);
+      classes[f["expression"]] = {f["class"], f["evidence"]};
+    }
+  }
+  // Stretched elbow: the upper-arm and forearm yaw axes line up; cos q2 = 0: the shoulder's
+  // first and third axes line up (gimbal lock). Neither is a "shoulder" factor in q3 alone.
+  BOOST_TEST(classes["sin(q4)"].first == "wrist");
+  BOOST_TEST(classes["sin(q4)"].second.find("the axes of q3 and q5 are collinear") == 0u);
+  BOOST_TEST(classes["cos(q2)"].first == "wrist");
+  BOOST_TEST(classes["cos(q2)"].second.find("the axes of q1 and q3 are collinear") == 0u);
+  BOOST_TEST(classes["cos(q5)"].first == "coupled");
+  BOOST_TEST(classes["cos(q5)"].second.find("J loses the task direction") != std::string::npos);
+  for (const auto& [expression, c] : classes) BOOST_TEST(c.first != "shoulder", expression);
+  const SplitResult md = run_singscope("analyze " + arm + " --format md --no-numeric", dir);
+  BOOST_TEST(md.out.find("- evidence: the axes of q3 and q5 are collinear") != std::string::npos, md.out);
 }
 
 BOOST_AUTO_TEST_CASE(parallel_mechanisms_work_in_check_sample_and_jacobian) {

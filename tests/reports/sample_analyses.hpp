@@ -96,6 +96,7 @@ inline Analysis puma560() {
   wrist.variables = {"q5"};
   wrist.klass = FactorClass::wrist;
   wrist.meaning = "Axes 4 and 6 line up, so the wrist loses one rotation and gains a self-motion.";
+  wrist.evidence = "the axes of q4 and q6 are collinear, checked at 3 points of the zero set (3 exact, 0 floating point)";
   wrist.components = {"t5 = 0", "q5 = pi"};
   wrist.direction = DirectionReport{{{"q1", 0}, {"q2", 0}, {"q3", 0}, {"q4", 0}, {"q5", 0}, {"q6", 0}},
                                     {0, 0, 0, 0, 1, 0},
@@ -125,6 +126,8 @@ inline Analysis puma560() {
   positioning.verdict = VerdictKind::non_generic;
   positioning.witness = {{"q2", "pi/2"}, {"q3", "-atan(4318/203)"}};
   positioning.witness_rank = 1;
+  positioning.witness_exact = true;
+  positioning.witness_rank_method = "exact rank of J at the exact witness";
   positioning.witness_inside_limits = true;
   positioning.method = "Groebner basis of <D, grad D> is not {1}; a real point was isolated and checked exactly.";
   positioning.strata = {{2, 1, 2, false, false}, {1, 4, -1, true, true}, {0, 9, -6, true, false}};

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reports/json_report.hpp"
+#include "reports/render.hpp"
 #include "tests/support/test_support.hpp"
 #include "sample_analyses.hpp"
 
@@ -124,6 +125,22 @@ BOOST_AUTO_TEST_CASE(reading_back_gives_the_same_json) {
   const Analysis back = analysis_from_json(render_json(puma560()));
   BOOST_TEST(back.determinant.factors[1].expression.tex == "a_{3} s_{3} + d_{4} c_{3}");
   BOOST_TEST(*back.genericity[0].witness_rank == 1);
+  BOOST_TEST(back.genericity[0].witness_exact);
+  BOOST_TEST(back.determinant.factors[0].evidence.find("the axes of q4 and q6 are collinear") == 0u);
+  // An approximate witness: certified rank bounds and how they were obtained read back too.
+  Analysis bounded = puma560();
+  bounded.genericity[0].witness_rank.reset();
+  bounded.genericity[0].witness_exact = false;
+  bounded.genericity[0].witness_rank_bounds = std::pair{1, 2};
+  bounded.genericity[0].witness_rank_method = "rank >= 1 certified (Weyl); rank <= 2 since det J = 0";
+  const std::string bounded_json = render_json(bounded);
+  const Analysis bounded_back = analysis_from_json(bounded_json);
+  BOOST_TEST(render_json(bounded_back) == bounded_json);
+  BOOST_TEST(!bounded_back.genericity[0].witness_rank.has_value());
+  BOOST_TEST((bounded_back.genericity[0].witness_rank_bounds == std::pair{1, 2}));
+  BOOST_TEST(render(bounded, Format::text).find("rank between 1 and 2") != std::string::npos);
+  BOOST_TEST(render(bounded, Format::md).find("between 1 and 2") != std::string::npos);
+  BOOST_TEST(render(bounded, Format::tex).find("between 1 and 2") != std::string::npos);
   BOOST_TEST(back.manipulator.joints[2].d.text == "d3");
   BOOST_TEST(back.pictures.empty());
   const Analysis srs = analysis_from_json(render_json(redundant7()));

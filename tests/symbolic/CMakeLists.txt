@@ -45,3 +45,7 @@ if(TARGET singscope::symbolic)
   singscope_add_test(factor_real_zeros SOURCES test_factor_real_zeros.cpp
                      LIBS singscope::symbolic singscope::manipulators)
 endif()
+if(TARGET singscope::symbolic)
+  singscope_add_test(factor_geometry SOURCES test_factor_geometry.cpp
+                     LIBS singscope::symbolic singscope::manipulators Eigen3::Eigen)
+endif()

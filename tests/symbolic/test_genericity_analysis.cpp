@@ -88,8 +88,15 @@ BOOST_AUTO_TEST_CASE(puma_positioning_witness_values_match_the_exact_witness) {
   BOOST_TEST(!ga.corank1);
   const auto& pos = ga.parts[0];
   BOOST_REQUIRE(pos.design.kind == VerdictKind::non_generic);
-  BOOST_REQUIRE(pos.witness_rank.has_value());
-  BOOST_TEST(*pos.witness_rank < 3);
+  // The witness is approximate (q3 = -1.5238...): certified bounds on the rank, not the rank of
+  // its rational approximation; the distance bound behind them is proved by the root isolation.
+  BOOST_TEST(!pos.witness_exact);
+  BOOST_TEST(pos.design.witness_distance > 0);
+  BOOST_TEST(pos.design.witness_distance < GiNaC::numeric(1, 10).power(40));
+  BOOST_REQUIRE(pos.witness_rank_bounds.has_value());
+  BOOST_TEST(pos.witness_rank_bounds->first == 1);
+  BOOST_TEST(pos.witness_rank_bounds->second == 2);
+  BOOST_TEST(!pos.witness_rank.has_value());
   BOOST_TEST(ga.parts[1].design.kind == VerdictKind::generic);
   // Each double is the exact witness's (cos, sin) pair turned into an angle by GiNaC.
   for (const auto& w : pos.design.witness) {

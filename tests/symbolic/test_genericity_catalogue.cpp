@@ -355,7 +355,16 @@ BOOST_AUTO_TEST_CASE(puma560_and_kr6_positioning_non_generic_orienting_generic) 
     BOOST_REQUIRE(ori != nullptr);
     check_witness(chain, *pos);
     BOOST_TEST(ori->verdict == VerdictKind::generic);
-    BOOST_TEST(pos->witness_rank.has_value());
+    // Exact witnesses give the exact rank; approximate ones certified bounds (a lower bound by
+    // Weyl's inequality, the upper det J = 0), never the rank of the rational approximation.
+    if (pos->witness_exact) {
+      BOOST_TEST(pos->witness_rank.has_value());
+    } else {
+      BOOST_TEST_REQUIRE(pos->witness_rank_bounds.has_value());
+      BOOST_TEST(pos->witness_rank_bounds->first >= 1);
+      BOOST_TEST(pos->witness_rank_bounds->second == 2);
+      BOOST_TEST(pos->witness_rank_method.find("certified") != std::string::npos, pos->witness_rank_method);
+    }
   }
   const Chain puma = builtin("puma560");
   const Analysis a = run(puma);
@@ -365,7 +374,13 @@ BOOST_AUTO_TEST_CASE(puma560_and_kr6_positioning_non_generic_orienting_generic) 
   // q2 = -pi/2 is outside q2's limits [-45deg, 225deg]; q2 = pi/2 is inside.
   BOOST_TEST(pos->witness.at("q2") == "pi/2");
   BOOST_TEST(pos->witness_inside_limits.value_or(false));
-  BOOST_TEST(pos->witness_rank.value_or(-1) == 1);
+  // q3 = -1.5238... is approximate: the rank there is bounded, 1 <= rank <= 2, both certified
+  // (the rational approximation itself has rank 2, which proves nothing).
+  BOOST_TEST(!pos->witness_exact);
+  BOOST_TEST(!pos->witness_rank.has_value());
+  BOOST_TEST_REQUIRE(pos->witness_rank_bounds.has_value());
+  BOOST_TEST(pos->witness_rank_bounds->first == 1);
+  BOOST_TEST(pos->witness_rank_bounds->second == 2);
   BOOST_REQUIRE(pos->degenerate_if.size() == 2u);
   BOOST_TEST(pos->degenerate_if[0] == "a2 = 0");
   BOOST_TEST((pos->degenerate_if[1] == "d4 = 0 and a3 = 0" || pos->degenerate_if[1] == "a3 = 0 and d4 = 0"));

@@ -123,7 +123,9 @@ BOOST_AUTO_TEST_CASE(stanford_positioning_and_arm) {
                "  - {type: R, alpha: -pi/2}\n  - {type: R, alpha: pi/2}\n  - {type: R, d: d6}\n");
   check_factors(a, {{"q3", 2}, {"sin(q2)", 1}, {"sin(q5)", 1}});
   for (const auto& f : a.det.factors) {
-    if (f.joints == std::vector<int>{2}) BOOST_TEST(f.klass == FactorClass::prismatic);
+    // q3 = 0 puts the wrist centre on axes 1 and 2: the shoulder test holds there (the slide's
+    // column is not in the span of the others, so it is not a prismatic singularity).
+    if (f.joints == std::vector<int>{2}) BOOST_TEST(f.klass == FactorClass::shoulder);
     if (f.joints == std::vector<int>{1}) BOOST_TEST(f.klass == FactorClass::shoulder);
     if (f.joints == std::vector<int>{4}) BOOST_TEST(f.klass == FactorClass::wrist);
   }
@@ -177,7 +179,8 @@ BOOST_AUTO_TEST_CASE(ur5) {
   check_factors(a, {{"sin(q3)", 1}, {"sin(q5)", 1}, {"a2*cos(q2) + a3*cos(q2+q3) + d5*sin(q2+q3+q4)", 1}});
   for (const char* p : {"d1", "d4", "d6"}) BOOST_TEST(!a.det.determinant.has(symbol_named(p)));
   for (const auto& f : a.det.factors)
-    if (f.joints.size() == 3) BOOST_TEST(f.klass == FactorClass::coupled);
+    // Published (Hawkins): where axes 5 and 6 meet lies in the plane of axes 1 and 2.
+    if (f.joints.size() == 3) BOOST_TEST(f.klass == FactorClass::shoulder, f.evidence);
 }
 
 BOOST_AUTO_TEST_CASE(pai_leu_ppr) {
