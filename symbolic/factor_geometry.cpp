@@ -468,8 +468,9 @@ struct ArmGeometry::Impl {
     if (!any_float) return "";
     return fmt::format(
         "; floating-point tests with tolerance {:g} x arm size {:.4g} (sum of link lengths) for "
-        "lengths, {:g} rad for directions, {:g} x size^2 for derivatives of squared distances",
-        kLengthTolerance, size, kDirectionTolerance, kLengthTolerance);
+        "lengths, {:g} rad for directions, {:g} x size^2 for derivatives of squared distances, "
+        "singular values above {:g} sigma_max for ranks",
+        kLengthTolerance, size, kDirectionTolerance, kLengthTolerance, kRankTolerance);
   }
 };
 
