@@ -10,10 +10,11 @@ add_library(singscope_symbolic
   witness_limits.cpp
   interval_genericity.cpp
   factor_real_zeros.cpp
+  factor_geometry.cpp
+  certified_rank.cpp
   rank_strata.cpp
   decoupling.cpp
   genericity_analysis.cpp
-  component_geometry.cpp
   trig_ring.cpp
   ring_arithmetic.cpp
   kinematics.cpp

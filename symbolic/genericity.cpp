@@ -405,6 +405,9 @@ void shift_back(Verdict& v, const std::vector<Offset>& offsets, const std::vecto
     v.witness_point[j.cos] = rational ? c.expand() : GiNaC::evalf(c);
     v.witness_point[j.sin] = rational ? s.expand() : GiNaC::evalf(s);
     if (!rational) v.witness_exact = false;
+    // A rotation by a rational (cos, sin) moves an error d in (c1, s1) by at most 2d.
+    if (!rational) v.witness_distance = -1;
+    else if (v.witness_distance > 0) v.witness_distance *= 2;
   }
 }
 

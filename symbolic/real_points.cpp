@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <optional>
 
+#include "symbolic/certified_rank.hpp"
 #include "symbolic/expression_text.hpp"
 #include "symbolic/factor_real_zeros.hpp"
 #include "symbolic/genericity_tolerances.hpp"
@@ -259,9 +260,17 @@ AllRealPoints zero_dimensional_real_points(const std::vector<ex>& generators,
         t0 = (refined.lower + refined.upper) / 2;
       }
       RealSearch point = found_at({}, exact);
+      point.distance = 0;
       for (const auto& [x, g] : parametrisation) {
         point.point[x] = g.subs(t == t0).expand();
         if (!g.has(t)) point.exact_coordinates.insert(x);
+        // |t* - t0| <= half the refined interval's width; x = g(t) moves by at most this much.
+        if (!exact) {
+          const auto moved = polynomial_perturbation(g, GiNaC::exmap{{t, t0}},
+                                                     numeric(1, 2) * numeric(1, 10).power(tolerance::witness_digits));
+          point.distance = moved ? std::max(point.distance, *moved) : numeric(-1);
+          if (!moved) break;
+        }
       }
       all.points.push_back(point);
     }

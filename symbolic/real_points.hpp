@@ -39,6 +39,9 @@ struct RealSearch {
   bool exact = false;              ///< found: point is exact (rational)
   std::string reason;              ///< none: the certificate; unknown: why not decided
   GiNaC::exset exact_coordinates;  ///< found, not exact: the variables whose values are exact
+  /// found, not exact: a proved bound on |value - true value| in every coordinate; negative when
+  /// the search that made the point did not bound it.
+  GiNaC::numeric distance = -1;
 };
 RealSearch none_because(std::string reason);
 RealSearch unknown_because(std::string reason);

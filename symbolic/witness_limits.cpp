@@ -316,6 +316,7 @@ void set_witness(Verdict& verdict, const RealSearch& point,
   verdict.witness.clear();
   verdict.witness_exact = point.exact;
   verdict.witness_point = point.point;
+  verdict.witness_distance = point.exact ? numeric(0) : point.distance;
   for (const auto& j : joints) {
     WitnessValue w{j.name, "0", true};
     if (j.type == JointType::revolute) {

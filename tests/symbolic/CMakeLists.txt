@@ -50,4 +50,6 @@ endif()
 if(TARGET singscope::symbolic)
   singscope_add_test(agreement_catalogue SOURCES test_agreement_catalogue.cpp
                      LIBS singscope::symbolic singscope::manipulators singscope::numeric Eigen3::Eigen)
+  singscope_add_test(factor_geometry SOURCES test_factor_geometry.cpp
+                     LIBS singscope::symbolic singscope::manipulators Eigen3::Eigen)
 endif()
