@@ -597,6 +597,18 @@ std::vector<numeric> rational_roots(const ex& h, const GiNaC::symbol& x) {
 
 }  // namespace
 
+namespace {
+/// A double as a GiNaC number; subnormal values (a Newton step can land on 1e-320) are taken as
+/// zero, since CLN's conversion of a subnormal double throws a floating-point underflow.
+numeric numeric_of(double x) { return std::abs(x) < 1e-300 ? numeric(0) : numeric(x); }
+/// Roots in ascending order: rational_roots follows GiNaC's factor order, which changes from one
+/// process to the next, and the first points found are the ones the report describes.
+std::vector<numeric> ascending(std::vector<numeric> roots) {
+  std::sort(roots.begin(), roots.end(), [](const numeric& a, const numeric& b) { return a < b; });
+  return roots;
+}
+}  // namespace
+
 std::vector<ZeroSetPoint> ArmGeometry::zero_set_points(const ex& factor) const {
   const Impl& m = *impl_;
   std::vector<ZeroSetPoint> out;
@@ -627,8 +639,7 @@ std::vector<ZeroSetPoint> ArmGeometry::zero_set_points(const ex& factor) const {
           if (!h.info(GiNaC::info_flags::rational_polynomial)) continue;
           if (g.subs(GiNaC::exmap{{pair->cos, -1}, {pair->sin, 0}}).expand().is_zero())
             solutions.push_back({{pair->cos, -1}, {pair->sin, 0}});
-          for (const numeric& r :
-               h.is_zero() ? std::vector<numeric>{numeric(1, 3)} : rational_roots(h, t)) {
+          for (const numeric& r : ascending(h.is_zero() ? std::vector<numeric>{numeric(1, 3)} : rational_roots(h, t))) {
             GiNaC::exmap s;
             assign(s, ring, j, r);
             solutions.push_back(s);
@@ -636,8 +647,8 @@ std::vector<ZeroSetPoint> ArmGeometry::zero_set_points(const ex& factor) const {
         } else {
           const GiNaC::symbol x = *ring.joint_plain(j);
           if (!g.info(GiNaC::info_flags::rational_polynomial)) continue;
-          for (const numeric& r : g.is_zero() ? std::vector<numeric>{numeric(1, 3)}
-                                              : rational_roots(g.subs(x == t), t))
+          for (const numeric& r : ascending(g.is_zero() ? std::vector<numeric>{numeric(1, 3)}
+                                                        : rational_roots(g.subs(x == t), t)))
             solutions.push_back({{x, r}});
         }
         for (const auto& s : solutions) {
@@ -708,10 +719,10 @@ std::vector<ZeroSetPoint> ArmGeometry::zero_set_points(const ex& factor) const {
     for (int j = 0; j < m.n; ++j) {
       const auto uj = static_cast<std::size_t>(j);
       if (const TrigVariable* p = ring.joint_pair(j)) {
-        z.values[p->cos] = numeric(std::cos(q[uj]));
-        z.values[p->sin] = numeric(std::sin(q[uj]));
+        z.values[p->cos] = numeric_of(std::cos(q[uj]));
+        z.values[p->sin] = numeric_of(std::sin(q[uj]));
       } else {
-        z.values[*ring.joint_plain(j)] = numeric(q[uj]);
+        z.values[*ring.joint_plain(j)] = numeric_of(q[uj]);
       }
     }
     out.push_back(std::move(z));

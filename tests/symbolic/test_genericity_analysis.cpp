@@ -14,6 +14,7 @@
 #include "symbolic/jacobian.hpp"
 #include "symbolic/rank_strata.hpp"
 #include "symbolic/singularity_functions.hpp"
+#include "tests/support/analyzed_arm.hpp"
 #include "tests/support/random_arms.hpp"
 #include "vocabulary/outcomes.hpp"
 
@@ -21,17 +22,9 @@ namespace {
 
 using namespace singscope;
 
-struct Arm {
-  Chain chain;
-  symbolic::TrigRing ring;
-  symbolic::Kinematics kin;
-  symbolic::DeterminantAnalysis det;
-  explicit Arm(const std::string& name)
-      : chain(load_robot(name)),
-        ring(chain),
-        kin(chain, ring),
-        det(symbolic::analyze_determinant(
-            kin, symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0)))) {}
+/// A catalogue arm by name.
+struct Arm : test::AnalyzedArm {
+  explicit Arm(const std::string& name) : test::AnalyzedArm(load_robot(name)) {}
 };
 
 }  // namespace

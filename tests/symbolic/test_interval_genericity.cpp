@@ -13,23 +13,16 @@
 #include "symbolic/interval_genericity.hpp"
 #include "symbolic/jacobian.hpp"
 #include "symbolic/singularity_functions.hpp"
+#include "tests/support/analyzed_arm.hpp"
 
 namespace {
 
 using namespace singscope;
 using GiNaC::ex;
 
-struct Arm {
-  Chain chain;
-  symbolic::TrigRing ring;
-  symbolic::Kinematics kin;
-  symbolic::DeterminantAnalysis det;
-  explicit Arm(const std::string& text)
-      : chain(parse_dh(text, "arm.yaml")),
-        ring(chain),
-        kin(chain, ring),
-        det(symbolic::analyze_determinant(
-            kin, symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0)))) {}
+/// An arm from the text of a DH file.
+struct Arm : test::AnalyzedArm {
+  explicit Arm(const std::string& text) : test::AnalyzedArm(parse_dh(text, "arm.yaml")) {}
 };
 
 std::string three_r(const std::string& alpha1, const std::string& alpha2, const std::string& a1,

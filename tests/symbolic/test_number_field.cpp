@@ -16,6 +16,7 @@
 #include "symbolic/jacobian.hpp"
 #include "symbolic/number_field.hpp"
 #include "symbolic/singularity_functions.hpp"
+#include "tests/support/analyzed_arm.hpp"
 #include "tests/support/singular_oracle.hpp"
 
 namespace {
@@ -32,17 +33,9 @@ numeric value40(const ex& e) {
 
 bool near40(const ex& a, const ex& b) { return GiNaC::abs(value40(a - b)) < numeric(1, 10).power(30); }
 
-struct Arm {
-  Chain chain;
-  symbolic::TrigRing ring;
-  symbolic::Kinematics kin;
-  symbolic::DeterminantAnalysis det;
-  explicit Arm(const std::string& text)
-      : chain(parse_dh(text, "arm.yaml")),
-        ring(chain),
-        kin(chain, ring),
-        det(symbolic::analyze_determinant(
-            kin, symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0)))) {}
+/// An arm from the text of a DH file.
+struct Arm : test::AnalyzedArm {
+  explicit Arm(const std::string& text) : test::AnalyzedArm(parse_dh(text, "arm.yaml")) {}
 };
 
 /// A 3R arm with the given twists; with `offsets` also a1 and d3 (which make it generic).
