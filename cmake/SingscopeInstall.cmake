@@ -10,7 +10,7 @@
 #   lib/libsingscope_*.a
 #   include/singscope/{vocabulary,manipulators,symbolic,numeric,reports,cli}/*.hpp   (#include "symbolic/...")
 #   lib/cmake/singscope/singscope{Config,ConfigVersion,Targets}.cmake, SingscopeDesignCheck.cmake
-#   share/singscope/singscope.report.schema.json, share/man/man1/singscope.1
+#   share/singscope/singscope.{report,path}.schema.json, share/man/man1/singscope.1
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -56,9 +56,12 @@ foreach(folder IN ITEMS vocabulary manipulators symbolic numeric reports)
           PATTERN "detail" EXCLUDE PATTERN "catalogue" EXCLUDE PATTERN "schema" EXCLUDE)
 endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/cli/pipeline.hpp DESTINATION ${SINGSCOPE_INSTALL_INCLUDEDIR}/cli)
-# The JSON Schema of the report (docs/report.md), for consumers validating stored baselines.
+# The JSON Schemas of the analysis report (docs/report.md) and of the trajectory check
+# (docs/path-and-codegen.md), for consumers validating stored baselines and CI output; also
+# installable alone with `--component schema`.
 install(FILES ${PROJECT_SOURCE_DIR}/reports/schema/singscope.report.schema.json
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/singscope)
+              ${PROJECT_SOURCE_DIR}/reports/schema/singscope.path.schema.json
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/singscope COMPONENT schema)
 
 # The manual page (docs/singscope.1, checked against --help by tests/packaging).
 install(FILES ${PROJECT_SOURCE_DIR}/docs/singscope.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT man)

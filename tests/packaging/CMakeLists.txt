@@ -44,3 +44,25 @@ set_tests_properties(docs_man_page_install PROPERTIES LABELS packaging)
 if(SINGSCOPE_PYTHON3)
   set_tests_properties(docs_links docs_man_page PROPERTIES LABELS packaging)
 endif()
+# `cmake --install --component schema` puts both JSON Schemas in share/singscope, and the installed
+# files validate what the program writes (a path check with a crossing, an analysis) and reject a
+# path report without its segments, so the check is not vacuous.
+if(SINGSCOPE_PYTHON3)
+  add_test(NAME schema_install
+           COMMAND bash -euc [=[
+             prefix=$(mktemp -d); trap 'rm -rf "$prefix"' EXIT
+             "$1" --install "$2" --prefix "$prefix" --component schema >/dev/null
+             share="$prefix/share/singscope"
+             printf 'q1,q2,q3,q4,q5,q6\n0,0.5,0.3,0,-0.4,0\n0.2,0,0,0.2,0.4,0.4\n' > "$prefix/p.csv"
+             status=0; "$3" path puma560 "$prefix/p.csv" --format json > "$prefix/path.json" || status=$?
+             test "$status" -eq 0
+             "$3" analyze planar2r --no-numeric --format json > "$prefix/report.json"
+             "$5" "$4" "$share/singscope.path.schema.json" "$prefix/path.json"
+             "$5" "$4" "$share/singscope.report.schema.json" "$prefix/report.json"
+             "$5" -c 'import json,sys; j=json.load(open(sys.argv[1])); del j["segments"]; json.dump(j, open(sys.argv[2], "w"))' \
+               "$prefix/path.json" "$prefix/broken.json"
+             ! "$5" "$4" "$share/singscope.path.schema.json" "$prefix/broken.json" >/dev/null
+           ]=] install ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} $<TARGET_FILE:singscope>
+               ${PROJECT_SOURCE_DIR}/tests/reports/validate_report.py ${SINGSCOPE_PYTHON3})
+  set_tests_properties(schema_install PROPERTIES LABELS packaging)
+endif()
