@@ -22,6 +22,8 @@ void add_analysis_options(CLI::App& command, AnalysisCliOptions& o) {
   command.add_option("--threads", o.threads, "numeric verification: threads (0 = all cores)")->capture_default_str();
   command.add_flag("--no-numeric", o.no_numeric, "skip the numeric verification");
   command.add_option("--timeout", o.timeout, "bound the whole run (seconds); undecided verdicts past it, exit 3");
+  command.add_flag("--thresholds", o.thresholds,
+                   "add the condition numbers sigma_max/sigma_min at 1, 2 and 5 degrees from each singularity");
   command.add_flag("--timings", o.timings, "add run timings to the report (makes it differ between runs)");
 }
 
@@ -41,6 +43,7 @@ pipeline::AnalyzeOptions to_pipeline_options(const AnalysisCliOptions& o) {
   p.seed = o.seed;
   p.threads = o.threads;
   p.timeout_seconds = o.timeout;
+  p.thresholds = o.thresholds;
   if (isatty(STDERR_FILENO)) {
     auto start = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
     p.progress = [start](std::uint64_t done, std::uint64_t total) {

@@ -21,6 +21,7 @@ struct AnalysisCliOptions {
   bool no_numeric = false;
   double timeout = 0;
   bool timings = false;
+  bool thresholds = false;
 };
 
 void add_analysis_options(CLI::App& command, AnalysisCliOptions& options);

@@ -174,6 +174,17 @@ Analysis analyze(const Chain& input, const AnalyzeOptions& options) {
     }
     a.timings.numeric_seconds = seconds_since(tn);
   }
+  if (options.thresholds && !det.degenerate) {
+    std::vector<std::string> missing;
+    for (const Parameter& p : chain.parameters)
+      if (!p.value) missing.push_back(p.name);
+    if (missing.empty()) {
+      symbolic::set_stage("the condition-number thresholds");
+      detail::add_thresholds(a, chain, ring, det, options);
+    } else {
+      a.notes.push_back("--thresholds skipped: parameter(s) without a value (the table needs every length)");
+    }
+  }
   symbolic::set_stage("the report");
   a.timings.total_seconds = seconds_since(t0);
   return a;

@@ -22,6 +22,7 @@ struct AnalyzeOptions {
   std::uint64_t seed = 1;
   int threads = 0;  ///< 0: all cores
   bool pictures = false;
+  bool thresholds = false;  ///< the condition-number table (analyze --thresholds)
   int picture_resolution = 60;
   double timeout_seconds = 0;  ///< 0: none; past it verdicts become undecided
   std::function<void(std::uint64_t, std::uint64_t)> progress;  ///< numeric sampling progress

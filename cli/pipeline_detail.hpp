@@ -35,6 +35,11 @@ void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring
                  const symbolic::DeterminantAnalysis& det, const symbolic::GenericityAnalysis& genericity,
                  const AnalyzeOptions& options);
 
+/// The --thresholds table: condition numbers at 1, 2 and 5 degrees from each singularity
+/// function's zero set (numeric/condition_thresholds.hpp).
+void add_thresholds(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
+                    const symbolic::DeterminantAnalysis& det, const AnalyzeOptions& options);
+
 /// A finite decimal as itself ("0.425", in LaTeX too), anything else as text_of().
 ExprText number_text(const GiNaC::ex& e);
 

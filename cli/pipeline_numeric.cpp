@@ -11,6 +11,7 @@
 #include "manipulators/to_numeric.hpp"
 #include "numeric/agreement.hpp"
 #include "numeric/chain_evaluator.hpp"
+#include "numeric/condition_thresholds.hpp"
 #include "numeric/singular_values.hpp"
 #include "numeric/svd_sampling.hpp"
 #include "numeric/trig_polynomial_eval.hpp"
@@ -211,6 +212,47 @@ void add_numeric(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring
   if (options.pictures)
     for (std::size_t i = 0; i < det.factors.size(); ++i)
       a.pictures.push_back(slice(genericity, static_cast<int>(i), det.factors[i], compiled, polys[i], chain, options.picture_resolution));
+}
+
+void add_thresholds(Analysis& a, const Chain& chain, const symbolic::TrigRing& ring,
+                    const symbolic::DeterminantAnalysis& det, const AnalyzeOptions& options) {
+  NumericChain nc = to_numeric(chain, det.rows);
+  nc.reach = 1;  // the controller's J: metres and radians, unscaled
+  const numeric::CompiledChain compiled = numeric::compile(nc);
+  std::vector<NumericTrigPolynomial> polys;
+  for (const auto& f : det.factors) polys.push_back(symbolic::to_numeric_polynomial(f.expression, ring, chain));
+  numeric::ConditionThresholdOptions o;
+  const double degree = std::numbers::pi / 180;
+  for (double d : {1.0, 2.0, 5.0}) o.distances.push_back(d * degree);
+  o.seed = options.seed;
+  const std::vector<numeric::FunctionConditions> c = numeric::condition_thresholds(compiled, polys, o);
+  ThresholdsReport t;
+  t.isolation = o.isolation / degree;
+  t.method =
+      "at up to " + std::to_string(o.starts) +
+      " real points p of each s_i = 0 within the joint limits (Newton projections of quasi-random "
+      "configurations, seed " + std::to_string(options.seed) +
+      "), q = p +- delta * grad s_i(p) / |grad s_i(p)| for delta = 1, 2, 5 degrees; kappa = sigma_max / "
+      "sigma_min of the task Jacobian J(q) about the end point, base frame, metres and radians, no "
+      "scaling (one-sided Jacobi SVD); q is used when it is within the limits and every other "
+      "function's first-order distance there is at least 10 degrees; min, median and max over the "
+      "points used (measured, not bounds: a threshold at or below min triggers at least delta away "
+      "at every point measured)";
+  for (std::size_t i = 0; i < c.size() && i < a.determinant.factors.size(); ++i) {
+    FunctionThresholds f;
+    f.factor = a.determinant.factors[i].expression.text;
+    f.zero_points = c[i].zero_points;
+    for (const auto& at : c[i].at) {
+      ThresholdRow r;
+      r.degrees = at.distance / degree;
+      r.points = at.points;
+      r.min = at.min, r.median = at.median, r.max = at.max;
+      for (std::size_t j = 0; j < at.worst.size() && j < chain.size(); ++j) r.worst[chain.joints[j].variable] = at.worst[j];
+      f.rows.push_back(std::move(r));
+    }
+    t.functions.push_back(std::move(f));
+  }
+  a.thresholds = std::move(t);
 }
 
 }  // namespace singscope::pipeline::detail

@@ -7,6 +7,7 @@ add_library(singscope_numeric
   trig_polynomial_eval.cpp
   agreement.cpp
   path_sampling.cpp
+  condition_thresholds.cpp
 )
 add_library(singscope::numeric ALIAS singscope_numeric)
 target_link_libraries(singscope_numeric

@@ -161,6 +161,29 @@ struct SingularSetReport {
   std::vector<SingularComponentReport> components;
 };
 
+/// Condition numbers sigma_max / sigma_min of J (metres and radians, no scaling) at a joint-space
+/// distance from one singularity function's zero set (`analyze --thresholds`).
+struct ThresholdRow {
+  double degrees = 0;  ///< the distance, stepped along the unit normal of the zero set
+  int points = 0;      ///< stepped points measured (0: no row; min/median/max meaningless)
+  double min = 0, median = 0, max = 0;
+  std::map<std::string, double> worst;  ///< where the smallest kappa was measured
+};
+
+struct FunctionThresholds {
+  std::string factor;   ///< the singularity function, expression syntax
+  int zero_points = 0;  ///< distinct points of its zero set found within the joint limits
+  std::vector<ThresholdRow> rows;
+};
+
+/// The --thresholds table (docs/path-and-codegen.md): how a servo's condition-number thresholds
+/// correspond to joint-space distance from each singularity.
+struct ThresholdsReport {
+  std::string method;      ///< the definition, one paragraph
+  double isolation = 0;    ///< degrees: other functions at least this far from each stepped point
+  std::vector<FunctionThresholds> functions;
+};
+
 struct HistogramBin {
   double lo = 0, hi = 0;  ///< range of normalised sigma_min (log10 bins)
   long long count = 0;
@@ -250,6 +273,7 @@ struct Analysis {
   std::vector<GenericityReport> genericity;
   std::optional<SingularSetReport> singular_set;  ///< required for non-square Jacobians
   std::optional<NumericReport> numeric;
+  std::optional<ThresholdsReport> thresholds;  ///< `--thresholds` only
   std::vector<SlicePicture> pictures;
   std::optional<ParallelReport> parallel;  ///< kind: parallel mechanisms (docs/parallel.md)
   TimingReport timings;

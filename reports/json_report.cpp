@@ -262,6 +262,20 @@ Json singular_set_json(const SingularSetReport& s, const std::vector<std::string
   return Json{{"rank", s.rank}, {"complete", s.complete}, {"method", s.method}, {"components", components}};
 }
 
+/// docs/path-and-codegen.md: "thresholds": {method, isolation_degrees, functions: [...]}.
+Json thresholds_json(const ThresholdsReport& t, const std::vector<std::string>& variables) {
+  Json functions = Json::array();
+  for (const auto& f : t.functions) {
+    Json rows = Json::array();
+    for (const auto& r : f.rows)
+      rows.push_back(Json{{"degrees", number(r.degrees)}, {"points", r.points}, {"min", number(r.min)},
+                          {"median", number(r.median)}, {"max", number(r.max)},
+                          {"worst", variable_map(r.worst, variables, [](double v) { return number(v); })}});
+    functions.push_back(Json{{"factor", f.factor}, {"zero_points", f.zero_points}, {"rows", rows}});
+  }
+  return Json{{"method", t.method}, {"isolation_degrees", number(t.isolation)}, {"functions", functions}};
+}
+
 Json numeric_json(const NumericReport& n, bool timings) {
   Json out = Json::object();
   out["samples"] = n.samples;
@@ -615,6 +629,30 @@ NumericReport read_numeric(const Node& node) {
   return n;
 }
 
+ThresholdsReport read_thresholds(const Node& node) {
+  ThresholdsReport t;
+  t.method = node.string_or("method");
+  t.isolation = node.real_or("isolation_degrees", 0);
+  for (const auto& item : node.at("functions").items()) {
+    FunctionThresholds f;
+    f.factor = item.at("factor").string();
+    f.zero_points = item.at("zero_points").small_integer();
+    for (const auto& row : item.at("rows").items()) {
+      ThresholdRow r;
+      r.degrees = row.at("degrees").real();
+      r.points = row.at("points").small_integer();
+      r.min = row.at("min").real();
+      r.median = row.at("median").real();
+      r.max = row.at("max").real();
+      if (row.has("worst"))
+        for (const auto& [name, value] : row.at("worst").members()) r.worst[name] = value.real();
+      f.rows.push_back(std::move(r));
+    }
+    t.functions.push_back(std::move(f));
+  }
+  return t;
+}
+
 ConstraintDeterminantReport read_constraint_determinant(const Node& node) {
   ConstraintDeterminantReport d;
   d.expression = ExprText{node.at("expression").string(), node.string_or("expression_tex")};
@@ -704,6 +742,7 @@ std::string render_json(const Analysis& analysis, const RenderOptions& options) 
   out["genericity"] = genericity;
   if (analysis.singular_set) out["singular_set"] = singular_set_json(*analysis.singular_set, variables);
   if (analysis.numeric) out["numeric"] = numeric_json(*analysis.numeric, options.timings);
+  if (analysis.thresholds) out["thresholds"] = thresholds_json(*analysis.thresholds, variables);
   if (analysis.parallel) out["parallel"] = parallel_json(*analysis.parallel);
   if (options.timings) out["timings"] = timings_json(analysis.timings);
   // Invalid UTF-8 (say, from a mis-encoded DH file) is replaced rather than thrown on.
@@ -735,6 +774,7 @@ Analysis analysis_from_json(const std::string& text) {
   if (root.has("singular_set")) a.singular_set = read_singular_set(root.at("singular_set"));
   if (root.has("parallel")) a.parallel = read_parallel(root.at("parallel"));
   if (root.has("numeric")) a.numeric = read_numeric(root.at("numeric"));
+  if (root.has("thresholds")) a.thresholds = read_thresholds(root.at("thresholds"));
   if (root.has("timings")) {
     const Node t = root.at("timings");
     a.timings = TimingReport{t.real_or("jacobian_seconds", 0),   t.real_or("determinant_seconds", 0),

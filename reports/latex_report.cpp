@@ -505,6 +505,33 @@ void numeric_section(std::string& out, const Analysis& a, const RenderOptions& o
   }
 }
 
+void thresholds_section(std::string& out, const Analysis& a) {
+  if (!a.thresholds) return;
+  const ThresholdsReport& t = *a.thresholds;
+  out += "\\section{Condition-number thresholds}\n";
+  out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{llrrrr}\n\\toprule\nfunction & distance & points & "
+         "min $\\kappa$ & median $\\kappa$ & max $\\kappa$ \\\\\n\\midrule\n";
+  for (std::size_t i = 0; i < t.functions.size(); ++i) {
+    const auto& f = t.functions[i];
+    const std::string label = detail::factor_label(i);
+    const std::string name = "$" + label.substr(0, 1) + "_{" + label.substr(1) + "}$";
+    if (f.zero_points == 0) {
+      out += tex_row({name, "\\multicolumn{5}{l}{no real point of the zero set found in the joint limits}"});
+      continue;
+    }
+    for (std::size_t k = 0; k < f.rows.size(); ++k) {
+      const auto& r = f.rows[k];
+      const bool none = r.points == 0;
+      out += tex_row({k == 0 ? name : "", "$" + tex_number(r.degrees) + "^\\circ$", std::to_string(r.points),
+                      none ? "--" : "$" + tex_number(r.min, 3) + "$", none ? "--" : "$" + tex_number(r.median, 3) + "$",
+                      none ? "--" : "$" + tex_number(r.max, 3) + "$"});
+    }
+  }
+  out += "\\bottomrule\n\\end{tabular}\n\\caption{Condition number $\\kappa = \\sigma_{\\max}/\\sigma_{\\min}$ of $J$ "
+         "at a joint-space distance from each singularity function's zero set.}\n\\end{table}\n\n";
+  out += escape(detail::thresholds_usage(t)) + "\n\n";
+}
+
 void method_section(std::string& out, const Analysis& a, const RenderOptions& options) {
   const auto& d = a.determinant;
   out += "\\section{How it was computed}\n\\begin{itemize}\n";
@@ -554,6 +581,7 @@ std::string render_latex(const Analysis& a, const RenderOptions& options) {
   singular_set_section(out, a);
   genericity_section(out, a);
   numeric_section(out, a, options);
+  thresholds_section(out, a);
   method_section(out, a, options);
   out += "\\end{document}\n";
   return out;

@@ -276,6 +276,29 @@ void singular_set_section(std::string& out, const Analysis& a) {
   out += "\n";
 }
 
+void thresholds_section(std::string& out, const Analysis& a) {
+  if (!a.thresholds) return;
+  const ThresholdsReport& t = *a.thresholds;
+  out += "## Condition-number thresholds\n\n";
+  out += row({"function", "distance", "points", "min $\\kappa$", "median $\\kappa$", "max $\\kappa$"}) + rule(6);
+  for (std::size_t i = 0; i < t.functions.size(); ++i) {
+    const auto& f = t.functions[i];
+    const std::string label = code(detail::factor_label(i) + " = " + f.factor);
+    if (f.zero_points == 0) {
+      out += row({label, "no real point of the zero set found in the joint limits", "", "", "", ""});
+      continue;
+    }
+    for (std::size_t k = 0; k < f.rows.size(); ++k) {
+      const auto& r = f.rows[k];
+      const bool none = r.points == 0;
+      out += row({k == 0 ? label : "", format_number(r.degrees) + "°", std::to_string(r.points),
+                  none ? "–" : format_number(r.min, 3), none ? "–" : format_number(r.median, 3),
+                  none ? "–" : format_number(r.max, 3)});
+    }
+  }
+  out += "\n" + prose(detail::thresholds_usage(t)) + "\n\n";
+}
+
 void numeric_section(std::string& out, const Analysis& a, const RenderOptions& options) {
   if (!a.numeric) return;
   const auto& n = *a.numeric;
@@ -352,6 +375,7 @@ std::string render_markdown(const Analysis& a, const RenderOptions& options) {
   singular_set_section(out, a);
   genericity_section(out, a);
   numeric_section(out, a, options);
+  thresholds_section(out, a);
   method_section(out, a, options);
   return out;
 }

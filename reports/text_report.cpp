@@ -216,6 +216,30 @@ void numeric_section(std::string& out, const Analysis& a, const RenderOptions& o
   if (options.timings) out += fmt::format("  {} threads, {} s\n", n.threads, format_number(n.seconds));
 }
 
+void thresholds_section(std::string& out, const Analysis& a) {
+  if (!a.thresholds) return;
+  const ThresholdsReport& t = *a.thresholds;
+  out += "\nCondition-number thresholds (sigma_max/sigma_min of J at a distance from each singularity)\n";
+  std::vector<std::vector<std::string>> rows{{"", "distance", "points", "min", "median", "max"}};
+  for (std::size_t i = 0; i < t.functions.size(); ++i) {
+    const auto& f = t.functions[i];
+    const std::string label = detail::factor_label(i) + " = " + f.factor;
+    if (f.zero_points == 0) {
+      rows.push_back({label, "no real point of the zero set found in the joint limits", "", "", "", ""});
+      continue;
+    }
+    for (std::size_t k = 0; k < f.rows.size(); ++k) {
+      const auto& r = f.rows[k];
+      const bool none = r.points == 0;
+      rows.push_back({k == 0 ? label : "", format_number(r.degrees) + " deg", std::to_string(r.points),
+                      none ? "-" : format_number(r.min, 3), none ? "-" : format_number(r.median, 3),
+                      none ? "-" : format_number(r.max, 3)});
+    }
+  }
+  out += detail::aligned_table(rows, "  ");
+  out += "  " + detail::thresholds_usage(t) + "\n";
+}
+
 void method_section(std::string& out, const Analysis& a, const RenderOptions& options) {
   const auto& d = a.determinant;
   out += "\nHow it was computed\n";
@@ -224,6 +248,7 @@ void method_section(std::string& out, const Analysis& a, const RenderOptions& op
   for (const auto& g : a.genericity) {
     if (!g.method.empty()) out += "  genericity of " + std::string(to_string(g.part)) + ": " + g.method + "\n";
   }
+  if (a.thresholds) out += "  condition-number thresholds: " + a.thresholds->method + "\n";
   if (a.complete) {
     for (const auto& note : a.notes) out += "  note: " + note + "\n";
   }
@@ -251,6 +276,7 @@ std::string render_text(const Analysis& a, const RenderOptions& options) {
   singular_set_section(out, a);
   genericity_section(out, a);
   numeric_section(out, a, options);
+  thresholds_section(out, a);
   if (!options.picture_stem.empty()) {
     for (const auto& p : a.pictures) out += "\npicture: " + picture_file_name(options.picture_stem, p);
     if (!a.pictures.empty()) out += "\n";

@@ -291,4 +291,13 @@ long long histogram_peak(const NumericReport& numeric) {
   return peak;
 }
 
+std::string thresholds_usage(const ThresholdsReport& t) {
+  return "kappa = sigma_max/sigma_min of J (metres and radians) at configurations stepped 1, 2 or 5 degrees "
+         "along the unit normal of the zero set from real points of it, away (" +
+         format_number(t.isolation) +
+         " degrees or more) from the other singularities. A servo threshold at or below the min column "
+         "trips at least that far from the singularity at every point measured; one above the max column "
+         "trips only closer. Measured, not bounds.";
+}
+
 }  // namespace singscope::detail

@@ -55,6 +55,9 @@ std::string joint_type(const ManipulatorReport& manipulator, const std::string& 
 /// empty when there is none.
 std::string component_witness_text(const SingularComponentReport& c, const std::vector<std::string>& variables);
 
+/// What the --thresholds table means for a servo, one paragraph (the same words in every format).
+std::string thresholds_usage(const ThresholdsReport& t);
+
 /// A factor's class name, or "never zero" for a factor proved to have no real zero.
 std::string factor_class_text(const FactorReport& f);
 

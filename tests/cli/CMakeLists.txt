@@ -55,3 +55,9 @@ endforeach()
 # The GNU parallel and Slurm command lines of docs/sweeps.md, run locally.
 add_test(NAME sweep_docs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_docs_commands.sh $<TARGET_FILE:singscope> ${PROJECT_SOURCE_DIR})
+
+# analyze --thresholds against an independent DH Jacobian and Eigen's SVD.
+singscope_add_test(thresholds_cli SOURCES test_thresholds_cli.cpp LIBS nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_compile_definitions(test_thresholds_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+target_include_directories(test_thresholds_cli PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_thresholds_cli singscope)

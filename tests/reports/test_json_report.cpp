@@ -220,3 +220,42 @@ BOOST_AUTO_TEST_CASE(a_never_zero_factor_and_unconfirmed_counts_read_back_and_va
   wrong.replace(wrong.find("\"real\": false"), 13, "\"real\": \"no\"");
   BOOST_TEST(validate(wrong).status != 0);
 }
+
+BOOST_AUTO_TEST_CASE(the_thresholds_table_reads_back_validates_and_renders_in_every_format) {
+  Analysis a = puma560();
+  ThresholdsReport t;
+  t.method = "stepped along the normal";
+  t.isolation = 10;
+  FunctionThresholds f;
+  f.factor = "sin(q5)";
+  f.zero_points = 12;
+  f.rows.push_back({1, 24, 163.25, 391.5, 1620, {{"q1", 0.5}, {"q5", 0.017453292519943295}}});
+  f.rows.push_back({2, 24, 81.5, 195, 812, {{"q5", 0.03490658503988659}}});
+  f.rows.push_back({5, 0, 0, 0, 0, {}});
+  t.functions.push_back(f);
+  FunctionThresholds none;
+  none.factor = "cos(q3)+2";
+  t.functions.push_back(none);
+  a.thresholds = t;
+  const std::string json = render_json(a);
+  const auto j = nlohmann::json::parse(json);
+  BOOST_TEST(j["thresholds"]["functions"][0]["rows"][0]["min"].get<double>() == 163.25);
+  BOOST_TEST(j["thresholds"]["functions"][0]["rows"][0]["worst"]["q5"].get<double>() == 0.017453292519943295);
+  const Analysis back = analysis_from_json(json);
+  BOOST_REQUIRE(back.thresholds.has_value());
+  BOOST_TEST(back.thresholds->functions.size() == 2u);
+  BOOST_TEST(back.thresholds->functions[0].rows[1].median == 195);
+  BOOST_TEST(render_json(back) == json);
+  BOOST_TEST(validate(json).status == 0, validate(json).output);
+  auto wrong = j;
+  wrong["thresholds"]["functions"][0].erase("rows");
+  BOOST_TEST(validate(wrong.dump()).status != 0);
+  // A report without the option has no key (one new key, only on request).
+  BOOST_TEST(!nlohmann::json::parse(render_json(puma560())).contains("thresholds"));
+  for (Format format : {Format::text, Format::md, Format::tex}) {
+    const std::string text = render(a, format);
+    BOOST_TEST(text.find("ondition-number thresholds") != std::string::npos, format_name(format));
+    BOOST_TEST(text.find("163") != std::string::npos, format_name(format));
+    BOOST_TEST(text.find("no real point of the zero set") != std::string::npos, format_name(format));
+  }
+}
