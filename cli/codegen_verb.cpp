@@ -41,15 +41,11 @@ int run_codegen(const RobotOptions& robot, const CodegenOptions& o) {
   const symbolic::SymbolicJacobian j0 = symbolic::geometric_jacobian(kin, 0);
   const std::vector<TaskRow> rows = symbolic::resolve_task(chain, j0);
   const symbolic::DeterminantAnalysis det = symbolic::analyze_determinant(kin, rows);
-  if (!det.square)
-    throw InputError(fmt::format(
-        "codegen: {} has a {}x{} Jacobian for its task; singularity functions of non-square "
-        "Jacobians are not yet supported by codegen (choose a square task with --task)",
-        chain.name, rows.size(), chain.size()));
   if (det.degenerate)
-    throw InputError("codegen: det J of " + chain.name +
+    throw InputError("codegen: " + std::string(det.square ? "det J" : "every maximal minor of J") +
+                     " of " + chain.name +
                      " is identically zero: there is no singularity function");
-  if (det.factors.empty())
+  if (det.square && det.factors.empty())
     throw InputError(
         "codegen: " + chain.name +
         " has no singularity function (det J is a nonzero constant): there is nothing to guard");
@@ -58,6 +54,9 @@ int run_codegen(const RobotOptions& robot, const CodegenOptions& o) {
   in.ring = &ring;
   in.jacobian = symbolic::select_rows(j0, rows);
   for (TaskRow r : rows) in.row_names.emplace_back(to_string(r));
+  // Non-square J: det.factors are the factors common to all maximal minors (the singular set's
+  // codimension-one families), and the Gram measure covers the rest of the singular set.
+  in.gram_measure = !det.square;
   for (const auto& f : det.factors) {
     in.functions.push_back(f.expression);
     in.function_names.push_back(symbolic::to_text(f.display));

@@ -22,10 +22,12 @@
 #include "numeric/path_sampling.hpp"
 #include "reports/atomic_write.hpp"
 #include "reports/path_report.hpp"
+#include "symbolic/compound_angles.hpp"
 #include "symbolic/expression_text.hpp"
 #include "symbolic/jacobian.hpp"
 #include "symbolic/numeric_form.hpp"
 #include "symbolic/path_crossings.hpp"
+#include "symbolic/singular_set.hpp"
 #include "symbolic/singularity_functions.hpp"
 
 namespace singscope::cli {
@@ -118,17 +120,13 @@ int run_path(const RobotOptions& robot, const PathOptions& o) {
   const std::vector<TaskRow> rows =
       symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0));
   const symbolic::DeterminantAnalysis det = symbolic::analyze_determinant(kin, rows);
-  if (!det.square)
-    throw InputError(fmt::format(
-        "path: {} has a {}x{} Jacobian for its task; the trajectory check handles square "
-        "Jacobians only for now (non-square arms: not yet supported; choose a square task "
-        "with --task)",
-        chain.name, rows.size(), chain.size()));
   if (det.degenerate)
-    throw InputError("path: det J of " + chain.name +
-                     " is identically zero: every configuration is singular");
-  std::vector<symbolic::CrossingFunction> functions;
-  std::vector<NumericTrigPolynomial> numeric_functions;
+    throw InputError("path: " + std::string(det.square ? "det J" : "every maximal minor of J") +
+                     " of " + chain.name + " is identically zero: every configuration is singular");
+  // One entry per singularity function (square J: the factors of det J) or per family of the
+  // singular set (non-square J: the equations that vanish together on it).
+  std::vector<std::vector<symbolic::CrossingFunction>> functions;
+  std::vector<numeric::SingularEquations> numeric_functions;
   PathReport report;
   report.manipulator = chain.name;
   report.trajectory = o.trajectory;
@@ -138,10 +136,51 @@ int run_path(const RobotOptions& robot, const PathOptions& o) {
     report.variables.push_back(j.variable);
     report.joint_names.push_back(j.origin_axis ? j.origin_axis->name : "");
   }
-  for (const auto& f : det.factors) {
-    functions.push_back(symbolic::prepare_crossing_function(f.expression, ring, chain));
-    numeric_functions.push_back(symbolic::to_numeric_polynomial(f.expression, ring, chain));
-    report.factors.push_back(symbolic::to_text(f.display));
+  std::string family_method;
+  if (det.square) {
+    for (const auto& f : det.factors) {
+      functions.push_back({symbolic::prepare_crossing_function(f.expression, ring, chain)});
+      numeric_functions.push_back({symbolic::to_numeric_polynomial(f.expression, ring, chain)});
+      report.factors.push_back(symbolic::to_text(f.display));
+    }
+  } else {
+    for (const Parameter& p : chain.parameters)
+      if (!p.value)
+        throw InputError("path: parameter " + p.name + " of " + chain.name +
+                         " has no value; the singular set needs every length and angle");
+    symbolic::SingularSetOptions so;
+    so.values = chain.parameter_values();
+    const symbolic::SingularSet set =
+        symbolic::singular_set(symbolic::minors_jacobian(kin, det.rows), ring, so);
+    int unreal = 0, several = 0;
+    for (const auto& c : set.components) {
+      if (c.real == false) {
+        ++unreal;
+        continue;
+      }
+      std::vector<symbolic::CrossingFunction> eqs;
+      numeric::SingularEquations neqs;
+      std::string name;
+      for (const GiNaC::ex& e : c.equations) {
+        eqs.push_back(symbolic::prepare_crossing_function(e, ring, chain));
+        neqs.push_back(symbolic::to_numeric_polynomial(e, ring, chain));
+        name += (name.empty() ? "" : " = ") + symbolic::to_text(symbolic::compact_angles(e, ring));
+      }
+      if (c.equations.size() > 1) name += " = 0", ++several;
+      functions.push_back(std::move(eqs));
+      numeric_functions.push_back(std::move(neqs));
+      report.factors.push_back(name);
+    }
+    family_method = fmt::format(
+        "; non-square J ({}x{}): the functions are the singular set's families (rank below {}; "
+        "{} here{}{}); a family of several equations ({} here) is crossed where all vanish "
+        "together: certified when at most one of its equations is not identically zero along "
+        "the segment, or exactly at a waypoint, else reported undecided; its distance is the "
+        "largest of its equations' first-order distances (a first-order lower bound)",
+        det.rows.size(), chain.size(), set.rank, functions.size(),
+        unreal ? fmt::format(", leaving out {} proved to have no real point", unreal) : "",
+        set.complete ? "" : "; the decomposition stopped at its work limit: there may be more",
+        several);
   }
   const numeric::CompiledChain compiled = numeric::compile(to_numeric(chain, rows));
   const double t_symbolic = seconds_since(t0) - t_read;
@@ -171,7 +210,7 @@ int run_path(const RobotOptions& robot, const PathOptions& o) {
     const auto tc = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < functions.size(); ++i) {
       const symbolic::SegmentZeros z =
-          symbolic::segment_zeros(functions[i], exact[k], exact[k + 1]);
+          symbolic::family_segment_zeros(functions[i], exact[k], exact[k + 1]);
       if (z.on_singular_set) seg.on_singular_set.push_back(static_cast<int>(i));
       for (const auto& zero : z.zeros) {
         if (zero.at_waypoint && zero.lower == 1 && !last)
@@ -238,7 +277,8 @@ int run_path(const RobotOptions& robot, const PathOptions& o) {
       "confirmed in exact "
       "arithmetic on the decimals as written); closest approach: |s_i|/|grad s_i| and "
       "sigma_min/sigma_max sampled "
-      "at least every 0.05 rad and refined around the best sample (measured, not certified)";
+      "at least every 0.05 rad and refined around the best sample (measured, not certified)" +
+      family_method;
 
   // Requirements.
   const PathSegmentReport* first_crossing = nullptr;

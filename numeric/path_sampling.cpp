@@ -88,13 +88,21 @@ double first_order_distance(const NumericTrigPolynomial& f, std::span<const doub
   return g2 > 0 ? std::fabs(v) / std::sqrt(g2) : std::numeric_limits<double>::infinity();
 }
 
+double family_distance(const SingularEquations& equations, std::span<const double> q,
+                       std::span<double> gradient) {
+  double d = 0;
+  for (const NumericTrigPolynomial& e : equations)
+    d = std::max(d, first_order_distance(e, q, gradient));
+  return d;
+}
+
 double sigma_ratio_at(const CompiledChain& chain, std::span<const double> q, PathWorkspace& w) {
   jacobian(chain, q, w.jacobian, w.j);
   return normalised_sigma_min(w.j);
 }
 
 SegmentApproach closest_approach(const CompiledChain& chain,
-                                 const std::vector<NumericTrigPolynomial>& functions,
+                                 const std::vector<SingularEquations>& functions,
                                  std::span<const double> a, std::span<const double> b,
                                  PathWorkspace& w) {
   double longest = 0;
@@ -116,7 +124,7 @@ SegmentApproach closest_approach(const CompiledChain& chain,
     if (r < out.sigma_ratio) out.sigma_ratio = r, out.sigma_s = s, best_sigma_k = k;
     if (k == 0) out.start_sigma_ratio = r;
     for (std::size_t i = 0; i < nf; ++i) {
-      const double d = first_order_distance(functions[i], w.q, w.gradient);
+      const double d = family_distance(functions[i], w.q, w.gradient);
       if (k == 0) out.start_distance.push_back(d);
       if (d < out.factor_distance[i]) out.factor_distance[i] = d, best_s[i] = s;
     }
@@ -141,7 +149,7 @@ SegmentApproach closest_approach(const CompiledChain& chain,
     if (out.factor_distance[i] == 0 || out.factor_distance[i] > 2 * sampled_best) continue;
     auto g = [&](double s) {
       at(a, b, s, w.q);
-      return first_order_distance(functions[i], w.q, w.gradient);
+      return family_distance(functions[i], w.q, w.gradient);
     };
     const double s0 = best_s[i];
     const auto best =

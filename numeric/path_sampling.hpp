@@ -1,5 +1,7 @@
 // The closest approach of a straight joint-space segment to the singular set, in doubles: the
-// smallest first-order distance |s_i| / |grad s_i| to each singularity function and the smallest
+// smallest first-order distance |s_i| / |grad s_i| to each singularity function (for a family
+// given by several equations, the largest of its equations' distances: the family lies in each
+// equation's zero set, so to first order it is at least that far) and the smallest
 // sigma_min / sigma_max of J along the segment, found by sampling the segment (a sample at least
 // every 0.05 rad of the fastest joint) and refining around the best sample (golden-section search
 // for the distances, successive parabolic steps for sigma).
@@ -31,7 +33,7 @@ struct SegmentApproach {
 struct PathWorkspace {
   explicit PathWorkspace(const CompiledChain& chain);
   JacobianWorkspace jacobian;
-  SmallJacobian j;
+  Eigen::MatrixXd j;  ///< rows x joints (a redundant arm has more than 6 joints)
   std::vector<double> q, gradient, sigma;
 };
 
@@ -39,9 +41,18 @@ struct PathWorkspace {
 double first_order_distance(const NumericTrigPolynomial& f, std::span<const double> q,
                             std::span<double> gradient);
 
-/// The closest approach of q(s) = a + s (b - a), s in [0, 1].
+/// A singularity function, or a family of the singular set given by several equations that
+/// vanish together on it.
+using SingularEquations = std::vector<NumericTrigPolynomial>;
+
+/// max_k |e_k(q)| / |grad e_k(q)| over the equations (first_order_distance for one): a first-order
+/// lower bound on the distance from q to their common zero set.
+double family_distance(const SingularEquations& equations, std::span<const double> q,
+                       std::span<double> gradient);
+
+/// The closest approach of q(s) = a + s (b - a), s in [0, 1], to each entry of `functions`.
 SegmentApproach closest_approach(const CompiledChain& chain,
-                                 const std::vector<NumericTrigPolynomial>& functions,
+                                 const std::vector<SingularEquations>& functions,
                                  std::span<const double> a, std::span<const double> b,
                                  PathWorkspace& workspace);
 

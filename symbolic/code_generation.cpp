@@ -257,6 +257,14 @@ std::string generate_header(const CodeGenerationInput& in, TargetLanguage langua
         for (const auto& x : in.row_names) r += (r.empty() ? "" : " ") + x;
         return r;
       }());
+  if (rows != n)
+    out += fmt::format(
+        "// J is {}x{}, not square: there is no det J. The s_i ({} here) are the factors common "
+        "to\n"
+        "// all maximal minors, the singular set's codimension-one families; the families of\n"
+        "// higher codimension have no such function, and manipulability(q) = sqrt(det({})),\n"
+        "// which vanishes on the whole singular set, covers them.\n",
+        rows, n, nf, rows < n ? "J J^T" : "J^T J");
   std::string urdf_names;
   for (const Joint& j : chain.joints)
     if (j.origin_axis && !j.origin_axis->name.empty())
@@ -270,7 +278,7 @@ std::string generate_header(const CodeGenerationInput& in, TargetLanguage langua
   if (cpp) {
     out += "#pragma once\n\n#include <cmath>\n\nnamespace " + name + " {\n\n";
     out += fmt::format("constexpr int kJoints = {}, kRows = {}, kFunctions = {};\n", n, rows, nf);
-    out += "constexpr const char* kFunctionNames[kFunctions] = {" + fnames + "};\n";
+    if (nf > 0) out += "constexpr const char* kFunctionNames[kFunctions] = {" + fnames + "};\n";
     out += "constexpr const char* kJointNames[kJoints] = {" + jnames + "};\n";
     out += "constexpr const char* kRowNames[kRows] = {" + rnames + "};\n\n";
   } else {
@@ -290,7 +298,7 @@ std::string generate_header(const CodeGenerationInput& in, TargetLanguage langua
           "names[i] : 0;\n}}\n\n",
           what, p, count, list);
     };
-    name_function("function", fnames, nf);
+    if (nf > 0) name_function("function", fnames, nf);
     name_function("joint", jnames, n);
     name_function("row", rnames, rows);
   }
@@ -302,23 +310,62 @@ std::string generate_header(const CodeGenerationInput& in, TargetLanguage langua
            fmt::format("jacobian(const double q[{}], double J[{}])", kj,
                        cpp ? "kRows * kJoints" : std::to_string(rows * n)),
            bj);
-  function(c0 + "s_i(q) for every singularity function." + c1,
-           fmt::format("singularity_functions(const double q[{}], double s[{}])", kj, kf), bs);
-  function(c0 + "g[i * joints + j] = d s_i / d q_j." + c1,
-           fmt::format("singularity_gradients(const double q[{}], double g[{}])", kj,
-                       cpp ? "kFunctions * kJoints" : std::to_string(nf * n)),
-           bg);
-  function(c0 +
-               "d_i = |s_i| / |grad s_i| (0 on the singular set; HUGE_VAL where the gradient "
-               "vanishes)." +
-               c1,
-           fmt::format("singularity_distances(const double q[{}], double d[{}])", kj, kf), bd);
-  function(c0 + "Everything at once, sharing the sines, cosines and common terms." + c1,
-           fmt::format("evaluate(const double q[{0}], double J[{1}], double s[{2}], double g[{3}], "
-                       "double d[{2}])",
-                       kj, cpp ? "kRows * kJoints" : std::to_string(rows * n), kf,
-                       cpp ? "kFunctions * kJoints" : std::to_string(nf * n)),
-           ball);
+  if (nf > 0) {
+    function(c0 + "s_i(q) for every singularity function." + c1,
+             fmt::format("singularity_functions(const double q[{}], double s[{}])", kj, kf), bs);
+    function(c0 + "g[i * joints + j] = d s_i / d q_j." + c1,
+             fmt::format("singularity_gradients(const double q[{}], double g[{}])", kj,
+                         cpp ? "kFunctions * kJoints" : std::to_string(nf * n)),
+             bg);
+    function(c0 +
+                 "d_i = |s_i| / |grad s_i| (0 on the singular set; HUGE_VAL where the gradient "
+                 "vanishes)." +
+                 c1,
+             fmt::format("singularity_distances(const double q[{}], double d[{}])", kj, kf), bd);
+    function(
+        c0 + "Everything at once, sharing the sines, cosines and common terms." + c1,
+        fmt::format("evaluate(const double q[{0}], double J[{1}], double s[{2}], double g[{3}], "
+                    "double d[{2}])",
+                    kj, cpp ? "kRows * kJoints" : std::to_string(rows * n), kf,
+                    cpp ? "kFunctions * kJoints" : std::to_string(nf * n)),
+        ball);
+  }
+  if (in.gram_measure) {
+    // sqrt(det G), G = J J^T (rows < joints) or J^T J: the product of the singular values.
+    const std::size_t m = std::min(rows, n);
+    const std::string J = cpp ? "kRows * kJoints" : std::to_string(rows * n);
+    const std::string entry =
+        rows < n ? "J[i * {n} + k] * J[j * {n} + k]" : "J[k * {n} + i] * J[k * {n} + j]";
+    const std::string sum_over = std::to_string(rows < n ? n : rows);
+    std::string body = fmt::format(
+        "  double J[{}];\n  double G[{}];\n  double det = 1.0;\n  int i, j, k, c, p;\n", J, m * m);
+    body += "  " + p + "jacobian(q, J);\n";
+    body += fmt::format(
+        "  for (i = 0; i < {0}; ++i)\n    for (j = 0; j < {0}; ++j) {{\n      double t = 0.0;\n"
+        "      for (k = 0; k < {1}; ++k) t += {2};\n      G[i * {0} + j] = t;\n    }}\n",
+        m, sum_over, fmt::format(fmt::runtime(entry), fmt::arg("n", n)));
+    body += fmt::format(
+        "  for (c = 0; c < {0}; ++c) {{\n    p = c;\n    for (i = c + 1; i < {0}; ++i)\n"
+        "      if ({1}(G[i * {0} + c]) > {1}(G[p * {0} + c])) p = i;\n"
+        "    if (G[p * {0} + c] == 0.0) return 0.0;\n"
+        "    if (p != c) {{\n      for (k = 0; k < {0}; ++k) {{\n        const double t = G[c * "
+        "{0} + k];\n"
+        "        G[c * {0} + k] = G[p * {0} + k];\n        G[p * {0} + k] = t;\n      }}\n      "
+        "det = -det;\n    }}\n"
+        "    det *= G[c * {0} + c];\n    for (i = c + 1; i < {0}; ++i) {{\n"
+        "      const double f = G[i * {0} + c] / G[c * {0} + c];\n"
+        "      for (k = c; k < {0}; ++k) G[i * {0} + k] -= f * G[c * {0} + k];\n    }}\n  }}\n"
+        "  return det > 0.0 ? {2}(det) : 0.0;\n",
+        m, fabs_, sqrt_);
+    const std::string mid = cpp ? "\n/// " : "\n   ";
+    out += c0 + std::string(rows < n ? "sqrt(det(J J^T))" : "sqrt(det(J^T J))") +
+           ": the product of J's singular values (Yoshikawa's" + mid +
+           "manipulability), zero exactly on the singular set. From J without an SVD (Gaussian" +
+           mid + "elimination on the Gram matrix), so it resolves sigma_min down to about 1e-8" +
+           mid + "sigma_max. Units mix metres and radians." + c1 +
+           (cpp ? "inline double " : "static inline double ") + p +
+           fmt::format("manipulability(const double q[{}]) {{\n", kj) + body + "}\n\n";
+  }
   out += cpp ? "}  // namespace " + name + "\n" : "#endif\n";
   return out;
 }

@@ -4,7 +4,9 @@
 // distances |s_i| / |grad s_i|. Parameters are replaced by their values. Each function computes
 // the sines and cosines of its joints once; every polynomial is written in nested (Horner) form
 // over the cos/sin variables, and identical sub-polynomials anywhere in the function (up to sign)
-// become one shared temporary.
+// become one shared temporary. For a non-square Jacobian the functions are the codimension-one
+// families of the singular set (the factors common to every maximal minor), and the header adds
+// the SVD-free measure sqrt(det(J J^T)) that vanishes on all of the singular set.
 #pragma once
 
 #include <string>
@@ -24,6 +26,11 @@ struct CodeGenerationInput {
   std::vector<std::string> row_names;            ///< "vx", ... per row
   std::vector<GiNaC::ex> functions;              ///< the s_i, ring elements
   std::vector<std::string> function_names;       ///< their display text
+  /// Non-square J: also write manipulability(q) = sqrt(det(J J^T)) (rows < joints) or
+  /// sqrt(det(J^T J)) (rows > joints), the product of J's singular values, zero exactly on the
+  /// singular set; computed from J by Gaussian elimination, without an SVD. `functions` may then
+  /// be empty (no family of codimension one), and the header has J and the measure only.
+  bool gram_measure = false;
 };
 
 /// The header text. `name` is the C++ namespace or the C prefix (an identifier; see

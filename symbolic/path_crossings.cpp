@@ -327,4 +327,66 @@ SegmentZeros segment_zeros(const CrossingFunction& f, const Waypoint& a, const W
   return out;
 }
 
+SegmentZeros family_segment_zeros(const std::vector<CrossingFunction>& equations, const Waypoint& a,
+                                  const Waypoint& b) {
+  if (equations.size() == 1) return segment_zeros(equations.front(), a, b);
+  SegmentZeros out;
+  std::vector<std::size_t> active;
+  std::vector<SegmentZeros> zeros;
+  for (std::size_t k = 0; k < equations.size(); ++k) {
+    SegmentZeros z = segment_zeros(equations[k], a, b);
+    if (z.on_singular_set) continue;  // exactly zero all along: no condition on s
+    if (z.zeros.empty() && z.undecided.empty()) return out;  // never zero: no common zero
+    active.push_back(k);
+    zeros.push_back(std::move(z));
+  }
+  if (active.empty()) {
+    out.on_singular_set = true;
+    return out;
+  }
+  // Pivot: the equation with the fewest candidate pieces; the others are tested on its pieces.
+  std::size_t pivot = 0;
+  for (std::size_t k = 1; k < zeros.size(); ++k)
+    if (zeros[k].zeros.size() + zeros[k].undecided.size() <
+        zeros[pivot].zeros.size() + zeros[pivot].undecided.size())
+      pivot = k;
+  // True when some other active equation's enclosure over [lo, hi] excludes zero.
+  auto excluded = [&](double lo, double hi) {
+    for (std::size_t k = 0; k < active.size(); ++k)
+      if (k != pivot &&
+          !enclose_along(equations[active[k]], a, b, Interval{lo, hi}).contains_zero())
+        return true;
+    return false;
+  };
+  const std::string several =
+      "every equation of the family is within rounding of zero here; a common zero of several "
+      "equations is likely but not certified by interval tests";
+  for (const CertifiedZero& z : zeros[pivot].zeros) {
+    if (excluded(z.lower, z.upper)) continue;
+    if (active.size() == 1) {
+      out.zeros.push_back(z);
+      continue;
+    }
+    if (z.at_waypoint) {
+      const Waypoint& w = z.lower == 0 ? a : b;
+      bool all = true;
+      for (std::size_t k : active) all = all && exact_zero(equations[k], w) == Exact::zero;
+      if (all) {
+        out.zeros.push_back(z);
+        continue;
+      }
+    }
+    double bound = 0;
+    for (std::size_t k : active)
+      bound = std::max(bound,
+                       enclose_along(equations[k], a, b, Interval{z.lower, z.upper}).magnitude());
+    add_undecided(out, z.lower, z.upper, bound, several);
+  }
+  for (const UndecidedPiece& u : zeros[pivot].undecided)
+    if (!excluded(u.lower, u.upper)) out.undecided.push_back(u);
+  std::sort(out.undecided.begin(), out.undecided.end(),
+            [](const auto& x, const auto& y) { return x.lower < y.lower; });
+  return out;
+}
+
 }  // namespace singscope::symbolic

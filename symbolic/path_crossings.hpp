@@ -70,6 +70,17 @@ struct SegmentZeros {
 /// The zeros of f(s) = s_i(q_a + s (q_b - q_a)) on [0, 1].
 SegmentZeros segment_zeros(const CrossingFunction& f, const Waypoint& a, const Waypoint& b);
 
+/// Where the segment meets a family of the singular set given by several equations (a non-square
+/// Jacobian's family of codimension 2 or more: all of them vanish together there). Equations
+/// exactly zero along the whole segment are dropped (if all are, `on_singular_set`); a piece of
+/// [0, 1] is excluded when some remaining equation's enclosure excludes zero there. A certified
+/// zero of one remaining equation is a certified crossing when it is the only one remaining or
+/// when the zero is at a waypoint where every equation is exactly zero; otherwise, with every
+/// other equation within rounding of zero on the same interval, it is undecided (interval tests
+/// do not prove a common zero of several functions of one variable). One equation: segment_zeros.
+SegmentZeros family_segment_zeros(const std::vector<CrossingFunction>& equations, const Waypoint& a,
+                                  const Waypoint& b);
+
 /// Enclosure of f(s) over the parameter interval `s` (for tests and the reports).
 Interval enclose_along(const CrossingFunction& f, const Waypoint& a, const Waypoint& b,
                        const Interval& s);

@@ -2,11 +2,14 @@
 // -Werror, run at random configurations, and compared with independent computations: the numeric
 // backend's Jacobian (numeric/chain_evaluator, a forward recursion, never the symbolic entries),
 // its evaluation of the singularity functions, finite differences of the generated s_i for the
-// gradients, and det J (Eigen, from the backend's J) against constant * prod s_i^m_i.
+// gradients, and det J (Eigen, from the backend's J) against constant * prod s_i^m_i. Non-square
+// arms (Panda 6x7, a 5-joint arm 6x5): the codimension-one functions as above, and the generated
+// SVD-free manipulability against the product of the singular values of the backend's J (Eigen).
 #define BOOST_TEST_MODULE codegen
 #include <sys/wait.h>
 
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -211,7 +214,95 @@ void check_arm(const std::string& name, bool c) {
   }
 }
 
+// manipulability(q) of a non-square arm's header against the product of the singular values of
+// the backend's J (unscaled), by Eigen's Jacobi SVD; also at a point of the singular set, where
+// it must vanish to rounding.
+void check_manipulability(const std::string& name, bool c, const std::vector<double>& singular) {
+  const Arm arm = analyse(name);
+  const std::size_t n = arm.chain.size();
+  BOOST_REQUIRE(arm.rows.size() != n);
+  std::filesystem::create_directories(scratch);
+  const std::string stem = std::filesystem::path(name).stem().string() + (c ? "_mc" : "_mcpp");
+  const auto header = scratch / (stem + (c ? ".h" : ".hpp"));
+  std::string log;
+  BOOST_REQUIRE_MESSAGE(
+      shell(std::string("'") + SINGSCOPE_EXE + "' codegen '" + name + "' --lang " +
+                (c ? "c" : "cpp") + " --namespace gen -o '" + header.string() + "'",
+            &log) == 0,
+      log);
+  const auto driver = scratch / (stem + (c ? "_main.c" : "_main.cpp"));
+  std::ofstream(driver)
+      << "#include \"" << header.filename().string()
+      << "\"\n#include <stdio.h>\nint main(int argc, char** argv) {\n  double q[" << n
+      << "];\n  FILE* f = fopen(argv[argc - 1], \"r\");\n  if (!f) return 3;\n"
+      << "  for (;;) {\n    int j;\n    for (j = 0; j < " << n
+      << "; ++j) if (fscanf(f, \"%lf\", &q[j]) != 1) return 0;\n    printf(\"%.17g\\n\", "
+      << (c ? "gen_" : "gen::") << "manipulability(q));\n  }\n}\n";
+  const auto exe = scratch / stem;
+  const std::string compile =
+      c ? std::string("'") + SINGSCOPE_CC + "' -std=c99 -pedantic -Wall -Wextra -Werror -O1 '" +
+              driver.string() + "' -o '" + exe.string() + "' -lm"
+        : std::string("'") + SINGSCOPE_CXX + "' -std=c++17 -pedantic -Wall -Wextra -Werror -O1 '" +
+              driver.string() + "' -o '" + exe.string() + "'";
+  BOOST_REQUIRE_MESSAGE(shell(compile, &log) == 0, compile + "\n" + log);
+  numeric::CompiledChain unscaled = arm.compiled;
+  unscaled.reach = 1;
+  std::mt19937_64 rng(5);
+  std::vector<std::vector<double>> configs{singular};
+  for (int k = 0; k < 20; ++k) {
+    std::vector<double> q(n);
+    for (std::size_t j = 0; j < n; ++j)
+      q[j] = std::uniform_real_distribution<double>(unscaled.lower[j], unscaled.upper[j])(rng);
+    configs.push_back(q);
+  }
+  const auto input = scratch / (stem + ".q");
+  {
+    std::ofstream in(input);
+    in.precision(17);
+    for (const auto& q : configs) {
+      for (double v : q) in << v << ' ';
+      in << '\n';
+    }
+  }
+  std::string out;
+  BOOST_REQUIRE(shell("'" + exe.string() + "' '" + input.string() + "'", &out) == 0);
+  std::istringstream values(out);
+  for (std::size_t k = 0; k < configs.size(); ++k) {
+    double m = -1;
+    BOOST_REQUIRE(values >> m);
+    const Eigen::VectorXd sigma =
+        Eigen::JacobiSVD<Eigen::MatrixXd>(numeric::jacobian(unscaled, configs[k])).singularValues();
+    const double product = sigma.prod();
+    if (k == 0)  // on the singular set: sigma_min ~ 1e-16 sigma_max, the Gram determinant ~ 0
+      BOOST_TEST(m <= 1e-6 * std::pow(sigma[0], static_cast<double>(sigma.size())),
+                 name << " " << m);
+    else
+      BOOST_TEST(std::fabs(m - product) <= 1e-8 * product, name << " " << m << " vs " << product);
+  }
+}
+
 }  // namespace
+
+BOOST_AUTO_TEST_CASE(a_five_joint_arm_header_has_its_codimension_one_function_and_the_measure) {
+  const std::string youbot = SINGSCOPE_SOURCE_DIR "/tests/cli/arms/youbot-arm.yaml";
+  check_arm(youbot, false);
+  check_manipulability(youbot, true, {0.1, 0.3, 0, 0.2, 0.1});  // sin(q3) = 0
+}
+
+BOOST_AUTO_TEST_CASE(panda_header_without_codimension_one_family_has_j_and_the_measure) {
+  const std::string header = (scratch / "panda_names.hpp").string();
+  std::filesystem::create_directories(scratch);
+  BOOST_REQUIRE(shell(std::string("'") + SINGSCOPE_EXE + "' codegen panda -o '" + header + "'") ==
+                0);
+  std::ifstream in(header);
+  std::ostringstream text;
+  text << in.rdbuf();
+  BOOST_TEST(text.str().find("kFunctions = 0") != std::string::npos);
+  BOOST_TEST(text.str().find("singularity_functions") == std::string::npos);
+  // sin(q5) = 0 with 77000 cos(q4) + 152717 sin(q4) = 0: a codimension-2 family of the Panda.
+  check_manipulability("panda", false,
+                       {0.1, 0.3, 0.2, -std::atan2(77000.0, 152717.0), 0, 1.5, 0.1});
+}
 
 BOOST_AUTO_TEST_CASE(puma_header_as_cpp17_matches_the_numeric_backend) {
   check_arm("puma560", false);

@@ -153,9 +153,6 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_2_with_a_location_and_writes_nothing) {
     BOOST_TEST(!std::filesystem::exists(out));
   }
   const std::string traj = write_file("planar.csv", "q1,q2,q3\n0,0,0\n0.1,0.2,0.3\n");
-  const Run non_square = run("path planar3r '" + traj + "' --task vx,vy");
-  BOOST_TEST(non_square.code == 2);
-  BOOST_TEST(non_square.err.find("not yet supported") != std::string::npos, non_square.err);
   const Run bad_requirement = run("path planar3r '" + traj + "' --require margin -1");
   BOOST_TEST(bad_requirement.code == 2);
 }
@@ -191,4 +188,87 @@ BOOST_AUTO_TEST_CASE(an_arm_without_singularities_passes_and_has_no_code_to_gene
   const Run c = run("codegen cartesian");
   BOOST_TEST(c.code == 2);
   BOOST_TEST(c.err.find("no singularity function") != std::string::npos, c.err);
+}
+
+// Non-square Jacobians: the functions are the singular set's families.
+BOOST_AUTO_TEST_CASE(a_five_joint_arm_crosses_its_codimension_one_family_exactly) {
+  // youBot-class arm, 6 x 5 J: sin(q3) = 0 (stretched elbow) is its codimension-one family.
+  const std::string arm = SINGSCOPE_SOURCE_DIR "/tests/cli/arms/youbot-arm.yaml";
+  const std::string traj =
+      write_file("youbot.csv", "q1,q2,q3,q4,q5\n0.1,0.3,-0.4,0.2,0.1\n0.1,0.3,0.4,0.2,0.1\n");
+  const Run r = run("path '" + arm + "' '" + traj + "' --require no-crossing --format json");
+  BOOST_TEST(r.code == 1, r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  BOOST_TEST(j["factors"][0] == "sin(q3)");
+  BOOST_TEST(j["factors"].size() == 3u);  // and two families of codimension 2
+  BOOST_REQUIRE_EQUAL(j["segments"][0]["crossings"].size(), 1u);
+  const auto& c = j["segments"][0]["crossings"][0];
+  BOOST_TEST(c["factor"] == "sin(q3)");
+  BOOST_TEST(std::fabs(c["s"].get<double>() - 0.5) < 1e-12);
+  // The numeric backend's SVD agrees: J loses rank there.
+  BOOST_TEST(j["segments"][0]["closest"]["sigma_ratio"].get<double>() < 1e-12);
+  const std::string schema = SINGSCOPE_SOURCE_DIR "/reports/schema/singscope.path.schema.json";
+  const std::string report = write_file("youbot.json", r.out);
+  BOOST_TEST(std::system(("/usr/bin/python3 '" SINGSCOPE_SOURCE_DIR
+                          "/tests/reports/validate_report.py' '" +
+                          schema + "' '" + report + "' >/dev/null")
+                             .c_str()) == 0);
+}
+
+BOOST_AUTO_TEST_CASE(a_codimension_two_family_is_crossed_where_both_equations_vanish) {
+  // Planar 3R point (2 x 3 J): singular where the links are collinear, sin q2 = sin q3 = 0. With
+  // q2 = 0 held, sin q2 is zero all along and the crossing of q3 = 0 at s = 3/4 is certified.
+  const std::string held = write_file("held.csv", "q1,q2,q3\n0.1,0,-0.3\n0.2,0,0.1\n");
+  const Run r = run("path planar3r '" + held + "' --task vx,vy --format json");
+  BOOST_TEST(r.code == 0, r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  BOOST_REQUIRE_EQUAL(j["factors"].size(), 1u);
+  BOOST_TEST(j["factors"][0] == "sin(q3) = sin(q2) = 0");
+  BOOST_REQUIRE_EQUAL(j["segments"][0]["crossings"].size(), 1u);
+  BOOST_TEST(std::fabs(j["segments"][0]["crossings"][0]["s"].get<double>() - 0.75) < 1e-12);
+  BOOST_TEST(j["segments"][0]["closest"]["sigma_ratio"].get<double>() < 1e-12);
+  // Both joints moving, q3 crossing 0 where q2 = 0.2 != 0: excluded, certified clear; its
+  // distance is at least that to sin q2 = 0 (tan 0.2), a first-order lower bound.
+  const std::string apart = write_file("apart.csv", "q1,q2,q3\n0.1,0.2,-0.3\n0.2,0.2,0.1\n");
+  const Run a =
+      run("path planar3r '" + apart + "' --task vx,vy --format json --require no-crossing");
+  BOOST_TEST(a.code == 0, a.err);
+  const auto ja = nlohmann::json::parse(a.out);
+  BOOST_TEST(ja["segments"][0]["crossings"].empty());
+  BOOST_TEST(!ja["segments"][0].contains("undecided"));
+  BOOST_TEST(std::fabs(ja["segments"][0]["closest"]["distance"].get<double>() - std::tan(0.2)) <
+             1e-9);
+  // Both vanishing at one irrational s, to rounding: undecided, never a guessed crossing, and
+  // --require no-crossing fails on it.
+  const std::string both = write_file("both.csv", "q1,q2,q3\n0,-0.1,-0.1\n0,0.1,0.1\n");
+  const Run b =
+      run("path planar3r '" + both + "' --task vx,vy --format json --require no-crossing");
+  BOOST_TEST(b.code == 1, b.err);
+  const auto jb = nlohmann::json::parse(b.out);
+  BOOST_TEST(jb["segments"][0]["crossings"].empty());
+  BOOST_REQUIRE(jb["segments"][0].contains("undecided"));
+  BOOST_TEST(jb["segments"][0]["undecided"][0]["s_interval"][0].get<double>() <= 0.5);
+  BOOST_TEST(jb["segments"][0]["undecided"][0]["s_interval"][1].get<double>() >= 0.5);
+}
+
+BOOST_AUTO_TEST_CASE(panda_families_of_codimension_two_are_checked) {
+  // sin(q5) = 0 held, q4 through the root of 77000 cos q4 + 152717 sin q4: a certified crossing
+  // at s = (-0.3 - q4*) / 0.4, q4* = -atan2(77000, 152717).
+  const std::string held =
+      write_file("panda.csv",
+                 "q1,q2,q3,q4,q5,q6,q7\n0.1,0.3,0.2,-0.3,0,1.5,0.1\n"
+                 "0.1,0.3,0.2,-0.7,0,1.5,0.1\n0.2,-0.3,0.1,-1.2,0.3,1.8,0.5\n");
+  const Run r = run("path panda '" + held + "' --format json");
+  BOOST_TEST(r.code == 0, r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  BOOST_TEST(j["factors"].size() >= 4u);
+  BOOST_REQUIRE_EQUAL(j["segments"][0]["crossings"].size(), 1u);
+  const auto& c = j["segments"][0]["crossings"][0];
+  BOOST_TEST(c["factor"] == "sin(q5) = 77000*cos(q4)+152717*sin(q4) = 0");
+  const double s = (-0.3 + std::atan2(77000.0, 152717.0)) / 0.4;
+  BOOST_TEST(std::fabs(c["s"].get<double>() - s) < 1e-12);
+  // The second segment moves every joint and meets nothing.
+  BOOST_TEST(j["segments"][1]["crossings"].empty());
+  BOOST_TEST(!j["segments"][1].contains("undecided"));
+  BOOST_TEST(j["segments"][1]["closest"]["distance"].get<double>() > 0.1);
 }
