@@ -272,3 +272,25 @@ BOOST_AUTO_TEST_CASE(panda_families_of_codimension_two_are_checked) {
   BOOST_TEST(!j["segments"][1].contains("undecided"));
   BOOST_TEST(j["segments"][1]["closest"]["distance"].get<double>() > 0.1);
 }
+
+BOOST_AUTO_TEST_CASE(iiwa_elbow_and_aligned_shoulder_and_wrist_axes) {
+  // S-R-S arm (published facts): stretched elbow sin q4 = 0 (codimension one), and the shoulder
+  // and wrist roll axes collinear where sin q2 = sin q6 = 0. Segment 0-1: q4 through 0 at s = 2/5;
+  // segment 1-2: q2 = 0 held, q6 through 0 at s = 1/4.
+  const std::string arm = SINGSCOPE_SOURCE_DIR "/tests/cli/arms/iiwa14.yaml";
+  const std::string traj = write_file("iiwa.csv",
+                                      "q1,q2,q3,q4,q5,q6,q7\n"
+                                      "0.1,0,0.2,-0.2,0.3,-0.1,0\n"
+                                      "0.1,0,0.2,0.3,0.3,-0.1,0\n"
+                                      "0.1,0,0.2,0.3,0.3,0.3,0\n");
+  const Run r = run("path '" + arm + "' '" + traj + "' --format json --require no-crossing");
+  BOOST_TEST(r.code == 1, r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  BOOST_REQUIRE_EQUAL(j["segments"][0]["crossings"].size(), 1u);
+  BOOST_TEST(j["segments"][0]["crossings"][0]["factor"] == "sin(q4)");
+  BOOST_TEST(std::fabs(j["segments"][0]["crossings"][0]["s"].get<double>() - 0.4) < 1e-12);
+  BOOST_REQUIRE_EQUAL(j["segments"][1]["crossings"].size(), 1u);
+  BOOST_TEST(j["segments"][1]["crossings"][0]["factor"] == "sin(q6) = sin(q2) = 0");
+  BOOST_TEST(std::fabs(j["segments"][1]["crossings"][0]["s"].get<double>() - 0.25) < 1e-12);
+  BOOST_TEST(j["segments"][1]["closest"]["sigma_ratio"].get<double>() < 1e-12);
+}
