@@ -21,6 +21,10 @@ singscope_add_test(path_cli SOURCES test_path_cli.cpp LIBS nlohmann_json::nlohma
 target_compile_definitions(test_path_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>"
                            SINGSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_path_cli singscope)
+singscope_add_test(path_non_square SOURCES test_path_nonsquare.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_path_non_square PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+target_include_directories(test_path_non_square PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_path_non_square singscope)
 
 # Compiles the generated headers with the project's own compilers.
 enable_language(C)
