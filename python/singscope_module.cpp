@@ -139,8 +139,9 @@ class Report {
 
 Report analyze(const std::string& robot, const std::optional<std::string>& task,
                std::uint64_t samples, std::uint64_t seed, bool numeric, int threads, double timeout,
-               const std::string& base, const std::string& tip) {
+               const std::string& base, const std::string& tip, bool thresholds) {
   pipeline::AnalyzeOptions options;
+  options.thresholds = thresholds;
   options.samples = samples;
   options.seed = seed;
   options.numeric = numeric;
@@ -318,9 +319,11 @@ PYBIND11_MODULE(singscope, m) {
   m.def("analyze", &analyze, py::arg("robot"), py::kw_only(), py::arg("task") = py::none(),
         py::arg("samples") = 10000, py::arg("seed") = 1, py::arg("numeric") = true,
         py::arg("threads") = 0, py::arg("timeout") = 0.0, py::arg("base") = "", py::arg("tip") = "",
+        py::arg("thresholds") = false,
         "The full analysis of robot (options as the command line's: task, samples, seed, numeric, "
         "threads, "
-        "timeout in seconds, base/tip for a URDF chain).");
+        "timeout in seconds, base/tip for a URDF chain, thresholds for the condition-number "
+        "table).");
   m.def("jacobian", &jacobian, py::arg("robot"), py::arg("q"), py::kw_only(),
         py::arg("task") = py::none(), py::arg("base") = "", py::arg("tip") = "",
         "The geometric Jacobian (task rows x joints, base frame, at the tool point) at q of shape "

@@ -44,6 +44,14 @@ def test_to_json_is_the_cli_report_byte_for_byte(robot, args):
     assert report.complete
 
 
+def test_thresholds_option_is_the_cli_table():
+    report = singscope.analyze("puma560", numeric=False, thresholds=True)
+    assert report.to_json() == cli("analyze", "puma560", "--no-numeric", "--thresholds", "--format", "json")
+    rows = report.thresholds.functions[2].rows
+    assert report.thresholds.functions[2].factor == "sin(q5)"
+    assert rows[0].min > rows[1].min > rows[2].min > 1
+
+
 def test_attributes_mirror_the_report_keys():
     report = singscope.analyze("puma560", numeric=False)
     data = json.loads(report.to_json())
