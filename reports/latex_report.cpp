@@ -509,6 +509,10 @@ void thresholds_section(std::string& out, const Analysis& a) {
   if (!a.thresholds) return;
   const ThresholdsReport& t = *a.thresholds;
   out += "\\section{Condition-number thresholds}\n";
+  if (t.functions.empty()) {
+    out += escape(detail::thresholds_empty) + "\n\n";
+    return;
+  }
   out += "\\begin{table}[h]\n\\centering\n\\begin{tabular}{llrrrr}\n\\toprule\nfunction & distance & points & "
          "min $\\kappa$ & median $\\kappa$ & max $\\kappa$ \\\\\n\\midrule\n";
   for (std::size_t i = 0; i < t.functions.size(); ++i) {

@@ -280,6 +280,10 @@ void thresholds_section(std::string& out, const Analysis& a) {
   if (!a.thresholds) return;
   const ThresholdsReport& t = *a.thresholds;
   out += "## Condition-number thresholds\n\n";
+  if (t.functions.empty()) {
+    out += prose(detail::thresholds_empty) + "\n\n";
+    return;
+  }
   out += row({"function", "distance", "points", "min $\\kappa$", "median $\\kappa$", "max $\\kappa$"}) + rule(6);
   for (std::size_t i = 0; i < t.functions.size(); ++i) {
     const auto& f = t.functions[i];

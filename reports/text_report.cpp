@@ -236,6 +236,10 @@ void thresholds_section(std::string& out, const Analysis& a) {
                       none ? "-" : format_number(r.max, 3)});
     }
   }
+  if (t.functions.empty()) {
+    out += "  " + std::string(detail::thresholds_empty) + "\n";
+    return;
+  }
   out += detail::aligned_table(rows, "  ");
   out += "  " + detail::thresholds_usage(t) + "\n";
 }

@@ -58,6 +58,11 @@ std::string component_witness_text(const SingularComponentReport& c, const std::
 /// What the --thresholds table means for a servo, one paragraph (the same words in every format).
 std::string thresholds_usage(const ThresholdsReport& t);
 
+/// Why the --thresholds table has no row (no singularity function of codimension one).
+inline constexpr const char* thresholds_empty =
+    "none: the arm has no singularity function of codimension one (the families of a non-square "
+    "J's singular set of higher codimension have no single normal direction to step along)";
+
 /// A factor's class name, or "never zero" for a factor proved to have no real zero.
 std::string factor_class_text(const FactorReport& f);
 

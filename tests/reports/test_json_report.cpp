@@ -258,4 +258,12 @@ BOOST_AUTO_TEST_CASE(the_thresholds_table_reads_back_validates_and_renders_in_ev
     BOOST_TEST(text.find("163") != std::string::npos, format_name(format));
     BOOST_TEST(text.find("no real point of the zero set") != std::string::npos, format_name(format));
   }
+  // An arm without a codimension-one function (the Panda) gets a table that says why it is empty.
+  a.thresholds->functions.clear();
+  const Analysis empty = analysis_from_json(render_json(a));
+  BOOST_REQUIRE(empty.thresholds.has_value());
+  for (Format format : {Format::text, Format::md, Format::tex})
+    BOOST_TEST(render(empty, format).find("no singularity function of codimension one") !=
+                   std::string::npos,
+               format_name(format));
 }
