@@ -21,6 +21,10 @@ singscope_add_test(path_cli SOURCES test_path_cli.cpp LIBS nlohmann_json::nlohma
 target_compile_definitions(test_path_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>"
                            SINGSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_path_cli singscope)
+singscope_add_test(path_non_square SOURCES test_path_nonsquare.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_path_non_square PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+target_include_directories(test_path_non_square PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_path_non_square singscope)
 
 # Compiles the generated headers with the project's own compilers.
 enable_language(C)
@@ -60,3 +64,8 @@ add_test(NAME sweep_docs
 singscope_add_test(under_load SOURCES test_under_load.cpp LIBS singscope::manipulators nlohmann_json::nlohmann_json)
 target_compile_definitions(test_under_load PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
 add_dependencies(test_under_load singscope)
+# analyze --thresholds against an independent DH Jacobian and Eigen's SVD.
+singscope_add_test(thresholds_cli SOURCES test_thresholds_cli.cpp LIBS nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_compile_definitions(test_thresholds_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+target_include_directories(test_thresholds_cli PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_thresholds_cli singscope)

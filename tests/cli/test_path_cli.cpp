@@ -155,9 +155,6 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_2_with_a_location_and_writes_nothing) {
     BOOST_TEST(!std::filesystem::exists(out));
   }
   const std::string traj = write_file("planar.csv", "q1,q2,q3\n0,0,0\n0.1,0.2,0.3\n");
-  const Run non_square = run("path planar3r '" + traj + "' --task vx,vy");
-  BOOST_TEST(non_square.code == 2);
-  BOOST_TEST(non_square.err.find("not yet supported") != std::string::npos, non_square.err);
   const Run bad_requirement = run("path planar3r '" + traj + "' --require margin -1");
   BOOST_TEST(bad_requirement.code == 2);
 }
