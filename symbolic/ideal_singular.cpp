@@ -214,15 +214,16 @@ GiNaC::numeric to_numeric(number n, coeffs cf) {
   mpz_init(value);
   number numerator = n_GetNumerator(n, cf);
   number denominator = n_GetDenom(n, cf);
-  n_MPZ(value, numerator, cf);
-  std::string text = mpz_get_str(nullptr, 10, value);
-  n_MPZ(value, denominator, cf);
-  char* den_text = mpz_get_str(nullptr, 10, value);
-  text += "/";
-  text += den_text;
   void (*free_function)(void*, size_t);
   mp_get_memory_functions(nullptr, nullptr, &free_function);
-  free_function(den_text, std::char_traits<char>::length(den_text) + 1);
+  auto decimal = [&](number part) {  // GMP allocates the digits; they go back through GMP
+    n_MPZ(value, part, cf);
+    char* digits = mpz_get_str(nullptr, 10, value);
+    std::string out = digits;
+    free_function(digits, std::char_traits<char>::length(digits) + 1);
+    return out;
+  };
+  const std::string text = decimal(numerator) + "/" + decimal(denominator);
   n_Delete(&numerator, cf);
   n_Delete(&denominator, cf);
   mpz_clear(value);
