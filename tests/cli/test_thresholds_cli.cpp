@@ -5,45 +5,30 @@
 // sin q5 = 0 is the q5 axis), and near the wrist singularity sigma_min grows linearly with q5, so
 // the smallest condition number at 1 degree is twice the one at 2 and five times the one at 5.
 #define BOOST_TEST_MODULE thresholds_cli
-#include <sys/wait.h>
 
 #include <Eigen/SVD>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 
 #include "tests/support/numeric_reference.hpp"
+#include "tests/support/test_support.hpp"
 
 namespace {
 
 using singscope::testing::DhNumbers;
 constexpr double pi = std::numbers::pi;
 
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-Run run(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path() / "singscope-test-thresholds";
-  std::filesystem::create_directories(dir);
-  const auto out = dir / "stdout", err = dir / "stderr";
-  const std::string command = std::string("'") + SINGSCOPE_EXE + "' " + args + " >'" +
-                              out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+/// `singscope ARGS` with its streams apart, in a scratch directory of this process.
+singscope::test::SplitResult run(const std::string& args) {
+  static const singscope::test::ScratchDir scratch("singscope-test-thresholds");
+  std::ostringstream command;  // (string + string trips a false -Wrestrict in GCC 12)
+  command << singscope::test::quoted(SINGSCOPE_EXE) << ' ' << args << " </dev/null";
+  return singscope::test::run_split(command.str(), scratch.path());
 }
 
 double condition(const std::vector<DhNumbers>& rows, const nlohmann::json& worst) {
@@ -85,8 +70,8 @@ std::map<std::string, nlohmann::json> check_rows(const nlohmann::json& report,
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(puma560_condition_numbers_match_an_independent_svd_and_the_wrist_trend) {
-  const Run r = run("analyze puma560 --thresholds --no-numeric --format json");
-  BOOST_REQUIRE_MESSAGE(r.code == 0, r.err);
+  const auto r = run("analyze puma560 --thresholds --no-numeric --format json");
+  BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
   const auto j = nlohmann::json::parse(r.out);
   // The catalogue's lengths, as the published table gives them.
   const auto& p = j["manipulator"]["parameters"];
@@ -113,7 +98,7 @@ BOOST_AUTO_TEST_CASE(puma560_condition_numbers_match_an_independent_svd_and_the_
   BOOST_TEST(k1 / k5 > 4.6);
   BOOST_TEST(k1 / k5 < 5.4);
   // Text report: the table and its reading.
-  const Run text = run("analyze puma560 --thresholds --no-numeric");
+  const auto text = run("analyze puma560 --thresholds --no-numeric");
   BOOST_TEST(text.out.find("Condition-number thresholds") != std::string::npos);
   BOOST_TEST(text.out.find("s3 = sin(q5)") != std::string::npos);
   // Same seed, same table.
@@ -121,9 +106,9 @@ BOOST_AUTO_TEST_CASE(puma560_condition_numbers_match_an_independent_svd_and_the_
 }
 
 BOOST_AUTO_TEST_CASE(a_five_joint_arm_gets_rows_for_its_codimension_one_family) {
-  const Run r = run(std::string("analyze '") + SINGSCOPE_SOURCE_DIR +
+  const auto r = run(std::string("analyze '") + SINGSCOPE_SOURCE_DIR +
                     "/tests/cli/arms/youbot-arm.yaml' --thresholds --no-numeric --format json");
-  BOOST_REQUIRE_MESSAGE(r.code == 0, r.err);
+  BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
   const auto j = nlohmann::json::parse(r.out);
   const std::vector<DhNumbers> youbot{{false, 0.033, pi / 2, 0.147, 0},
                                       {false, 0.155, 0, 0, 0},
@@ -136,7 +121,7 @@ BOOST_AUTO_TEST_CASE(a_five_joint_arm_gets_rows_for_its_codimension_one_family) 
 }
 
 BOOST_AUTO_TEST_CASE(without_the_option_the_report_has_no_table) {
-  const Run r = run("analyze puma560 --no-numeric --format json");
-  BOOST_REQUIRE(r.code == 0);
+  const auto r = run("analyze puma560 --no-numeric --format json");
+  BOOST_REQUIRE(r.status == 0);
   BOOST_TEST(!nlohmann::json::parse(r.out).contains("thresholds"));
 }
