@@ -47,6 +47,24 @@ int shell(const std::string& command, std::string* output = nullptr) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+/// Runs a compiled test driver on `configs` (a file, one configuration a line, 17 digits) and
+/// returns what it prints.
+std::string run_driver(const std::filesystem::path& exe, const std::string& stem,
+                       const std::vector<std::vector<double>>& configs) {
+  const auto input = scratch / (stem + ".q");
+  {
+    std::ofstream in(input);
+    in.precision(17);
+    for (const auto& q : configs) {
+      for (double v : q) in << v << ' ';
+      in << '\n';
+    }
+  }
+  std::string out;
+  BOOST_REQUIRE(shell("'" + exe.string() + "' '" + input.string() + "'", &out) == 0);
+  return out;
+}
+
 struct Arm {
   Chain chain;
   std::unique_ptr<symbolic::TrigRing> ring;
@@ -120,17 +138,7 @@ std::vector<std::vector<double>> run_generated(const std::string& arm, bool c,
         : std::string("'") + SINGSCOPE_CXX + "' -std=c++17 -pedantic -Wall -Wextra -Werror -O1 '" +
               driver.string() + "' -o '" + exe.string() + "'";
   BOOST_REQUIRE_MESSAGE(shell(compile, &log) == 0, compile + "\n" + log);
-  const auto input = scratch / (stem + ".q");
-  {
-    std::ofstream in(input);
-    in.precision(17);
-    for (const auto& q : configs) {
-      for (double v : q) in << v << ' ';
-      in << '\n';
-    }
-  }
-  std::string out;
-  BOOST_REQUIRE(shell("'" + exe.string() + "' '" + input.string() + "'", &out) == 0);
+  const std::string out = run_driver(exe, stem, configs);
   std::vector<std::vector<double>> result;
   std::istringstream lines(out);
   std::string line;
@@ -259,17 +267,7 @@ void check_manipulability(const std::string& name, bool c, const std::vector<dou
       q[j] = std::uniform_real_distribution<double>(unscaled.lower[j], unscaled.upper[j])(rng);
     configs.push_back(q);
   }
-  const auto input = scratch / (stem + ".q");
-  {
-    std::ofstream in(input);
-    in.precision(17);
-    for (const auto& q : configs) {
-      for (double v : q) in << v << ' ';
-      in << '\n';
-    }
-  }
-  std::string out;
-  BOOST_REQUIRE(shell("'" + exe.string() + "' '" + input.string() + "'", &out) == 0);
+  const std::string out = run_driver(exe, stem, configs);
   std::istringstream values(out);
   for (std::size_t k = 0; k < configs.size(); ++k) {
     double m = -1;
