@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <numbers>
 #include <map>
@@ -16,6 +15,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "manipulators/decimal_text.hpp"
 #include "manipulators/errors.hpp"
 #include "symbolic/expression_text.hpp"
 #include "symbolic/number_field.hpp"
@@ -179,9 +179,7 @@ Verdict proved_by_intervals(const IntervalCertificate& c, const CorankOneSystem&
 void add_interval_reason(Verdict& v, const IntervalCertificate& c, const CorankOneSystem& s) {
   std::string near;
   for (std::size_t i = 0; i < c.near.size(); ++i) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.3f", c.near[i]);
-    near += (i ? ", " : "") + s.present[i].name + " = " + buffer;
+    near += (i ? ", " : "") + s.present[i].name + " = " + short_number(c.near[i], 4);
   }
   v.method += "; interval arithmetic at the design's value of " + names_of(s.transcendental) +
               " did not settle it either: " + c.reason + (near.empty() ? "" : " (near " + near + ")");
