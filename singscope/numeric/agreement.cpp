@@ -21,8 +21,8 @@ void AgreementOptions::validate(std::size_t factor_count) const {
     throw std::invalid_argument("numeric: explained_distance must be > 0");
   if (!(rank_drop > 0 && rank_drop < 1))
     throw std::invalid_argument("numeric: rank_drop must lie in (0, 1)");
-  if (projection_starts < 1 || newton_iterations < 1 || segment_points < 1 || witness_starts < 0 ||
-      witness_iterations < 0)
+  if (projection_starts < 1 || newton_iterations < 1 || projection_iterations < 1 ||
+      segment_points < 1 || witness_starts < 0 || witness_iterations < 0)
     throw std::invalid_argument("numeric: agreement iteration counts must be positive");
   if (!multiplicities.empty() && multiplicities.size() != factor_count)
     throw std::invalid_argument("numeric: " + std::to_string(multiplicities.size()) +
@@ -175,54 +175,73 @@ double first_order_distance(std::span<const NumericTrigPolynomial> factors,
   return best;
 }
 
-/// F = (m_i / scale_i) and its Jacobian at q with respect to the normalised coordinates.
-void scaled_minors(std::span<const NumericTrigPolynomial> minors, std::span<const double> scales,
-                   std::span<const double> w, std::span<const double> q, std::vector<double>& g,
-                   Eigen::VectorXd& f, Eigen::MatrixXd& jf) {
-  for (std::size_t i = 0; i < minors.size(); ++i) {
+/// F = (e_i / scale_i) and its Jacobian at q with respect to the normalised coordinates.
+void scaled_equations(std::span<const NumericTrigPolynomial> equations,
+                      std::span<const double> scales, std::span<const double> w,
+                      std::span<const double> q, std::vector<double>& g, Eigen::VectorXd& f,
+                      Eigen::MatrixXd& jf) {
+  for (std::size_t i = 0; i < equations.size(); ++i) {
     const auto r = static_cast<Eigen::Index>(i);
-    f(r) = evaluate(minors[i], q, g) / scales[i];
+    f(r) = evaluate(equations[i], q, g) / scales[i];
     for (std::size_t j = 0; j < g.size(); ++j)
       jf(r, static_cast<Eigen::Index>(j)) = w[j] * g[j] / scales[i];
   }
 }
 
-/// Gauss-Newton from q onto F = 0 with minimum-norm steps (in the normalised coordinates) on the
-/// `rank` largest singular values of J_F (the others are O(distance) off the set and would throw
-/// the step far), each step at most 0.5 long and halved until |F| decreases. Stops at
-/// |F|_inf <= projection_residual, when no step decreases |F|, or beyond `max_distance` from the
-/// start (normalised max-norm).
-void project_onto_minors(std::span<const NumericTrigPolynomial> minors,
-                         std::span<const double> scales, std::span<const double> w, int rank,
-                         std::vector<double>& q, int iterations, double max_distance) {
+}  // namespace
+
+double project_onto_equations(std::span<const NumericTrigPolynomial> equations,
+                              std::span<const double> w, std::vector<double>& q, int iterations,
+                              double max_distance) {
   const std::size_t n = q.size();
-  const auto k = static_cast<Eigen::Index>(minors.size());
+  const auto k = static_cast<Eigen::Index>(equations.size());
+  const auto cols = static_cast<Eigen::Index>(n);
+  if (w.size() != n)
+    throw std::invalid_argument("numeric: project_onto_equations needs a scale per coordinate");
+  for (const NumericTrigPolynomial& e : equations)
+    if (e.joints != static_cast<int>(n))
+      throw std::invalid_argument("numeric: an equation over " + std::to_string(e.joints) +
+                                  " joints for a point of " + std::to_string(n));
+  std::vector<double> scales;
+  for (const NumericTrigPolynomial& e : equations)
+    scales.push_back(std::max(coefficient_scale(e), 1e-300));
   const std::vector<double> start = q;
   std::vector<double> g(n), trial(n);
   Eigen::VectorXd f(k), ft(k);
-  Eigen::MatrixXd jf(k, static_cast<Eigen::Index>(n)), unused(k, static_cast<Eigen::Index>(n));
-  scaled_minors(minors, scales, w, q, g, f, jf);
+  Eigen::MatrixXd jf(k, cols), unused(k, cols);
+  scaled_equations(equations, scales, w, q, g, f, jf);
+  // Damping lambda (diag(J^T J) + I): the Marquardt term scales with each coordinate's gain, the
+  // identity (the equations are unitless, the coordinates normalised) bounds the step where
+  // J^T J is nearly singular, along the set, and keeps a joint absent from every equation from
+  // making the system singular. Marquardt's term alone let the steps run along Baxter's
+  // singular set beyond slab_path_length (measured: 1 to 3 samples of ~95 left unexplained).
+  double lambda = 1e-3;
   for (int it = 0; it < iterations; ++it) {
-    if (!f.allFinite() || f.lpNorm<Eigen::Infinity>() <= thresholds::projection_residual) return;
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jf, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    Eigen::VectorXd step = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
-    for (Eigen::Index c = 0; c < std::min<Eigen::Index>(rank, svd.singularValues().size()); ++c)
-      if (svd.singularValues()(c) > 0)
-        step += svd.matrixV().col(c) * (svd.matrixU().col(c).dot(f) / svd.singularValues()(c));
-    if (step.norm() > 0.5) step *= 0.5 / step.norm();
+    // Converged: every equation within projection_residual of its own coefficient scale.
+    if (!f.allFinite() || f.lpNorm<Eigen::Infinity>() <= thresholds::projection_residual) break;
+    const Eigen::MatrixXd normal = jf.transpose() * jf;
+    const Eigen::VectorXd gradient = jf.transpose() * f;
     bool improved = false;
-    for (int halvings = 0; halvings < 30 && !improved; ++halvings, step *= 0.5) {
+    for (int tries = 0; tries < 12 && !improved; ++tries) {
+      Eigen::MatrixXd damped = normal;
+      damped.diagonal().array() += lambda * (normal.diagonal().array() + 1.0);
+      Eigen::VectorXd step = damped.ldlt().solve(gradient);
+      if (step.norm() > 0.5) step *= 0.5 / step.norm();  // at most 0.5 long (normalised)
       for (std::size_t j = 0; j < n; ++j)
         trial[j] = q[j] - w[j] * step(static_cast<Eigen::Index>(j));
-      scaled_minors(minors, scales, w, trial, g, ft, unused);
+      scaled_equations(equations, scales, w, trial, g, ft, unused);
       improved = ft.allFinite() && ft.norm() < f.norm();
+      lambda = improved ? std::max(lambda * 0.3, 1e-12) : lambda * 10;
     }
-    if (!improved) return;
+    if (!improved) break;
     q = trial;
-    scaled_minors(minors, scales, w, q, g, f, jf);
-    if (distance_between(q, start, w) > max_distance) return;
+    scaled_equations(equations, scales, w, q, g, f, jf);
+    if (distance_between(q, start, w) > max_distance) break;
   }
+  return f.lpNorm<Eigen::Infinity>();
 }
+
+namespace {
 
 /// One steepest-descent step of f (central differences, normalised coordinates) from q with
 /// f(q) = value, halved until f decreases; false if none does.
@@ -288,19 +307,11 @@ NonSquareExplanation explain_non_square(const CompiledChain& chain,
   std::vector<double> scales;
   for (const NumericTrigPolynomial& m : minors)
     scales.push_back(std::max(coefficient_scale(m), 1e-300));
-  // Codimension of the corank-1 set of a rows x n map, |rows - n| + 1 (at most n): the number of
-  // normal directions the projection may step along.
-  const int rank = std::min(n, std::abs(n - chain.row_count()) + 1);
-  std::vector<std::vector<double>> family_scales;
-  for (const FamilyEquations& family : families) {
-    family_scales.emplace_back();
-    for (const NumericTrigPolynomial& e : family.equations) {
+  for (const FamilyEquations& family : families)
+    for (const NumericTrigPolynomial& e : family.equations)
       if (e.joints != n)
         throw std::invalid_argument("numeric: a family equation over " + std::to_string(e.joints) +
                                     " joints for a chain of " + std::to_string(n));
-      family_scales.back().push_back(std::max(coefficient_scale(e), 1e-300));
-    }
-  }
   NonSquareExplanation r;
   const std::vector<double> w = coordinate_scales(chain);
   std::vector<double> g(n), q(n), point(n), on_segment(n), trial(n), grad(n), start(n);
@@ -328,13 +339,13 @@ NonSquareExplanation explain_non_square(const CompiledChain& chain,
     // the square test puts on a sample's distance to a zero set.
     double distance = 0, relaxation = 0;
     const auto attempt = [&](std::span<const NumericTrigPolynomial> equations,
-                             std::span<const double> equation_scales, int steps_rank,
                              std::span<const double> from) {
       q.assign(from.begin(), from.end());
-      project_onto_minors(equations, equation_scales, w, steps_rank, q, options.newton_iterations,
-                          thresholds::slab_path_length);
+      project_onto_equations(equations, w, q, options.projection_iterations,
+                             thresholds::slab_path_length);
       distance = distance_between(q0, q, w);
       relaxation = 0;
+      // rank_drop bounds sigma_min / sigma_max of the reach-normalised J (thresholds.hpp).
       bool ok = distance <= thresholds::slab_path_length && normalised_at(q) < options.rank_drop;
       if (ok && distance > options.explained_distance)
         for (int k = 1; k < options.segment_points && ok; ++k) {
@@ -351,17 +362,16 @@ NonSquareExplanation explain_non_square(const CompiledChain& chain,
         }
       return ok;
     };
-    bool explained = attempt(minors, scales, rank, q0);
+    bool explained = attempt(minors, q0);
     for (std::size_t f = 0; f < families.size() && !explained; ++f) {
-      explained = attempt(families[f].equations, family_scales[f],
-                          std::clamp(families[f].codimension, 1, n), q0);
+      explained = attempt(families[f].equations, q0);
       if (explained) ++r.by_family;
     }
-    // (d) Newton on the minors from the sample can stall between them (seven minors of a 6 x 7
-    // J with offsets at every joint, and no family to project onto when the decomposition
-    // stopped): start it instead from the end of a walk down the slope of sigma_min / sigma_max,
-    // at most slab_path_length from the sample. The rank drop, its distance and the path from
-    // the sample are tested as above, and the point must lie on the minors' zero set (each
+    // (d) The projection on the minors from the sample can stop short of their zero set (seven
+    // minors of a 6 x 7 J with offsets at every joint, and no family to project onto when the
+    // decomposition stopped): start it instead from the end of a walk down the slope of sigma_min /
+    // sigma_max, at most slab_path_length from the sample. The rank drop, its distance and the path
+    // from the sample are tested as above, and the point must lie on the minors' zero set (each
     // minor within on_minors of its coefficient scale), so that the walk alone never
     // explains a sample.
     if (!explained) {
@@ -371,7 +381,7 @@ NonSquareExplanation explain_non_square(const CompiledChain& chain,
         if (!descend(normalised_at, w, start, ratio, grad, trial)) break;
         if (distance_between(q0, start, w) > thresholds::slab_path_length) break;
       }
-      explained = attempt(minors, scales, rank, start);
+      explained = attempt(minors, start);
       for (std::size_t m = 0; m < minors.size() && explained; ++m)
         explained = std::abs(evaluate(minors[m], q)) <= on_minors * scales[m];
       if (explained) ++r.by_descent;

@@ -22,7 +22,10 @@ struct AgreementOptions {
   double rank_drop = thresholds::rank_drop;
   int projection_starts = 32;  ///< Newton projections per factor
   int newton_iterations = 80;  ///< per projection
-  std::uint64_t seed = 1;      ///< of the projections' starting points
+  /// Levenberg-Marquardt iterations per projection onto a non-square J's minors or a family's
+  /// equations (project_onto_equations): from Baxter's stretched-elbow slab it takes up to ~100.
+  int projection_iterations = 200;
+  std::uint64_t seed = 1;  ///< of the projections' starting points
   /// Multiplicity of each factor in det J (empty: all 1); used for grad det and the witnesses.
   std::vector<int> multiplicities;
   int segment_points = 32;  ///< non-square: points checked on the path sample -> rank drop
@@ -111,17 +114,16 @@ std::vector<double> coordinate_scales(const CompiledChain& chain);
 /// |joints - rows| + 1 at a corank-1 point, and its two normal gains can differ 100x (Panda: a thin
 /// slab of condition number > 1000 about the stretched elbow reaches 1.3 rad from the set). A
 /// near-singular sample q is explained when (a) some factor's first-order distance is at most
-/// explained_distance, or (b) Gauss-Newton on the minors (each divided by its coefficient scale,
-/// steps truncated to that codimension, halved until |F| decreases) reaches q* with
-/// sigma_min / sigma_max < rank_drop within thresholds::slab_path_length, and either
-/// |q* - q|_inf <= explained_distance or every one of segment_points points of the segment
-/// q -> q* lies within explained_distance of a point below samples.threshold (found by at most
-/// 20 steepest-descent steps of sigma_min / sigma_max): a path inside the near-singular region.
-/// All distances are in the normalised coordinates of coordinate_scales().
-/// When (b) fails on the minors it is tried on each of `families` (steps truncated to the family's
-/// codimension, same test): a few tenths of a rad from the set the minors' Jacobian need not have a
-/// gap after its codimension-th singular value, and steps on the largest ones alone can stall at
-/// |F| > 0 where a family's own equations (as many as its codimension) project cleanly.
+/// explained_distance, or (b) the Levenberg-Marquardt projection project_onto_equations() on the
+/// minors (each divided by its coefficient scale, all of them, projection_iterations at most)
+/// reaches q* with sigma_min / sigma_max < rank_drop (of the reach-normalised J) within
+/// thresholds::slab_path_length, and either |q* - q|_inf <= explained_distance or every one of
+/// segment_points points of the segment q -> q* lies within explained_distance of a point below
+/// samples.threshold (found by at most 20 steepest-descent steps of sigma_min / sigma_max): a
+/// path inside the near-singular region. All distances are in the normalised coordinates of
+/// coordinate_scales().
+/// When (b) fails on the minors it is tried on each of `families` (all of a family's equations,
+/// same test): a family's own equations can reach the set where the minors' projection does not.
 /// (d) Last, (b) on the minors is started from the end of up to 200 steepest-descent steps of
 /// sigma_min / sigma_max from q (within slab_path_length), distances still measured from q, and
 /// the point reached must also zero every minor (|minor| <= 1e-10 of its coefficient scale):
@@ -133,6 +135,23 @@ NonSquareExplanation explain_non_square(const CompiledChain& chain,
                                         const SamplingResult& samples,
                                         const AgreementOptions& options,
                                         std::span<const FamilyEquations> families = {});
+
+/// Levenberg-Marquardt from q towards the common zero set of `equations`: F = (e_i / scale_i),
+/// each equation divided by its coefficient scale (sum of |coefficients|), with its Jacobian
+/// taken in the normalised coordinates u_j = q_j / w_j (w from coordinate_scales()). Every
+/// equation takes part and no singular direction is dropped: the damping lambda (diag(J^T J) + I)
+/// rather than a truncation keeps the steps short where the Jacobian has small singular values
+/// (off the set they need not be separated from the normal ones by any gap: Baxter's
+/// stretched-elbow slab has 0.105, 0.028, 0.0017 for a codimension-2 family, where steps on the
+/// two largest stall at |F| ~ 1e-3). lambda starts at 1e-3 and shrinks 0.3x per accepted step
+/// (down to 1e-12). Each step is at most
+/// 0.5 long (normalised 2-norm) and must decrease |F|_2, else lambda grows tenfold (at most 12
+/// tries per iteration). Stops at |F|_inf <= thresholds::projection_residual, when no step
+/// decreases |F|, after `iterations` iterations, or beyond `max_distance` from the start
+/// (normalised max-norm). Deterministic: no clock, only these counts. Returns |F|_inf at q.
+double project_onto_equations(std::span<const NumericTrigPolynomial> equations,
+                              std::span<const double> w, std::vector<double>& q, int iterations,
+                              double max_distance);
 
 /// det(q) = prod_i s_i(q)^m_i and its gradient (chain rule over the factors) into `gradient`.
 double product_with_gradient(std::span<const NumericTrigPolynomial> factors,

@@ -1,6 +1,7 @@
 // Agreement both ways for PUMA 560 with its published factors (hand-written here as
 // NumericTrigPolynomial), and deliberately wrong factor lists that must be caught.
 #define BOOST_TEST_MODULE numeric_agreement
+#include <Eigen/SVD>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 
@@ -246,4 +247,45 @@ BOOST_AUTO_TEST_CASE(wrong_inputs_are_rejected) {
   o.multiplicities = {1, 1};
   const std::vector<NumericTrigPolynomial> factors{wrist(), elbow(), shoulder()};
   BOOST_CHECK_THROW(sn::check_agreement(c, factors, samples, o), std::invalid_argument);
+}
+
+// A codimension-2 set, the q3 axis {x = y = 0} of R^3, as the common zeros of three equations:
+// f1 = 2y + 3y^2 z + x - 3xz, f2 = 2x, f3 = 2yz (f2 = 0 gives x = 0, so f1 = y (2 + 3yz); f3 = 0
+// gives y = 0 or z = 0, and z = 0 leaves f1 = 2y). From q0 below the singular values of the scaled
+// equations' Jacobian are 1, 0.72, 0.12: no gap after the second, and Gauss-Newton steps on the
+// two largest (the projection this replaced) stall at |F|_inf ~ 0.08 near (-0.01, 0.375, -0.03).
+// Levenberg-Marquardt on all three reaches the axis.
+BOOST_AUTO_TEST_CASE(projection_reaches_a_set_where_the_jacobian_has_no_gap) {
+  const std::vector<NumericTrigPolynomial> equations{
+      {3,
+       {term(3, 2, {{1, 'x', 1}}), term(3, 3, {{1, 'x', 2}, {2, 'x', 1}}),
+        term(3, 1, {{0, 'x', 1}}), term(3, -3, {{0, 'x', 1}, {2, 'x', 1}})}},
+      {3, {term(3, 2, {{0, 'x', 1}})}},
+      {3, {term(3, 2, {{1, 'x', 1}, {2, 'x', 1}})}}};
+  const std::vector<double> q0{-0.655, 0.532, 0.237}, w{1, 1, 1};
+  // The premise, from the hand-written Jacobian of (f1 / 9, f2 / 2, f3 / 2).
+  const double x = q0[0], y = q0[1], z = q0[2];
+  Eigen::Matrix3d jf;
+  jf << (1 - 3 * z) / 9, (2 + 6 * y * z) / 9, (3 * y * y - 3 * x) / 9, 1, 0, 0, 0, z, y;
+  const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(jf).singularValues();
+  BOOST_TEST_MESSAGE("singular values at q0: " << sv.transpose());
+  BOOST_TEST(sv(2) > 0.1 * sv(1));
+  std::vector<double> q = q0;
+  const double residual = sn::project_onto_equations(equations, w, q, 200, 1.6);
+  BOOST_TEST(residual <= sn::thresholds::projection_residual);
+  BOOST_TEST(std::fabs(q[0]) < 1e-12);  // on the axis: the known solution set
+  BOOST_TEST(std::fabs(q[1]) < 1e-12);
+  BOOST_TEST(std::fabs(q[2] - q0[2]) <= 1.6);
+  for (const NumericTrigPolynomial& e : equations)
+    BOOST_TEST(std::fabs(sn::evaluate(e, q)) <= 1e-13 * sn::coefficient_scale(e));
+  // The same run again gives the same point (no clock, no state): determinism.
+  std::vector<double> again = q0;
+  sn::project_onto_equations(equations, w, again, 200, 1.6);
+  BOOST_TEST(again == q);
+  // A cap on the distance stops the walk: from q0 the axis is 0.655 away in the max-norm.
+  std::vector<double> capped = q0;
+  BOOST_TEST(sn::project_onto_equations(equations, w, capped, 200, 0.05) > 1e-6);
+  const std::vector<double> two_scales{1, 1};
+  BOOST_CHECK_THROW(sn::project_onto_equations(equations, two_scales, capped, 10, 1),
+                    std::invalid_argument);
 }

@@ -7,6 +7,7 @@
 #define BOOST_TEST_MODULE agreement_catalogue
 #include <unistd.h>
 
+#include <Eigen/SVD>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <filesystem>
@@ -72,6 +73,19 @@ NumericTrigPolynomial trig(int joints, int j, char kind, double coefficient = 1)
   t.plain_power.assign(joints, 0);
   (kind == 'c' ? t.cos_power : t.sin_power)[static_cast<std::size_t>(j)] = 1;
   return {joints, {t}};
+}
+
+/// Each minor plus a tenth of its coefficient scale: wrong minors whose common zeros, if any, are
+/// no rank drops (every true minor is -scale / 10 there).
+std::vector<NumericTrigPolynomial> shifted(std::vector<NumericTrigPolynomial> minors) {
+  for (NumericTrigPolynomial& m : minors) {
+    NumericTrigTerm t;
+    t.coefficient = sn::coefficient_scale(m) / 10;
+    t.cos_power.assign(static_cast<std::size_t>(m.joints), 0);
+    t.sin_power = t.plain_power = t.cos_power;
+    m.terms.push_back(t);
+  }
+  return minors;
 }
 
 sn::AgreementResult agree(const Checked& c, std::vector<NumericTrigPolynomial> factors,
@@ -221,26 +235,24 @@ BOOST_AUTO_TEST_CASE(panda_minors_and_a_fake_factor_are_checked) {
   // Without the minors (a dropped singular set), every sample is unexplained.
   BOOST_TEST(sn::explain_non_square(c.chain, c.factors, {}, c.samples, c.options).unexplained ==
              good.checked);
-  // Each minor plus (its scale) cos(q1): their common zeros are no longer the singular set.
-  std::vector<NumericTrigPolynomial> wrong = c.minors;
-  for (auto& m : wrong) m.terms.push_back(trig(7, 0, 'c', sn::coefficient_scale(m)).terms[0]);
+  // Shifted minors: their common zeros are no longer the singular set. (Each minor plus its scale
+  // times cos(q1) is no such test: q1 turns the whole arm, so those minors' zeros include every
+  // singular point turned to q1 = +-pi/2, and the projection reaches them.)
   const sn::NonSquareExplanation bad =
-      sn::explain_non_square(c.chain, c.factors, wrong, c.samples, c.options);
-  BOOST_TEST(bad.unexplained > 0u);
+      sn::explain_non_square(c.chain, c.factors, shifted(c.minors), c.samples, c.options);
+  BOOST_TEST(bad.unexplained == good.checked);
   // A fake factor cos(q7) (the flange roll) shows no rank drop on its zero set.
   const sn::AgreementResult fake =
       sn::check_agreement(c.chain, std::vector{trig(7, 6, 'c')}, c.samples, {});
   BOOST_TEST(fake.spurious_factors == 1);
 }
 
-// One Baxter arm (tests/cli/arms/baxter-arm.yaml: offsets at shoulder, elbow and wrist; the
-// decomposition stops at its work limit, so no family helps). Of its 102 near-singular samples
-// (10000, seed 3), Newton on the seven minors stalls from five; from the two below it reaches the
-// minors' zero set when started after a walk down sigma_min / sigma_max (explanation (d)). With
-// wrong minors (each plus its scale times cos(q1)) the walk explains neither: the point reached
-// must zero the minors and be a rank drop of the numeric Jacobian. (The other three stay
-// unexplained: the nearest rank drops a Nelder-Mead search finds are 0.7 rad or more away.)
-BOOST_AUTO_TEST_CASE(baxter_samples_where_newton_stalls_are_explained_after_a_descent) {
+// One Baxter arm (tests/cli/arms/baxter-arm.yaml: offsets at shoulder, elbow and wrist). Of its
+// 102 near-singular samples (10000, seed 3), Gauss-Newton on the two largest singular directions
+// of the seven minors stalled from five; the two below it reached only after a walk down
+// sigma_min / sigma_max (explanation (d)). The Levenberg-Marquardt projection on all directions
+// reaches a rank drop from the samples themselves. With shifted minors neither is explained.
+BOOST_AUTO_TEST_CASE(baxter_samples_where_truncated_newton_stalled_are_explained) {
   Checked c =
       check(manipulators::load_robot(SINGSCOPE_SOURCE_DIR "/tests/cli/arms/baxter-arm.yaml"), 200);
   BOOST_TEST_REQUIRE(!c.arm.det.square);
@@ -254,14 +266,50 @@ BOOST_AUTO_TEST_CASE(baxter_samples_where_newton_stalls_are_explained_after_a_de
       sn::explain_non_square(c.chain, c.factors, c.minors, c.samples, c.options);
   BOOST_TEST(good.checked == 2u);
   BOOST_TEST(good.unexplained == 0u);
-  BOOST_TEST(good.by_descent == 2u);
+  BOOST_TEST(good.by_projection == 2u);
   BOOST_TEST(good.max_distance <= sn::thresholds::slab_path_length);
-  std::vector<NumericTrigPolynomial> wrong = c.minors;
-  for (auto& m : wrong) m.terms.push_back(trig(7, 0, 'c', sn::coefficient_scale(m)).terms[0]);
   const sn::NonSquareExplanation bad =
-      sn::explain_non_square(c.chain, c.factors, wrong, c.samples, c.options);
+      sn::explain_non_square(c.chain, c.factors, shifted(c.minors), c.samples, c.options);
   BOOST_TEST(bad.by_descent == 0u);
   BOOST_TEST(bad.unexplained == 2u);
+}
+
+// A Baxter sample in the stretched-elbow slab (q4 near atan(L3 / L2) = 0.187) that the truncated
+// Gauss-Newton left unexplained (check --seed 1): there the minors' Jacobian has no gap after its
+// second singular value. The projection must reach the minors' zero set (|minor| <= 1e-14 of its
+// scale) at a rank drop of the independent DH Jacobian, 0.3 to 1.6 rad away, and the sample must
+// then be explained by a path through the near-singular region.
+BOOST_AUTO_TEST_CASE(baxter_stretched_elbow_sample_reaches_the_singular_set) {
+  Checked c =
+      check(manipulators::load_robot(SINGSCOPE_SOURCE_DIR "/tests/cli/arms/baxter-arm.yaml"), 200);
+  BOOST_TEST_REQUIRE(!c.arm.det.square);
+  const std::vector<double> q0{1.30237, 0.891256, 2.29727, 0.182555, 2.20298, 0.253137, -1.98640};
+  const auto sigma_ratio = [&](const std::vector<double>& q) {
+    Eigen::MatrixXd j = testing::numeric_task_jacobian(c.arm, q);
+    j.topRows(3) /= c.chain.reach;  // translational rows in reaches, as the thresholds are
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(j).singularValues();
+    return sv(sv.size() - 1) / sv(0);
+  };
+  BOOST_TEST_REQUIRE(sigma_ratio(q0) < sn::thresholds::near_singular);
+  std::vector<double> q = q0;
+  const double residual =
+      sn::project_onto_equations(c.minors, sn::coordinate_scales(c.chain), q,
+                                 c.options.projection_iterations, sn::thresholds::slab_path_length);
+  BOOST_TEST(residual <= sn::thresholds::projection_residual);
+  BOOST_TEST(sigma_ratio(q) < sn::thresholds::rank_drop);
+  double distance = 0;
+  for (std::size_t j = 0; j < q.size(); ++j) distance = std::max(distance, std::fabs(q[j] - q0[j]));
+  BOOST_TEST_MESSAGE("Baxter slab sample: rank drop " << sigma_ratio(q) << " at " << distance);
+  BOOST_TEST(distance > sn::thresholds::explained_distance);
+  BOOST_TEST(distance <= sn::thresholds::slab_path_length);
+  c.samples.near_singular_points = q0;
+  c.samples.near_singular = 1;
+  const sn::NonSquareExplanation r =
+      sn::explain_non_square(c.chain, c.factors, c.minors, c.samples, c.options);
+  BOOST_TEST(r.unexplained == 0u);
+  BOOST_TEST(r.by_projection == 1u);
+  BOOST_TEST(sn::explain_non_square(c.chain, c.factors, shifted(c.minors), c.samples, c.options)
+                 .unexplained == 1u);
 }
 
 BOOST_AUTO_TEST_CASE(millimetres_give_the_counts_of_metres) {
