@@ -272,7 +272,11 @@ bool descend(F& f, std::span<const double> w, std::vector<double>& q, double& va
   return false;
 }
 
-constexpr int relax_steps = 20;
+/// Steps down sigma_min / sigma_max from a segment point towards the near-singular region (a work
+/// cap: the point found must still be below the threshold and within explained_distance).
+/// Steepest descent zigzags in the Baxter arm's slab: 100000 samples (seeds 2, 4) had segment
+/// points 0.03 from the slab whose walks stopped at sigma ratio 1.001e-3 after 20 and 60 steps.
+constexpr int relax_steps = 100;
 /// Steps down sigma_min / sigma_max before the last projection of explain_non_square.
 constexpr int descent_steps = 200;
 /// A point is on a minor's zero set when |minor| <= this * (sum of |coefficients|).

@@ -119,7 +119,7 @@ std::vector<double> coordinate_scales(const CompiledChain& chain);
 /// reaches q* with sigma_min / sigma_max < rank_drop (of the reach-normalised J) within
 /// thresholds::slab_path_length, and either |q* - q|_inf <= explained_distance or every one of
 /// segment_points points of the segment q -> q* lies within explained_distance of a point below
-/// samples.threshold (found by at most 20 steepest-descent steps of sigma_min / sigma_max): a
+/// samples.threshold (found by at most 100 steepest-descent steps of sigma_min / sigma_max): a
 /// path inside the near-singular region. All distances are in the normalised coordinates of
 /// coordinate_scales().
 /// When (b) fails on the minors it is tried on each of `families` (all of a family's equations,

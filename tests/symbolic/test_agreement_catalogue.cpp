@@ -312,6 +312,29 @@ BOOST_AUTO_TEST_CASE(baxter_stretched_elbow_sample_reaches_the_singular_set) {
                  .unexplained == 1u);
 }
 
+// A Baxter sample (check --samples 100000 --seed 4) whose projection reaches a rank drop 1.13 rad
+// away, but the segment to it has points ~0.03 rad outside the slab from which steepest descent of
+// sigma_min / sigma_max zigzags: 20 or 60 steps stop at 1.001e-3, 80 reach the slab. With shifted
+// minors the sample stays unexplained.
+BOOST_AUTO_TEST_CASE(baxter_sample_whose_path_needs_a_longer_relaxation) {
+  Checked c =
+      check(manipulators::load_robot(SINGSCOPE_SOURCE_DIR "/tests/cli/arms/baxter-arm.yaml"), 200);
+  BOOST_TEST_REQUIRE(!c.arm.det.square);
+  c.samples.near_singular_points = {1.5028611401515435,  -1.0785882949093708, 2.4650539449062103,
+                                    0.17960706845178603, -2.5481830649856438, -1.1179051664990642,
+                                    -1.5224049256053582};
+  c.samples.near_singular = 1;
+  const sn::NonSquareExplanation r =
+      sn::explain_non_square(c.chain, c.factors, c.minors, c.samples, c.options);
+  BOOST_TEST(r.unexplained == 0u);
+  BOOST_TEST(r.by_projection == 1u);
+  BOOST_TEST(r.max_distance > 1.0);
+  BOOST_TEST(r.max_relaxation > 0.0);
+  BOOST_TEST(r.max_relaxation <= sn::thresholds::explained_distance);
+  BOOST_TEST(sn::explain_non_square(c.chain, c.factors, shifted(c.minors), c.samples, c.options)
+                 .unexplained == 1u);
+}
+
 BOOST_AUTO_TEST_CASE(millimetres_give_the_counts_of_metres) {
   const std::vector<std::pair<manipulators::Chain, manipulators::Chain>> pairs = [] {
     std::vector<std::pair<manipulators::Chain, manipulators::Chain>> p;
