@@ -108,6 +108,15 @@ bool is_unit_ideal(const std::vector<GiNaC::ex>& generators,
 bool in_radical(const GiNaC::ex& f, const std::vector<GiNaC::ex>& generators,
                 const std::vector<GiNaC::symbol>& variables, Deadline deadline = {});
 
+/// Singular's factorising Groebner algorithm (kStdfac, the kernel of its `facstd`): the zero set
+/// of <generators> as the union of V(B_k), each B_k a reduced degrevlex basis. The pieces need not
+/// be prime, and one may lie inside another; none is the unit ideal (no pieces: the set is empty).
+/// Limits and deadline as for groebner_basis(). Factors as the computation goes, so it is far
+/// cheaper than a basis followed by factoring when the ideal splits early.
+std::vector<std::vector<GiNaC::ex>> factorising_bases(const std::vector<GiNaC::ex>& generators,
+                                                      const std::vector<GiNaC::symbol>& variables,
+                                                      Deadline deadline = {});
+
 /// The zero set of <generators> as a union of pieces V(P_1) ∪ ... ∪ V(P_m), each P_k a reduced
 /// degrevlex basis whose elements are irreducible over Q, none contained in another (no
 /// V(P_k) ⊆ V(P_l)): the factorising Groebner algorithm (a basis element f = g h splits the set

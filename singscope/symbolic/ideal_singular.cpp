@@ -2,6 +2,7 @@
 // polynomials to Singular polynomials exactly, runs kStd under a mutex and an optional deadline,
 // and converts the basis back; and runs primdec.lib's minAssGTZ (minimal_primes.hpp) through the
 // interpreter under a count of its protocol.
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <map>
@@ -21,6 +22,7 @@
 // clang-format off
 #include <Singular/libsingular.h>
 #include <kernel/GBEngine/kstd1.h>
+#include <kernel/GBEngine/kstdfac.h>
 #include <kernel/combinatorics/stairc.h>
 #include <Singular/feOpt.h>  // after libsingular.h, which defines the macros it uses
 #include <Singular/ipshell.h>
@@ -341,10 +343,13 @@ class Watchdog {
       " MB of allocations in all (a count of work, the same on every machine)");
 }
 
-/// The reduced basis in the ring's order, as GiNaC expressions, plus the dimension if asked.
-IdealSummary compute(const std::vector<GiNaC::ex>& generators,
-                     const std::vector<GiNaC::symbol>& variables, MonomialOrder order,
-                     std::size_t eliminated, Deadline deadline, bool want_dimension) {
+/// The reduced basis in the ring's order, as GiNaC expressions, plus the dimension if asked; with
+/// `factorising`, Singular's factorising algorithm instead (kStdfac): one reduced basis per piece
+/// of the zero set, unit pieces left out.
+std::vector<IdealSummary> compute_pieces(const std::vector<GiNaC::ex>& generators,
+                                         const std::vector<GiNaC::symbol>& variables,
+                                         MonomialOrder order, std::size_t eliminated,
+                                         Deadline deadline, bool want_dimension, bool factorising) {
   if (variables.empty()) throw std::invalid_argument("ideal: the ring needs at least one variable");
   if (order == MonomialOrder::elimination && (eliminated == 0 || eliminated >= variables.size())) {
     throw std::invalid_argument(
@@ -358,10 +363,10 @@ IdealSummary compute(const std::vector<GiNaC::ex>& generators,
   if (current_limit != nullptr && current_limit->exhausted()) throw_work_limit();
   std::lock_guard lock(singular_mutex);
   ensure_singular();
-  IdealSummary summary;
   if (polynomials.empty()) {
+    IdealSummary summary;
     summary.dimension = static_cast<int>(variables.size());
-    return summary;
+    return {summary};
   }
   ScopedRing scoped(variables.size(), order, eliminated);
   const ring r = scoped.get();
@@ -372,7 +377,7 @@ IdealSummary compute(const std::vector<GiNaC::ex>& generators,
   SI_SAVE_OPT(saved_1, saved_2);
   si_opt_1 |= Sy_bit(OPT_REDSB) | Sy_bit(OPT_REDTAIL);
   errorreported = 0;
-  ideal basis = nullptr;
+  std::vector<ideal> bases;
   bool interrupted = false;
   const bool limited = current_limit != nullptr;
   const int saved_bound = Kstd1_deg;
@@ -383,7 +388,20 @@ IdealSummary compute(const std::vector<GiNaC::ex>& generators,
   }
   {
     Watchdog watchdog(deadline);
-    basis = kStd(input, nullptr, testHomog, nullptr);
+    if (factorising) {
+      ideal_list list = kStdfac(input, nullptr, testHomog, nullptr, nullptr);
+      while (list != nullptr) {
+        bases.push_back(list->d);
+        ideal_list next = list->next;
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wold-style-cast"
+        omFreeSize(list, sizeof(*list));  // the node kStdfac allocated (Singular's macro casts)
+#pragma GCC diagnostic pop
+        list = next;
+      }
+    } else {
+      bases.push_back(kStd(input, nullptr, testHomog, nullptr));
+    }
     interrupted = watchdog.fired();
   }
   const bool out_of_work = limited && stop_requested;
@@ -395,30 +413,44 @@ IdealSummary compute(const std::vector<GiNaC::ex>& generators,
   id_Delete(&input, r);
   const bool failed = errorreported != 0;
   errorreported = 0;
-  if (out_of_work && basis != nullptr) id_Delete(&basis, r);
-  if (interrupted || out_of_work || failed || basis == nullptr) {
-    if (basis != nullptr) id_Delete(&basis, r);
+  const bool missing = std::any_of(bases.begin(), bases.end(), [](ideal b) { return !b; }) ||
+                       (!factorising && bases.empty());
+  if (interrupted || out_of_work || failed || missing) {
+    for (ideal& b : bases)
+      if (b != nullptr) id_Delete(&b, r);
     if (interrupted) throw LimitError("time limit reached during a Groebner basis computation");
     if (out_of_work) throw_work_limit();
     throw std::runtime_error("ideal: libSingular reported an error during kStd");
   }
-  idSkipZeroes(basis);
-  bool unit = false;
-  for (int i = 0; i < IDELEMS(basis); ++i) {
-    poly p = basis->m[i];
-    if (p != nullptr && p_IsConstant(p, r)) unit = true;
-  }
-  if (unit) {
-    summary.basis = {GiNaC::ex(1)};
-    summary.dimension = -1;
-  } else {
+  std::vector<IdealSummary> pieces;
+  for (ideal& basis : bases) {
+    idSkipZeroes(basis);
+    IdealSummary summary;
+    bool unit = false;
     for (int i = 0; i < IDELEMS(basis); ++i) {
-      if (basis->m[i] != nullptr) summary.basis.push_back(to_ginac(basis->m[i], r, variables));
+      poly p = basis->m[i];
+      if (p != nullptr && p_IsConstant(p, r)) unit = true;
     }
-    if (want_dimension) summary.dimension = scDimInt(basis, nullptr);
+    if (unit) {
+      summary.basis = {GiNaC::ex(1)};
+      summary.dimension = -1;
+    } else {
+      for (int i = 0; i < IDELEMS(basis); ++i) {
+        if (basis->m[i] != nullptr) summary.basis.push_back(to_ginac(basis->m[i], r, variables));
+      }
+      if (want_dimension) summary.dimension = scDimInt(basis, nullptr);
+    }
+    id_Delete(&basis, r);
+    if (!factorising || !unit) pieces.push_back(std::move(summary));
   }
-  id_Delete(&basis, r);
-  return summary;
+  return pieces;
+}
+
+IdealSummary compute(const std::vector<GiNaC::ex>& generators,
+                     const std::vector<GiNaC::symbol>& variables, MonomialOrder order,
+                     std::size_t eliminated, Deadline deadline, bool want_dimension) {
+  return compute_pieces(generators, variables, order, eliminated, deadline, want_dimension, false)
+      .front();
 }
 
 }  // namespace
@@ -460,6 +492,16 @@ std::vector<GiNaC::ex> eliminate(const std::vector<GiNaC::ex>& generators,
     if (free) result.push_back(b);
   }
   return result;
+}
+
+std::vector<std::vector<GiNaC::ex>> factorising_bases(const std::vector<GiNaC::ex>& generators,
+                                                      const std::vector<GiNaC::symbol>& variables,
+                                                      Deadline deadline) {
+  std::vector<std::vector<GiNaC::ex>> out;
+  for (IdealSummary& piece :
+       compute_pieces(generators, variables, MonomialOrder::degrevlex, 0, deadline, false, true))
+    out.push_back(std::move(piece.basis));
+  return out;
 }
 
 IdealSummary summarize_ideal(const std::vector<GiNaC::ex>& generators,

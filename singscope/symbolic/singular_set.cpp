@@ -81,6 +81,11 @@ class Work {
     spend();
     return counted([&] { return minimal_primes(g, v, steps, deadline_); });
   }
+  /// Singular's factorising algorithm (factorising_bases), counted as one basis.
+  std::vector<std::vector<ex>> factorising(const std::vector<ex>& g, const std::vector<symbol>& v) {
+    spend();
+    return counted([&] { return factorising_bases(g, v, deadline_); });
+  }
   bool radical_member(const ex& f, const std::vector<ex>& g, const std::vector<symbol>& v) {
     spend();
     return counted([&] { return in_radical(f, g, v, deadline_); });
@@ -1592,8 +1597,7 @@ ChartFamilies families_in_charts(const std::vector<ex>& minors, const ex& common
         vars.insert(vars.begin(), z);
         polys.push_back(1 - z * g);
       }
-      std::set<std::string> seen;
-      split(polys, vars, v, work, seen, leaves, false);
+      leaves = work.factorising(polys, vars);
     }
     std::vector<std::vector<ex>> here;
     for (auto& leaf : leaves) {

@@ -217,3 +217,50 @@ BOOST_AUTO_TEST_CASE(deadline_interrupts_a_long_computation) {
   const symbol a("a");
   BOOST_TEST(is_unit_ideal({a, a + 1}, {a}));
 }
+
+BOOST_AUTO_TEST_CASE(factorising_bases_cover_the_zero_set_and_nothing_more) {
+  // Singular's factorising algorithm on ideals whose components are known by hand:
+  // <x y, x z> = V(x) ∪ V(y, z); <(x - 1)(y - 2), (x - 1)(z + y), y^2 - 4> =
+  // V(x - 1, y - 2) ∪ V(x - 1, y + 2) ∪ V(y - 2, z + 2). Every piece holds the ideal (each
+  // generator reduces to 0), and the pieces' radicals are exactly those primes, each with its own
+  // reduced basis compared with the Singular program's. The unit ideal has no piece.
+  const symbol x("x"), y("y"), z("z");
+  const std::vector<symbol> v{x, y, z};
+  struct Case {
+    std::vector<ex> generators;
+    std::vector<std::vector<ex>> primes;
+  };
+  const std::vector<Case> cases{
+      {{x * y, x * z}, {{x}, {y, z}}},
+      {{(x - 1) * (y - 2), (x - 1) * (z + y), y * y - 4},
+       {{x - 1, y - 2}, {x - 1, y + 2}, {y - 2, z + 2}}},
+  };
+  for (const Case& k : cases) {
+    const auto pieces = factorising_bases(k.generators, v);
+    BOOST_TEST_INFO("generators: " << GiNaC::lst(k.generators.begin(), k.generators.end()));
+    BOOST_TEST(pieces.size() >= k.primes.size());
+    std::vector<bool> met(k.primes.size(), false);
+    for (const auto& piece : pieces) {
+      for (const ex& g : k.generators) {
+        std::vector<ex> with = piece;
+        with.push_back(g);
+        BOOST_TEST(same_up_to_scalars(groebner_basis(with, v), groebner_basis(piece, v)));
+      }
+      bool is_a_prime = false;
+      for (std::size_t i = 0; i < k.primes.size(); ++i) {
+        bool same = true;
+        for (const ex& p : k.primes[i]) same = same && in_radical(p, piece, v);
+        for (const ex& q : piece) same = same && in_radical(q, k.primes[i], v);
+        if (same) {
+          met[i] = true;
+          is_a_prime = true;
+          BOOST_TEST(same_up_to_scalars(groebner_basis(k.primes[i], v),
+                                        oracle_basis(k.primes[i], v, "dp")));
+        }
+      }
+      BOOST_TEST(is_a_prime);
+    }
+    for (bool m : met) BOOST_TEST(m);
+  }
+  BOOST_TEST(factorising_bases({x * y - 1, x}, v).empty());
+}
