@@ -1485,7 +1485,128 @@ void search_non_transversal_point(SingularSet& out, const ExMatrix& M, const Tri
 struct ChartFamilies {
   std::vector<SingularComponent> families;
   std::size_t charts = 0, pieces = 0, dropped = 0;
+  /// Families mapped back without elimination (hypersurface_closure).
+  std::size_t hypersurfaces = 0;
+  /// Pieces too large to map back to (cos, sin): not families, so more may exist.
+  std::size_t unmapped = 0;
+  std::size_t unmapped_terms = 0;  ///< terms of the largest such piece's basis
 };
+
+/// Terms of a list of expanded polynomials.
+std::size_t terms_of(const std::vector<ex>& list) {
+  std::size_t terms = 0;
+  for (const ex& b : list) terms += GiNaC::is_a<GiNaC::add>(b) ? b.nops() : 1;
+  return terms;
+}
+
+/// Largest chart piece (terms of its basis) mapped back to (cos, sin) by elimination of t. The
+/// elimination is a Groebner basis whose work Singular cannot stop inside one long reduction (nor
+/// does it allocate coefficients that the work limit would count when they stay machine
+/// integers): the YuMi's five-joint main-chart piece, 24 elements with 7 397 terms, did not finish
+/// in 400 s. A size bound decided before the computation keeps the outcome independent of time.
+constexpr std::size_t max_closure_terms = 1000;
+
+/// e over its integer content (GiNaC's gcd of the numerators over the lcm of the denominators).
+ex primitive(const ex& e) {
+  const numeric content = e.integer_content();
+  return content.is_zero() ? e : (e / content).expand();
+}
+
+/// g(t) cos(q/2)^(2m) as a trig polynomial, for each chart variable t = tan(q/2) of `charted`
+/// with its m (deg_t g <= 2m): t^k cos^2m = s^k (1 + c)^(m - k) / 2^m for k <= m, and
+/// s^(2m - k) (1 - c)^(k - m) / 2^m above (with (1 + c)(1 - c) = s^2). Exact at q = pi too.
+ex trig_of_half_angle(const ex& g, const std::vector<std::tuple<symbol, ex, ex>>& charted,
+                      const std::vector<int>& m, const TrigRing& ring) {
+  ex image = g.expand();
+  for (std::size_t i = 0; i < charted.size(); ++i) {
+    const auto& [t, c, s] = charted[i];
+    const int half = m[i];
+    ex next = 0;
+    for (int k = 0; k <= image.degree(t); ++k) {
+      const ex coefficient = image.coeff(t, k);
+      if (coefficient.is_zero()) continue;
+      const ex power = k <= half ? GiNaC::pow(s, k) * GiNaC::pow(1 + c, half - k)
+                                 : GiNaC::pow(s, 2 * half - k) * GiNaC::pow(1 - c, k - half);
+      next += coefficient * power;
+    }
+    image = (next / GiNaC::pow(2, half)).expand();
+  }
+  return ring.normal_form(image);
+}
+
+/// The closure in (cos, sin) of a chart piece {t_j = r_j, ...} ∩ V(f) without eliminating t:
+/// every element but one is linear in one chart variable t_j (a rational angle 2 atan(r_j)), and
+/// the last, f, is one hypersurface of the others (free of those t_j: the basis is reduced). With
+/// m = deg f / 2 in each variable of even degree, F = f cos^2m (trig_of_half_angle) vanishes on
+/// the closure of V(f) and, at q = pi, only where f's leading coefficient does: V(F) is the
+/// closure (no component of V(F) lies in q = pi, which would make that hyperplane divide it).
+/// Each variable of odd degree adds the whole hyperplane q = pi instead; there F_a = f prod (t -
+/// a) cos^2m (m = (deg + 1) / 2) vanishes on the closure and on the hyperplanes t = a, and for
+/// k such variables the k + 1 equations a = infinity (no product), 0, 1, -1, ... have only the
+/// closure in common (a point off it lies on a hyperplane of each equation, k variables cannot
+/// cover k + 1 values). The piece's closure adds c_j - c(r_j), s_j - s(r_j). nullopt when the
+/// piece is not of this form. `back` holds, per chart variable t, its relation (1 + c) t - s.
+std::optional<std::vector<ex>> hypersurface_closure(const std::vector<ex>& basis,
+                                                    const std::vector<ex>& back,
+                                                    const std::vector<symbol>& ts,
+                                                    const TrigRing& ring) {
+  // (t, c, s) for each chart variable, from its relation (1 + c) t - s.
+  std::vector<std::tuple<symbol, ex, ex>> charted;
+  for (const symbol& t : ts) {
+    for (const ex& b : back) {
+      const ex e = b.expand();
+      if (e.degree(t) != 1 || e.coeff(t, 0).has(t)) continue;
+      const ex one_plus_c = e.coeff(t, 1);
+      if (GiNaC::is_a<numeric>(one_plus_c)) continue;
+      charted.emplace_back(t, one_plus_c - 1, -e.coeff(t, 0));
+    }
+  }
+  std::vector<ex> out;
+  std::optional<ex> f;
+  for (const ex& b : basis) {
+    const ex e = b.expand();
+    std::optional<std::tuple<symbol, ex, ex>> only;
+    int in = 0;
+    for (const auto& chart : charted)
+      if (e.has(std::get<0>(chart))) {
+        ++in;
+        only = chart;
+      }
+    if (in == 1 && e.degree(std::get<0>(*only)) == 1) {
+      const auto& [t, c, s] = *only;
+      const ex r = -e.coeff(t, 0) / e.coeff(t, 1);
+      if (!GiNaC::is_a<numeric>(r)) return std::nullopt;
+      out.push_back(c - (1 - r * r) / (1 + r * r));
+      out.push_back(s - 2 * r / (1 + r * r));
+      continue;
+    }
+    if (f) return std::nullopt;  // a second element that is not a fixed angle
+    f = e;
+  }
+  if (!f) return std::nullopt;
+  std::vector<std::tuple<symbol, ex, ex>> in_f;
+  std::vector<int> m;
+  ex odd = 1;  // prod (t - a) over the variables of odd degree, with a a symbol set below
+  const symbol a("singular_set_a");
+  int odd_count = 0;
+  for (const auto& chart : charted) {
+    const int d = f->degree(std::get<0>(chart));
+    if (d == 0) continue;
+    in_f.push_back(chart);
+    m.push_back((d + 1) / 2);
+    if (d % 2 == 1) {
+      odd *= std::get<0>(chart) - a;
+      ++odd_count;
+    }
+  }
+  out.push_back(primitive(trig_of_half_angle(*f, in_f, m, ring)));
+  for (int k = 0; k < odd_count; ++k) {
+    const int value = k == 0 ? 0 : (k % 2 == 1 ? (k + 1) / 2 : -(k / 2));  // 0, 1, -1, 2, ...
+    const ex g = (*f * odd.subs(a == value)).expand();
+    out.push_back(primitive(trig_of_half_angle(g, in_f, m, ring)));
+  }
+  return out;
+}
 
 ChartFamilies families_in_charts(const std::vector<ex>& minors, const ex& common,
                                  const TrigRing& ring, const Variables& v, Work& work, int n) {
@@ -1631,8 +1752,11 @@ ChartFamilies families_in_charts(const std::vector<ex>& minors, const ex& common
       }
       here.push_back(std::move(basis));
     }
-    // V(a) in V(b), in the chart.
+    // V(a) in V(b), in the chart. Not tested for a piece too large to map back (its radical
+    // membership tests cost as much as its elimination): such a piece is reported, not a family,
+    // so the pieces beside it are kept even if they lie inside it.
     const auto inside = [&](const std::vector<ex>& a, const std::vector<ex>& b) {
+      if (terms_of(a) > max_closure_terms || terms_of(b) > max_closure_terms) return false;
       return std::all_of(b.begin(), b.end(),
                          [&](const ex& f) { return work.radical_member(f, a, chart); });
     };
@@ -1666,10 +1790,48 @@ ChartFamilies families_in_charts(const std::vector<ex>& minors, const ex& common
       for (const ex& m : minors)
         if (!m.is_zero()) c.equations.push_back(m);
     } else {
-      std::vector<ex> gens = p.back;
-      gens.insert(gens.end(), p.basis.begin(), p.basis.end());
-      const std::vector<ex> closure =
-          p.eliminated.empty() ? gens : work.eliminate_all(gens, p.eliminated, cs);
+      // Without elimination where the piece is a hypersurface of fixed angles; else by
+      // elimination of the chart variables the piece involves (the others stay free, with their
+      // circle relations only, which keeps the elimination small), up to a size bound.
+      std::vector<ex> closure;  // the circle relations and the joints fixed at pi
+      std::vector<symbol> ts;
+      for (const symbol& t : p.eliminated)
+        if (t != w) ts.push_back(t);
+      for (const ex& b : p.back) {
+        if (b.has(w) ||
+            std::any_of(ts.begin(), ts.end(), [&](const symbol& t) { return b.has(t); }))
+          continue;
+        closure.push_back(b);
+      }
+      const auto involves = [&](const symbol& t) {
+        return std::any_of(p.basis.begin(), p.basis.end(), [&](const ex& b) { return b.has(t); });
+      };
+      if (auto hyper = hypersurface_closure(p.basis, p.back, ts, ring)) {
+        closure.insert(closure.end(), hyper->begin(), hyper->end());
+        ++out.hypersurfaces;
+      } else if (std::none_of(ts.begin(), ts.end(), involves)) {
+        closure.insert(closure.end(), p.basis.begin(), p.basis.end());
+      } else if (terms_of(p.basis) > max_closure_terms) {
+        ++out.unmapped;
+        out.unmapped_terms = std::max(out.unmapped_terms, terms_of(p.basis));
+        continue;
+      } else {
+        std::vector<symbol> eliminated;
+        ex open = 1;
+        for (const symbol& t : ts) {
+          if (!involves(t)) continue;
+          for (const ex& b : p.back) {
+            if (!b.has(t) || b.has(w)) continue;
+            closure.push_back(b);
+            open *= b.expand().coeff(t, 1);
+          }
+          eliminated.push_back(t);
+        }
+        eliminated.push_back(w);
+        closure.push_back(1 - w * open.expand());
+        closure.insert(closure.end(), p.basis.begin(), p.basis.end());
+        closure = work.eliminate_all(closure, eliminated, cs);
+      }
       // A piece whose points all lie off the torus (1 + t^2 = 0 only in its radical) has a
       // closure of lower dimension, or none: embedded in the others, dropped.
       if (work.summary(closure, cs).dimension != n - 2) {
@@ -1955,6 +2117,7 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
         trig_limit.reset();
         out.components.resize(common_families);
         in_charts = families_in_charts(minors, product, ring, v, work, n);
+        if (in_charts->unmapped > 0) out.complete = false;
         for (SingularComponent& c : in_charts->families) {
           search.settle_numerically(c, out.rank);
           out.components.push_back(std::move(c));
@@ -2020,7 +2183,10 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
                  count_text(in_charts->pieces, "piece", "pieces") + ", " +
                  std::to_string(in_charts->dropped) +
                  " of codimension other than 2, off the torus or inside others "
-                 "dropped)"
+                 "dropped; " +
+                 std::to_string(in_charts->hypersurfaces) +
+                 " mapped back to (cos, sin) as hypersurfaces at fixed angles, the rest by "
+                 "elimination)"
            : "in the trig ring saturated by those factors (" +
                  count_text(raw_pieces, "piece", "pieces") + ", " + std::to_string(dropped) +
                  " pieces of codimension above the Eagon-Northcott bound or inside others "
@@ -2041,7 +2207,14 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
     out.method +=
         "; joint limits per family: the witness, else an exact search on slices inside "
         "the limits (which also proves a miss), else Gauss-Newton from inside them";
-  if (!out.complete) {
+  if (in_charts && in_charts->unmapped > 0) {
+    out.method += "; " + count_text(in_charts->unmapped, "chart piece", "chart pieces") +
+                  " not mapped back to (cos, sin), so more families may exist: the largest has " +
+                  std::to_string(in_charts->unmapped_terms) +
+                  " terms in tan(q/2), above the bound of " + std::to_string(max_closure_terms) +
+                  " for an elimination";
+  }
+  if (!out.complete && !stopped.empty()) {
     out.method +=
         (work.coefficients_spent()
              ? "; the work limit of " + std::to_string(options.max_coefficient_bytes / 1'000'000) +

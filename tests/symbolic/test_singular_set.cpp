@@ -751,6 +751,96 @@ BOOST_AUTO_TEST_CASE(a_chart_family_excludes_the_common_factor) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(a_chart_piece_at_a_fixed_angle_maps_back_without_elimination) {
+  // A 2 x 3 "Jacobian" [[1 - cos q1, 0, F], [0, 1, 0]] of a planar 3R ring (maximal minors
+  // 1 - cos q1 and -F), F = 8 f cos^2(q2/2) cos^2(q3/2) for
+  // f = tan(q2/2) + tan(q3/2) - 1/2: V = {q1 = 0} ∩ V(F), and V(F) is the curve f = 0 together
+  // with the lines q2 = pi and q3 = pi (f has odd degree in both). In the main chart the piece
+  // {t1 = 0, f = 0} maps back as a hypersurface at a fixed angle; its closure must not hold those
+  // lines. Oracle: the trig ring's own decomposition (radical membership both ways) and points.
+  manipulators::Chain chain = manipulators::parse_dh(planar3r, "p.yaml");
+  symbolic::TrigRing ring(chain);
+  const symbolic::TrigVariable* p1 = ring.joint_pair(0);
+  const symbolic::TrigVariable* p2 = ring.joint_pair(1);
+  const symbolic::TrigVariable* p3 = ring.joint_pair(2);
+  const GiNaC::ex F =
+      2 * p2->sin * (1 + p3->cos) + 2 * (1 + p2->cos) * p3->sin - (1 + p2->cos) * (1 + p3->cos);
+  const symbolic::ExMatrix M{{1 - p1->cos, 0, F.expand()}, {0, 1, 0}};
+  symbolic::SingularSetOptions options;
+  options.prove_transversality = false;
+  const symbolic::SingularSet whole = symbolic::singular_set(M, ring, options);
+  symbolic::SingularSet set;
+  for (std::uint64_t bytes = 2'000; bytes < 40'000'000; bytes *= 2) {
+    options.max_coefficient_bytes = bytes;
+    set = symbolic::singular_set(M, ring, options);
+    if (set.complete) break;
+  }
+  std::vector<GiNaC::symbol> vars;
+  std::vector<GiNaC::ex> circles;
+  for (const symbolic::TrigVariable* t : {p1, p2, p3}) {
+    vars.push_back(GiNaC::ex_to<GiNaC::symbol>(t->cos));
+    vars.push_back(GiNaC::ex_to<GiNaC::symbol>(t->sin));
+    circles.push_back(t->cos * t->cos + t->sin * t->sin - 1);
+  }
+  const auto inside = [&](const symbolic::SingularComponent& x,
+                          const symbolic::SingularComponent& y) {
+    std::vector<GiNaC::ex> g = circles;
+    g.insert(g.end(), x.equations.begin(), x.equations.end());
+    return std::all_of(y.equations.begin(), y.equations.end(),
+                       [&](const GiNaC::ex& f) { return symbolic::in_radical(f, g, vars); });
+  };
+  const auto vanish = [](const symbolic::SingularComponent& c, const GiNaC::exmap& at) {
+    return std::all_of(c.equations.begin(), c.equations.end(),
+                       [&](const GiNaC::ex& e) { return e.subs(at).expand().is_zero(); });
+  };
+  // On the curve: q1 = 0, tan(q2/2) = tan(q3/2) = 1/4. On the line q2 = pi only: q3 = atan2(4/5,
+  // 3/5) (f has leading coefficient 1 in tan(q2/2), so the curve never reaches q2 = pi).
+  const GiNaC::numeric c4(15, 17), s4(8, 17);
+  const GiNaC::exmap on_curve{{p1->cos, 1},  {p1->sin, 0},  {p2->cos, c4},
+                              {p2->sin, s4}, {p3->cos, c4}, {p3->sin, s4}};
+  const GiNaC::exmap on_line{{p1->cos, 1},
+                             {p1->sin, 0},
+                             {p2->cos, -1},
+                             {p2->sin, 0},
+                             {p3->cos, GiNaC::numeric(3, 5)},
+                             {p3->sin, GiNaC::numeric(4, 5)}};
+  GiNaC::exmap on_other_line = on_line;  // q3 = pi, q2 = atan2(4/5, 3/5)
+  on_other_line[p2->cos] = GiNaC::numeric(3, 5);
+  on_other_line[p2->sin] = GiNaC::numeric(4, 5);
+  on_other_line[p3->cos] = -1;
+  on_other_line[p3->sin] = 0;
+  BOOST_TEST_CONTEXT(set.method) {
+    BOOST_TEST(whole.complete);
+    BOOST_TEST(set.complete);
+    BOOST_TEST(set.method.find("in half-angle charts") != std::string::npos);
+    BOOST_TEST(set.method.find("; 1 mapped back to (cos, sin) as hypersurfaces") !=
+               std::string::npos);
+    BOOST_TEST(set.components.size() == 3);
+    int curves = 0, lines = 0;
+    for (const auto& c : set.components) {
+      BOOST_TEST(c.dimension == 1);
+      BOOST_TEST(std::any_of(whole.components.begin(), whole.components.end(),
+                             [&](const auto& w) { return inside(c, w); }));
+      if (vanish(c, on_curve)) {
+        ++curves;
+        BOOST_TEST(!vanish(c, on_line));
+      }
+      lines += vanish(c, on_line) ? 1 : 0;
+    }
+    BOOST_TEST(curves == 1);
+    BOOST_TEST(lines == 1);
+    BOOST_TEST(std::count_if(set.components.begin(), set.components.end(), [&](const auto& c) {
+                 return vanish(c, on_other_line) && !vanish(c, on_curve);
+               }) == 1);
+    // The trig ring's families can be coarser (F is irreducible as a polynomial in cos, sin):
+    // each holds a chart family of its dimension.
+    for (const auto& w : whole.components)
+      BOOST_TEST(std::any_of(set.components.begin(), set.components.end(), [&](const auto& c) {
+        return c.dimension == w.dimension && inside(c, w);
+      }));
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_budget_spent_while_slicing_leaves_the_family_not_proved) {
   // The slicing of a family (one chart allowed, so every iiwa family is sliced) spends Groebner
   // bases of the stage's budget; at every budget the run ends normally, each family decided or
