@@ -531,6 +531,23 @@ void compare_with_singular(const Arm& a) {
     BOOST_TEST(top[k] == a.set.components[k].dimension,
                a.chain->name << ": family " << k << " has no prime of its dimension");
 }
+/// V(x) inside V(y) on the torus: every equation of y lies in the radical of x's equations with
+/// the circle relations of all the ring's joints (an exact test, independent of the stage).
+bool family_inside(const symbolic::SingularComponent& x, const symbolic::SingularComponent& y,
+                   const symbolic::TrigRing& ring) {
+  std::vector<GiNaC::symbol> vars;
+  std::vector<GiNaC::ex> g;
+  for (const symbolic::TrigVariable& t : ring.trig_variables()) {
+    if (t.joint < 0) continue;
+    vars.push_back(GiNaC::ex_to<GiNaC::symbol>(t.cos));
+    vars.push_back(GiNaC::ex_to<GiNaC::symbol>(t.sin));
+    g.push_back(t.cos * t.cos + t.sin * t.sin - 1);
+  }
+  g.insert(g.end(), x.equations.begin(), x.equations.end());
+  return std::all_of(y.equations.begin(), y.equations.end(),
+                     [&](const GiNaC::ex& f) { return symbolic::in_radical(f, g, vars); });
+}
+
 /// The reduced degrevlex basis, in Singular's syntax, of the ideal of `equations` with the circle
 /// relations of the joints they involve, and those variables.
 std::pair<std::vector<GiNaC::ex>, std::vector<GiNaC::symbol>> trig_ideal(
@@ -666,20 +683,9 @@ BOOST_AUTO_TEST_CASE(half_angle_charts_take_over_from_the_trig_ring) {
       a.set = symbolic::singular_set(symbolic::minors_jacobian(*a.kin, a.rows), *a.ring, options);
       if (a.set.complete) break;
     }
-    std::vector<GiNaC::symbol> vars;
-    std::vector<GiNaC::ex> circles;
-    for (const symbolic::TrigVariable& t : a.ring->trig_variables()) {
-      if (t.joint < 0) continue;
-      vars.push_back(GiNaC::ex_to<GiNaC::symbol>(t.cos));
-      vars.push_back(GiNaC::ex_to<GiNaC::symbol>(t.sin));
-      circles.push_back(t.cos * t.cos + t.sin * t.sin - 1);
-    }
     const auto inside = [&](const symbolic::SingularComponent& x,
                             const symbolic::SingularComponent& y) {
-      std::vector<GiNaC::ex> g = circles;
-      g.insert(g.end(), x.equations.begin(), x.equations.end());
-      return std::all_of(y.equations.begin(), y.equations.end(),
-                         [&](const GiNaC::ex& f) { return symbolic::in_radical(f, g, vars); });
+      return family_inside(x, y, *a.ring);
     };
     BOOST_TEST_CONTEXT(a.chain->name << ": " << a.set.method) {
       BOOST_TEST(a.set.complete);
@@ -775,19 +781,9 @@ BOOST_AUTO_TEST_CASE(a_chart_piece_at_a_fixed_angle_maps_back_without_eliminatio
     set = symbolic::singular_set(M, ring, options);
     if (set.complete) break;
   }
-  std::vector<GiNaC::symbol> vars;
-  std::vector<GiNaC::ex> circles;
-  for (const symbolic::TrigVariable* t : {p1, p2, p3}) {
-    vars.push_back(GiNaC::ex_to<GiNaC::symbol>(t->cos));
-    vars.push_back(GiNaC::ex_to<GiNaC::symbol>(t->sin));
-    circles.push_back(t->cos * t->cos + t->sin * t->sin - 1);
-  }
   const auto inside = [&](const symbolic::SingularComponent& x,
                           const symbolic::SingularComponent& y) {
-    std::vector<GiNaC::ex> g = circles;
-    g.insert(g.end(), x.equations.begin(), x.equations.end());
-    return std::all_of(y.equations.begin(), y.equations.end(),
-                       [&](const GiNaC::ex& f) { return symbolic::in_radical(f, g, vars); });
+    return family_inside(x, y, ring);
   };
   const auto vanish = [](const symbolic::SingularComponent& c, const GiNaC::exmap& at) {
     return std::all_of(c.equations.begin(), c.equations.end(),
