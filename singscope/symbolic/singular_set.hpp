@@ -12,9 +12,11 @@
 //     Elements in one joint's pair (sin q2 = 0 gives c2^2 = 1) are kept whole at first, so that
 //     pieces read like the published families (sin q2 = cos q3 = 0). When every component has
 //     codimension at most 2 (6 x 7, 6 x 5) and this passes a tenth of the coefficient limit
-//     (arms with offsets at every joint: Baxter, Sawyer), the same decomposition runs in
+//     (arms with offsets at every joint: Baxter, Sawyer, YuMi), the decomposition runs in
 //     half-angle charts instead, where the circle relations are gone (families_in_charts in
-//     singular_set.cpp), and those families get numeric witnesses;
+//     singular_set.cpp: libSingular's kStdfac in the main chart; pieces mapped back to cos/sin as
+//     fixed angles times a hypersurface, else by elimination up to a size bound, beyond which the
+//     result is incomplete), and those families get numeric witnesses;
 //  4. pieces of codimension above |rows - cols| + 1 are dropped (Eagon-Northcott: no component
 //     of a rank-drop set is that small, so they lie in the others); each remaining piece is split
 //     once more, now along single-joint factors too (q2 = 0 or q2 = pi), and those finer pieces
