@@ -15,6 +15,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "singscope/symbolic/compound_angles.hpp"
 #include "singscope/symbolic/expression_text.hpp"
 #include "singscope/symbolic/minimal_primes.hpp"
 #include "singscope/symbolic/polynomial_factors.hpp"
@@ -1492,10 +1493,16 @@ struct ChartFamilies {
   std::size_t unmapped_terms = 0;  ///< terms of the largest such piece's basis
 };
 
-/// Terms of a list of expanded polynomials.
+/// A joint written in a chart's variable t = tan(q/2), with its cosine and sine in the ring.
+struct ChartJoint {
+  symbol t;
+  ex c, s;
+};
+
+/// Terms of a list of expanded polynomials (term_count of each).
 std::size_t terms_of(const std::vector<ex>& list) {
   std::size_t terms = 0;
-  for (const ex& b : list) terms += GiNaC::is_a<GiNaC::add>(b) ? b.nops() : 1;
+  for (const ex& b : list) terms += static_cast<std::size_t>(term_count(b));
   return terms;
 }
 
@@ -1515,7 +1522,7 @@ ex primitive(const ex& e) {
 /// g(t) cos(q/2)^(2m) as a trig polynomial, for each chart variable t = tan(q/2) of `charted`
 /// with its m (deg_t g <= 2m): t^k cos^2m = s^k (1 + c)^(m - k) / 2^m for k <= m, and
 /// s^(2m - k) (1 - c)^(k - m) / 2^m above (with (1 + c)(1 - c) = s^2). Exact at q = pi too.
-ex trig_of_half_angle(const ex& g, const std::vector<std::tuple<symbol, ex, ex>>& charted,
+ex trig_of_half_angle(const ex& g, const std::vector<ChartJoint>& charted,
                       const std::vector<int>& m, const TrigRing& ring) {
   ex image = g.expand();
   for (std::size_t i = 0; i < charted.size(); ++i) {
@@ -1545,34 +1552,22 @@ ex trig_of_half_angle(const ex& g, const std::vector<std::tuple<symbol, ex, ex>>
 /// k such variables the k + 1 equations a = infinity (no product), 0, 1, -1, ... have only the
 /// closure in common (a point off it lies on a hyperplane of each equation, k variables cannot
 /// cover k + 1 values). The piece's closure adds c_j - c(r_j), s_j - s(r_j). nullopt when the
-/// piece is not of this form. `back` holds, per chart variable t, its relation (1 + c) t - s.
+/// piece is not of this form.
 std::optional<std::vector<ex>> hypersurface_closure(const std::vector<ex>& basis,
-                                                    const std::vector<ex>& back,
-                                                    const std::vector<symbol>& ts,
+                                                    const std::vector<ChartJoint>& charted,
                                                     const TrigRing& ring) {
-  // (t, c, s) for each chart variable, from its relation (1 + c) t - s.
-  std::vector<std::tuple<symbol, ex, ex>> charted;
-  for (const symbol& t : ts) {
-    for (const ex& b : back) {
-      const ex e = b.expand();
-      if (e.degree(t) != 1 || e.coeff(t, 0).has(t)) continue;
-      const ex one_plus_c = e.coeff(t, 1);
-      if (GiNaC::is_a<numeric>(one_plus_c)) continue;
-      charted.emplace_back(t, one_plus_c - 1, -e.coeff(t, 0));
-    }
-  }
   std::vector<ex> out;
   std::optional<ex> f;
   for (const ex& b : basis) {
     const ex e = b.expand();
-    std::optional<std::tuple<symbol, ex, ex>> only;
+    std::optional<ChartJoint> only;
     int in = 0;
-    for (const auto& chart : charted)
-      if (e.has(std::get<0>(chart))) {
+    for (const ChartJoint& joint : charted)
+      if (e.has(joint.t)) {
         ++in;
-        only = chart;
+        only = joint;
       }
-    if (in == 1 && e.degree(std::get<0>(*only)) == 1) {
+    if (in == 1 && e.degree(only->t) == 1) {
       const auto& [t, c, s] = *only;
       const ex r = -e.coeff(t, 0) / e.coeff(t, 1);
       if (!GiNaC::is_a<numeric>(r)) return std::nullopt;
@@ -1584,18 +1579,18 @@ std::optional<std::vector<ex>> hypersurface_closure(const std::vector<ex>& basis
     f = e;
   }
   if (!f) return std::nullopt;
-  std::vector<std::tuple<symbol, ex, ex>> in_f;
+  std::vector<ChartJoint> in_f;
   std::vector<int> m;
   ex odd = 1;  // prod (t - a) over the variables of odd degree, with a a symbol set below
   const symbol a("singular_set_a");
   int odd_count = 0;
-  for (const auto& chart : charted) {
-    const int d = f->degree(std::get<0>(chart));
+  for (const ChartJoint& joint : charted) {
+    const int d = f->degree(joint.t);
     if (d == 0) continue;
-    in_f.push_back(chart);
+    in_f.push_back(joint);
     m.push_back((d + 1) / 2);
     if (d % 2 == 1) {
-      odd *= std::get<0>(chart) - a;
+      odd *= joint.t - a;
       ++odd_count;
     }
   }
@@ -1633,8 +1628,9 @@ ChartFamilies families_in_charts(const std::vector<ex>& minors, const ex& common
     for (std::size_t b = a + 1; b < bound_joints.size(); ++b)
       sets.push_back({bound_joints[a], bound_joints[b]});
   struct Piece {
-    std::vector<ex> basis, back;
-    std::vector<symbol> chart, eliminated;
+    std::vector<ex> basis;
+    std::vector<ex> fixed;            ///< circle relations, and c + 1, s for the joints at pi
+    std::vector<ChartJoint> charted;  ///< the other revolute joints, in t
     bool main = false;
   };
   std::vector<Piece> kept;
@@ -1642,23 +1638,22 @@ ChartFamilies families_in_charts(const std::vector<ex>& minors, const ex& common
   for (const std::vector<int>& S : sets) {
     exmap sub;
     std::vector<symbol> ts;
-    std::vector<ex> back;
-    ex open = 1;
+    std::vector<ex> fixed;
+    std::vector<ChartJoint> charted;
     for (int j : revolute) {
       const auto& [cj, sj] = *v.pair[static_cast<std::size_t>(j)];
-      back.push_back(cj * cj + sj * sj - 1);
+      fixed.push_back(cj * cj + sj * sj - 1);
       if (std::find(S.begin(), S.end(), j) != S.end()) {
         sub[cj] = -1;
         sub[sj] = 0;
-        back.push_back(cj + 1);
-        back.push_back(sj);
+        fixed.push_back(cj + 1);
+        fixed.push_back(sj);
       } else {
         const symbol t("singular_set_t" + std::to_string(j));
         ts.push_back(t);
+        charted.push_back({t, cj, sj});
         sub[cj] = (1 - t * t) / (1 + t * t);
         sub[sj] = 2 * t / (1 + t * t);
-        back.push_back((1 + cj) * t - sj);
-        open *= 1 + cj;
       }
     }
     std::vector<symbol> chart = ts;
@@ -1703,14 +1698,7 @@ ChartFamilies families_in_charts(const std::vector<ex>& minors, const ex& common
           ++out.dropped;
           continue;
         }
-        Piece p;
-        p.basis = leaf;
-        p.back = back;
-        p.chart = chart;
-        p.eliminated = ts;
-        p.eliminated.push_back(w);
-        p.back.push_back(1 - w * open.expand());
-        kept.push_back(std::move(p));
+        kept.push_back({leaf, fixed, charted});
       }
       continue;
     } else {
@@ -1769,17 +1757,7 @@ ChartFamilies families_in_charts(const std::vector<ex>& minors, const ex& common
         ++out.dropped;
         continue;
       }
-      Piece p;
-      p.basis = std::move(here[i]);
-      p.back = back;
-      p.chart = chart;
-      p.eliminated = ts;
-      if (!ts.empty()) {
-        p.eliminated.push_back(w);
-        p.back.push_back(1 - w * open.expand());
-      }
-      p.main = S.empty();
-      kept.push_back(std::move(p));
+      kept.push_back({std::move(here[i]), fixed, charted, S.empty()});
     }
   }
   std::vector<symbol> cs = v.all;
@@ -1793,39 +1771,29 @@ ChartFamilies families_in_charts(const std::vector<ex>& minors, const ex& common
       // Without elimination where the piece is a hypersurface of fixed angles; else by
       // elimination of the chart variables the piece involves (the others stay free, with their
       // circle relations only, which keeps the elimination small), up to a size bound.
-      std::vector<ex> closure;  // the circle relations and the joints fixed at pi
-      std::vector<symbol> ts;
-      for (const symbol& t : p.eliminated)
-        if (t != w) ts.push_back(t);
-      for (const ex& b : p.back) {
-        if (b.has(w) ||
-            std::any_of(ts.begin(), ts.end(), [&](const symbol& t) { return b.has(t); }))
-          continue;
-        closure.push_back(b);
-      }
-      const auto involves = [&](const symbol& t) {
-        return std::any_of(p.basis.begin(), p.basis.end(), [&](const ex& b) { return b.has(t); });
+      std::vector<ex> closure = p.fixed;
+      const auto involves = [&](const ChartJoint& joint) {
+        return std::any_of(p.basis.begin(), p.basis.end(),
+                           [&](const ex& b) { return b.has(joint.t); });
       };
-      if (auto hyper = hypersurface_closure(p.basis, p.back, ts, ring)) {
+      if (auto hyper = hypersurface_closure(p.basis, p.charted, ring)) {
         closure.insert(closure.end(), hyper->begin(), hyper->end());
         ++out.hypersurfaces;
-      } else if (std::none_of(ts.begin(), ts.end(), involves)) {
+      } else if (std::none_of(p.charted.begin(), p.charted.end(), involves)) {
         closure.insert(closure.end(), p.basis.begin(), p.basis.end());
       } else if (terms_of(p.basis) > max_closure_terms) {
         ++out.unmapped;
         out.unmapped_terms = std::max(out.unmapped_terms, terms_of(p.basis));
         continue;
       } else {
+        // t (1 + c) = s for each chart joint involved, saturated by prod (1 + c) (w).
         std::vector<symbol> eliminated;
         ex open = 1;
-        for (const symbol& t : ts) {
-          if (!involves(t)) continue;
-          for (const ex& b : p.back) {
-            if (!b.has(t) || b.has(w)) continue;
-            closure.push_back(b);
-            open *= b.expand().coeff(t, 1);
-          }
-          eliminated.push_back(t);
+        for (const ChartJoint& joint : p.charted) {
+          if (!involves(joint)) continue;
+          closure.push_back((1 + joint.c) * joint.t - joint.s);
+          open *= 1 + joint.c;
+          eliminated.push_back(joint.t);
         }
         eliminated.push_back(w);
         closure.push_back(1 - w * open.expand());
