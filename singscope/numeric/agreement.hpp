@@ -88,10 +88,9 @@ AgreementResult check_agreement(const CompiledChain& chain,
 
 /// The near-singular samples of a non-square J (rows < joints, redundant; or rows > joints, a
 /// 4- or 5-joint arm in a 6-D task) against its maximal minors.
-/// One family of the singular set: the equations whose common zero set it is, and its codimension.
+/// One family of the singular set: the equations whose common zero set it is.
 struct FamilyEquations {
   std::vector<NumericTrigPolynomial> equations;
-  int codimension = 0;
 };
 
 struct NonSquareExplanation {

@@ -176,7 +176,6 @@ void add_numeric(reports::Analysis& a, const manipulators::Chain& chain,
     if (set)
       for (const symbolic::SingularComponent& c : set->components) {
         numeric::FamilyEquations f;
-        f.codimension = c.codimension;
         for (const GiNaC::ex& e : c.equations)
           f.equations.push_back(symbolic::to_numeric_polynomial(e, ring, chain));
         families.push_back(std::move(f));
