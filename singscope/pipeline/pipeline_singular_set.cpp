@@ -217,8 +217,8 @@ reports::GenericityReport whole_arm_entry(const symbolic::SingularSet& set,
         " families (the others have no exact witness)";
     if (!set.complete)
       g.method =
-          "the singular-set decomposition is incomplete (work limit), so no family count decides "
-          "genericity";
+          "the singular-set decomposition is incomplete (a work limit, or a bound on its input: "
+          "its method says which), so no family count decides genericity";
     else if (!proof)
       g.method = witnesses + "; transversality at every point was not tried (" +
                  set.transversality_skipped + "), so genericity is not claimed";

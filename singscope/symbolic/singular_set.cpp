@@ -1930,10 +1930,15 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
   }
 
   // The rest, away from the common factors: a factorising Groebner decomposition of
-  // <minors, circles, 1 - z g>.
+  // <minors, circles, 1 - z g>, when the minors are small enough to try.
   std::size_t raw_pieces = 0, dropped = 0;
   std::optional<ChartFamilies> in_charts;
   const std::size_t common_families = out.components.size();
+  std::size_t minor_terms = 0;
+  for (const ex& m : minors) minor_terms += static_cast<std::size_t>(term_count(m));
+  // (For a square J the rest is empty: det J is the product of its factors.)
+  const bool too_large = out.rows != out.cols && minor_terms > options.max_decomposition_terms;
+  if (too_large) out.complete = false;
   try {
     const auto in_trig_ring = [&] {
       std::vector<symbol> vars = v.all;
@@ -2074,7 +2079,9 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
     // passes a tenth of the stage's coefficient limit, the half-angle charts take over with the
     // rest (the trig ring needs 1-28 MB for the iiwa, youBot, Gen3, xArm7 and Panda; 1000 MB did
     // not suffice for Baxter, Sawyer or YuMi, whose charts need a fraction of that).
-    if (std::abs(out.rows - out.cols) + 1 != 2) {
+    if (too_large) {
+      // not attempted: said in `method`
+    } else if (std::abs(out.rows - out.cols) + 1 != 2) {
       in_trig_ring();
     } else {
       std::optional<GroebnerWorkLimit> trig_limit;
@@ -2143,9 +2150,15 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
       "), their common factors by half-angle "
       "factorisation (" +
       count_text(common.factors.size(), "codimension-one family", "codimension-one families") +
-      "), the rest by a factorising Groebner decomposition " +
-      (in_charts
-           ? "in half-angle charts (the trig ring's passed a tenth of the coefficient limit; " +
+      "), the rest " +
+      (too_large
+           ? "not decomposed: the minors have " + std::to_string(minor_terms) +
+                 " terms in all, more than the " + std::to_string(options.max_decomposition_terms) +
+                 " up to which the decomposition is attempted (a bound on the input, the same on "
+                 "every machine), so more families may exist"
+       : in_charts
+           ? "by a factorising Groebner decomposition in half-angle charts (the trig ring's passed "
+             "a tenth of the coefficient limit; " +
                  std::to_string(in_charts->charts) +
                  " charts: all joints in tan(q/2), or one or two at pi; " +
                  count_text(in_charts->pieces, "piece", "pieces") + ", " +
@@ -2155,7 +2168,8 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
                  std::to_string(in_charts->hypersurfaces) +
                  " mapped back to (cos, sin) as hypersurfaces at fixed angles, the rest by "
                  "elimination)"
-           : "in the trig ring saturated by those factors (" +
+           : "by a factorising Groebner decomposition in the trig ring saturated by those "
+             "factors (" +
                  count_text(raw_pieces, "piece", "pieces") + ", " + std::to_string(dropped) +
                  " pieces of codimension above the Eagon-Northcott bound or inside others "
                  "dropped)") +

@@ -160,6 +160,14 @@ struct SingularSetOptions {
   /// a few bases of a general 5- or 7-joint arm explode in their coefficients long before the
   /// count runs out. The catalogue's redundant arms use a small fraction of it (BENCHMARKS.md).
   std::uint64_t max_coefficient_bytes = 1'000'000'000;
+  /// Most terms the maximal minors may have in all (ring normal forms) for the decomposition
+  /// away from their common factors to be attempted; above it that decomposition is skipped and
+  /// the set is incomplete (the common factors' families are still given). A bound on the input,
+  /// the same on every machine, for arms whose decomposition would only run into
+  /// max_coefficient_bytes: the catalogue's redundant arms have 16-876 terms (the YuMi the most,
+  /// decomposed in half-angle charts); a general 7R has 4 347, whose main chart the Singular
+  /// program decomposes in about a minute, far past that limit (BENCHMARKS.md).
+  std::size_t max_decomposition_terms = 2000;
   Deadline deadline;
   unsigned seed = 1;  ///< for the random slices of the witness search
   /// Per joint [lo, hi] (radians, compared modulo 2 pi, or lengths): each family is tested for a

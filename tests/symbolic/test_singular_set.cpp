@@ -1350,6 +1350,34 @@ BOOST_AUTO_TEST_CASE(budget_gives_incomplete) {
   BOOST_TEST(set.groebner_bases <= 5);
 }
 
+BOOST_AUTO_TEST_CASE(minors_above_the_term_bound_are_not_decomposed) {
+  // The iiwa's seven minors have 16 terms in all: with a bound of 15 the decomposition is not
+  // attempted (incomplete, said with the count; only the common factors' families, which need no
+  // decomposition); with 16 it is, and complete.
+  const manipulators::Chain chain = manipulators::parse_dh(iiwa, "iiwa.yaml");
+  symbolic::TrigRing ring(chain);
+  symbolic::Kinematics kin(chain, ring);
+  const auto rows = symbolic::resolve_task(chain, symbolic::geometric_jacobian(kin, 0));
+  symbolic::SingularSetOptions options = decomposition_options(chain);
+  options.max_decomposition_terms = 15;
+  const auto skipped = symbolic::singular_set(symbolic::minors_jacobian(kin, rows), ring, options);
+  BOOST_TEST(!skipped.complete);
+  BOOST_TEST(skipped.method.find("not decomposed: the minors have 16 terms in all, more than the "
+                                 "15 up to which") != std::string::npos,
+             skipped.method);
+  for (const auto& c : skipped.components) BOOST_TEST(c.codimension_one);
+  options.max_decomposition_terms = 16;
+  const auto whole = symbolic::singular_set(symbolic::minors_jacobian(kin, rows), ring, options);
+  BOOST_TEST(whole.complete);
+  BOOST_TEST(!whole.components.empty());
+  BOOST_TEST(whole.method.find("not decomposed") == std::string::npos);
+  BOOST_TEST(skipped.groebner_bases < whole.groebner_bases);
+  const auto codimension_one = std::count_if(whole.components.begin(), whole.components.end(),
+                                             [](const auto& c) { return c.codimension_one; });
+  BOOST_TEST(skipped.components.size() == static_cast<std::size_t>(codimension_one));
+  BOOST_TEST(whole.components.size() > skipped.components.size());
+}
+
 BOOST_AUTO_TEST_CASE(deadline_is_a_limit_error) {
   manipulators::Chain chain = manipulators::parse_dh(iiwa, "iiwa.yaml");
   symbolic::TrigRing ring(chain);
