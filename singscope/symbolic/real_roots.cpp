@@ -42,10 +42,7 @@ struct Q {
   Q() { fmpq_init(v); }
   explicit Q(const GiNaC::numeric& n) {
     fmpq_init(v);
-    const std::string text = manipulators::to_expression_string(n);
-    if (fmpq_set_str(v, text.c_str(), 10) != 0)
-      throw std::logic_error("real_roots: cannot read " + text);
-    fmpq_canonicalise(v);
+    detail::to_fmpq(v, n);  // GiNaC's rationals are canonical: coprime, positive denominator
   }
   ~Q() { fmpq_clear(v); }
   Q(const Q&) = delete;
@@ -136,10 +133,8 @@ int variations(const std::vector<QPoly>& sequence, const fmpq_t a) {
 }
 
 int sign_at(const fmpz_poly_t p, const fmpq_t a) {
-  QPoly q;
-  fmpq_poly_set_fmpz_poly(q.v, p);
   Q value;
-  fmpq_poly_evaluate_fmpq(value.v, q.v, a);
+  fmpz_poly_evaluate_fmpq(value.v, p, a);
   return fmpq_sgn(value.v);
 }
 
@@ -254,22 +249,25 @@ RealRoot refine_real_root(const GiNaC::ex& p, const GiNaC::symbol& x, RealRoot r
   ZPoly poly, free;
   to_fmpz_poly(poly.v, p, x);
   square_free_part(free.v, poly.v);
-  Q lower(root.lower), upper(root.upper);
+  Q lower(root.lower), upper(root.upper), limit(width), gap, middle;
   const int s_lower = sign_at(free.v, lower.v);
   if (s_lower == 0) return RealRoot{root.lower, root.lower};
   if (sign_at(free.v, upper.v) == 0) return RealRoot{root.upper, root.upper};
-  while (root.upper - root.lower > width) {
-    const GiNaC::numeric m = (root.lower + root.upper) / 2;
-    Q qm(m);
-    const int sm = sign_at(free.v, qm.v);
-    if (sm == 0) return RealRoot{m, m};
-    if (sm == s_lower) {
-      root.lower = m;
-    } else {
-      root.upper = m;
+  // Bisection in FLINT's rationals (the same exact midpoints as in GiNaC's, without converting
+  // each one).
+  for (;;) {
+    fmpq_sub(gap.v, upper.v, lower.v);
+    if (fmpq_cmp(gap.v, limit.v) <= 0) break;
+    fmpq_add(middle.v, lower.v, upper.v);
+    fmpq_div_2exp(middle.v, middle.v, 1);
+    const int sm = sign_at(free.v, middle.v);
+    if (sm == 0) {
+      const GiNaC::numeric m = detail::from_fmpq(middle.v);
+      return RealRoot{m, m};
     }
+    fmpq_swap(sm == s_lower ? lower.v : upper.v, middle.v);
   }
-  return root;
+  return RealRoot{detail::from_fmpq(lower.v), detail::from_fmpq(upper.v)};
 }
 
 std::string to_decimal(const GiNaC::numeric& value, int digits) {
