@@ -1,5 +1,7 @@
 #include "singscope/symbolic/kinematics.hpp"
 
+#include <algorithm>
+
 #include "singscope/manipulators/symbols.hpp"
 
 namespace singscope::symbolic {
@@ -174,13 +176,17 @@ manipulators::Vec3 Kinematics::axis_direction(const Transform& axis_pose, int jo
 }
 
 Transform Kinematics::relative(int from, int to) const {
-  Transform t = Transform::identity();
-  if (to >= from) {
-    for (int k = from; k < to; ++k) t = compose(t, links_[static_cast<std::size_t>(k)], ring_);
-    return t;
-  }
-  for (int k = to; k < from; ++k) t = compose(t, links_[static_cast<std::size_t>(k)], ring_);
-  return inverse(t, ring_);
+  const int low = std::min(from, to), high = std::max(from, to);
+  if (low == high) return Transform::identity();
+  if (products_.empty()) products_.resize(links_.size());
+  // The same compositions, in the same order, as composing link by link from the identity.
+  std::vector<Transform>& row = products_[static_cast<std::size_t>(low)];
+  if (row.empty())
+    row.push_back(compose(Transform::identity(), links_[static_cast<std::size_t>(low)], ring_));
+  while (static_cast<int>(row.size()) < high - low)
+    row.push_back(compose(row.back(), links_[static_cast<std::size_t>(low) + row.size()], ring_));
+  const Transform& t = row[static_cast<std::size_t>(high - low - 1)];
+  return to > from ? t : inverse(t, ring_);
 }
 
 }  // namespace singscope::symbolic

@@ -45,7 +45,9 @@ class Kinematics {
   /// Joint j's axis direction given the pose of axis_frame(j) in some frame K (result in K):
   /// the z column for DH joints, R k otherwise.
   manipulators::Vec3 axis_direction(const Transform& axis_pose, int joint) const;
-  /// Pose of frame `to` expressed in frame `from` (either may be 0 ... end_frame()).
+  /// Pose of frame `to` expressed in frame `from` (either may be 0 ... end_frame()). Products
+  /// A_from ... A_k are kept, so each is composed once however often it is asked for (not
+  /// thread-safe, like the GiNaC expressions it holds).
   Transform relative(int from, int to) const;
   /// Pose of the last frame (or tool) in the base frame.
   Transform forward() const { return relative(0, end_frame()); }
@@ -56,6 +58,8 @@ class Kinematics {
   const manipulators::Chain& chain_;
   TrigRing& ring_;
   std::vector<Transform> links_;  ///< A_1 ... A_n (+ tool)
+  /// products_[from][k] = A_(from+1) ... A_(from+k+1), filled on demand.
+  mutable std::vector<std::vector<Transform>> products_;
 };
 
 /// Composition a * b (apply b, then a), entries in normal form.
