@@ -152,6 +152,25 @@ void jacobian_batch(const CompiledChain& chain, const double* q, double* jac) {
   }
 }
 
+bool evaluate_batch_variant(BatchVariant variant, const CompiledChain& chain, const double* q,
+                            BatchSingularValues& out) {
+  __builtin_cpu_init();
+  switch (variant) {
+    case BatchVariant::avx512:
+      if (!__builtin_cpu_supports("avx512f")) return false;
+      evaluate_avx512(chain, q, out);
+      return true;
+    case BatchVariant::avx2:
+      if (!__builtin_cpu_supports("avx2")) return false;
+      evaluate_avx2(chain, q, out);
+      return true;
+    case BatchVariant::baseline:
+      evaluate_baseline(chain, q, out);
+      return true;
+  }
+  return false;
+}
+
 const char* batch_instruction_set() {
   switch (isa()) {
     case Isa::avx512:

@@ -1,7 +1,7 @@
 // The sampler's hot loop: J(q) and its singular values for batch_width configurations at once,
 // one configuration per SIMD lane, compiled for AVX-512, AVX2 and baseline x86-64 and chosen at
-// run time. Results are bit-identical across these (no fused multiply-add: ISO C++ mode keeps
-// -ffp-contract=off; sin/cos are our own, sqrt and division are correctly rounded).
+// run time. Results are bit-identical across these (no fused multiply-add: the library is built
+// with -ffp-contract=off; sin/cos are our own, sqrt and division are correctly rounded).
 #pragma once
 
 #include "singscope/numeric/chain_evaluator.hpp"
@@ -29,5 +29,12 @@ void jacobian_batch(const CompiledChain& chain, const double* q, double* jac);
 
 /// "avx512", "avx2" or "baseline": the variant evaluate_batch() runs on this machine.
 const char* batch_instruction_set();
+
+/// The compiled variants of evaluate_batch(), for tests that check they give the same bits.
+enum class BatchVariant { avx512, avx2, baseline };
+
+/// evaluate_batch() on the given variant; false (out untouched) when this CPU cannot run it.
+bool evaluate_batch_variant(BatchVariant variant, const CompiledChain& chain, const double* q,
+                            BatchSingularValues& out);
 
 }  // namespace singscope::numeric::detail

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "singscope/numeric/batch_kernel.hpp"
@@ -140,6 +141,37 @@ BOOST_AUTO_TEST_CASE(batch_singular_values_match_scalar) {
       BOOST_TEST(std::fabs(out.manipulability[l] - s.prod()) <= 1e-13 * std::pow(s(0), s.size()));
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(batch_variants_give_the_same_bits) {
+  // The AVX-512, AVX2 and baseline builds of the batch kernel run the same operations in the same
+  // order; a contracted multiply-add in one of them (AVX-512 has FMA) would change the bits.
+  namespace sd = sn::detail;
+  std::mt19937_64 rng(24);
+  constexpr int w = sd::batch_width;
+  int compared = 0;
+  for (const NumericChain& arm : singscope::test_arms::all()) {
+    const sn::CompiledChain c = sn::compile(arm);
+    const int n = c.joint_count();
+    std::vector<double> lanes(static_cast<std::size_t>(n) * w);
+    for (int batch = 0; batch < 32; ++batch) {
+      for (int l = 0; l < w; ++l)
+        for (int i = 0; i < n; ++i)
+          lanes[i * w + l] =
+              std::uniform_real_distribution<double>(arm.joints[i].lo, arm.joints[i].hi)(rng);
+      if (n >= 5) lanes[4 * w + batch % w] = 1e-9;  // a lane near a wrist singularity
+      sd::BatchSingularValues base, other;
+      BOOST_TEST_REQUIRE(
+          sd::evaluate_batch_variant(sd::BatchVariant::baseline, c, lanes.data(), base));
+      for (const auto v : {sd::BatchVariant::avx2, sd::BatchVariant::avx512}) {
+        if (!sd::evaluate_batch_variant(v, c, lanes.data(), other)) continue;
+        ++compared;
+        BOOST_TEST_INFO(arm.name << " batch " << batch << " variant " << static_cast<int>(v));
+        BOOST_TEST(std::memcmp(&base, &other, sizeof base) == 0);
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE("variants compared with the baseline: " << compared << " batches");
 }
 
 BOOST_AUTO_TEST_CASE(singular_vectors_satisfy_their_equations) {
