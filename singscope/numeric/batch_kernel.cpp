@@ -44,9 +44,9 @@ SINGSCOPE_INLINE void evaluate_sized(const CompiledChain& c, const double* q,
     length = n;
     count = m;
   }
-  hestenes_kernel(a, length, count, static_cast<V*>(nullptr));
-  V norms[6]{};
-  column_norms(a, length, count, norms);
+  V norms[6];
+  hestenes_kernel(a, length, count, static_cast<V*>(nullptr), norms);
+  for (int k = 0; k < count; ++k) norms[k] = vsqrt(norms[k]);
   V lo = norms[0], hi = norms[0], prod = norms[0];
   for (int k = 1; k < count; ++k) {
     lo = vmin(lo, norms[k]);

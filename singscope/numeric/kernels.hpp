@@ -169,62 +169,131 @@ SINGSCOPE_INLINE void jacobian_kernel(const CompiledChain& c, const V* ct, const
   }
 }
 
-/// One-sided (Hestenes) Jacobi on the columns of A (`length` x `count`, column-major, count <=
-/// length): cyclic sweeps of plane rotations making every column pair orthogonal; afterwards the
-/// column norms are the singular values of A (Demmel & Veselic 1992: high relative accuracy;
-/// backward error O(epsilon) |A| in any case). Per pair: alpha = |a_p|^2, beta = |a_q|^2,
-/// gamma = a_p . a_q, zeta = (beta - alpha) / (2 gamma), t = sign(zeta) / (|zeta| + sqrt(1 +
-/// zeta^2)), c = 1 / sqrt(1 + t^2), s = c t (Rutishauser's rotation, evaluated without forming
-/// zeta); a pair already orthogonal to working precision (gamma^2 <= tol^2 alpha beta) gets the
-/// exact identity (c = 1, s = 0), so the result of one lane does not depend on the others.
-/// Entries must be of moderate size (|a| < 1e75) so that squares of squared norms stay finite.
-/// If v is not null, the rotations are accumulated into v (count x count, column-major, which the
-/// caller initialises, normally to the identity). Returns the number of sweeps.
+/// x . y over n >= 1 entries, the products added in pairs: ((x0 y0 + x1 y1) + (x2 y2 + x3 y3)) +
+/// ..., half the chain of dependent additions of a running sum.
 template <class V>
-SINGSCOPE_INLINE int hestenes_kernel(V* a, int length, int count, V* v) {
+SINGSCOPE_INLINE V pair_dot(const V* x, const V* y, int n) {
+  if (n == 1) return x[0] * y[0];
+  V s = x[0] * y[0] + x[1] * y[1];
+  int r = 2;
+  for (; r + 1 < n; r += 2) s = s + (x[r] * y[r] + x[r + 1] * y[r + 1]);
+  if (r < n) s = s + x[r] * y[r];
+  return s;
+}
+
+/// Pair `slot` of round `round` of the round-robin ordering of `players` (even) columns (the
+/// circle method: column 0 fixed, the others in a ring turning by one place a round, slot i pairs
+/// ring places i and players - 1 - i): every pair once in players - 1 rounds, the pairs of a round
+/// disjoint; p < q.
+SINGSCOPE_INLINE void round_robin_pair(int round, int slot, int players, int& p, int& q) {
+  const int ring = players - 1;
+  const auto place = [&](int i) { return i == 0 ? 0 : 1 + (i - 1 - round % ring + ring) % ring; };
+  p = place(slot);
+  q = place(players - 1 - slot);
+  if (p > q) {
+    const int t = p;
+    p = q;
+    q = t;
+  }
+}
+
+/// One-sided (Hestenes) Jacobi on the columns of A (`length` x `count`, column-major, count <=
+/// length): sweeps of plane rotations making every column pair orthogonal; afterwards the column
+/// norms are the singular values of A (Demmel & Veselic 1992: high relative accuracy; backward
+/// error O(epsilon) |A| in any case). A sweep visits the pairs in the round-robin ordering
+/// (round_robin_pair; a bye for odd count): the pairs of a round share no column, so their
+/// rotations are independent and run side by side (the cyclic row ordering chains every pair to
+/// the one before), and it needs fewer sweeps here (PUMA 560: most batches of 8 take 5 sweeps with
+/// rotations instead of 6). Per pair: alpha = |a_p|^2, beta = |a_q|^2, gamma = a_p . a_q,
+/// zeta = (beta - alpha) / (2 gamma), t = sign(zeta) / (|zeta| + sqrt(1 + zeta^2)), c = 1 /
+/// sqrt(1 + t^2), s = c t (Rutishauser's rotation, evaluated without forming zeta); a pair already
+/// orthogonal to working precision (gamma^2 <= tol^2 alpha beta) gets the exact identity (c = 1,
+/// s = 0), so the result of one lane does not depend on the others, nor on which pairs of a round
+/// are skipped together. The squared norms are kept in norm2 (count entries; each recomputed by
+/// pair_dot from its column after the column changes, so on return norm2[p] = |a_p|^2 exactly as
+/// pair_dot gives it). Entries must be of moderate size (|a| < 1e75) so that squares of squared
+/// norms stay finite. If v is not null, the rotations are accumulated into v (count x count,
+/// column-major, which the caller initialises, normally to the identity). Returns the number of
+/// sweeps that rotated.
+template <class V>
+SINGSCOPE_INLINE int hestenes_kernel(V* a, int length, int count, V* v, V* norm2) {
   const double tol =
       thresholds::jacobi_orthogonality_factor * length * std::numeric_limits<double>::epsilon();
   const V one = broadcast_as(a[0], 1.0), zero = broadcast_as(a[0], 0.0);
+  for (int p = 0; p < count; ++p) norm2[p] = pair_dot(a + p * length, a + p * length, length);
+  const int players = count + count % 2;
+  constexpr int group = 4;  // pairs of a round whose rotations are computed before any is applied
   int sweep = 0;
   for (; sweep < thresholds::jacobi_max_sweeps; ++sweep) {
     bool rotated = false;
-    for (int p = 0; p < count - 1; ++p) {
-      for (int qc = p + 1; qc < count; ++qc) {
-        V* ap = a + p * length;
-        V* aq = a + qc * length;
-        V alpha = zero, beta = zero, gamma = zero;
-        for (int r = 0; r < length; ++r) {
-          alpha = alpha + ap[r] * ap[r];
-          beta = beta + aq[r] * aq[r];
-          gamma = gamma + ap[r] * aq[r];
+    for (int round = 0; round < players - 1; ++round) {
+      for (int first = 0; first < players / 2; first += group) {
+        const int slots = players / 2 - first < group ? players / 2 - first : group;
+        int ps[group], qs[group];
+        V cs[group], ss[group];
+        bool any = false;
+        for (int k = 0; k < slots; ++k) {
+          int p, q;
+          round_robin_pair(round, first + k, players, p, q);
+          ps[k] = p;
+          qs[k] = q;
+          if (q >= count) continue;  // the bye
+          const V alpha = norm2[p], beta = norm2[q];
+          const V gamma = pair_dot(a + p * length, a + q * length, length);
+          // Rotate when gamma^2 > tol^2 alpha beta (no square roots for the test).
+          const V gamma2 = gamma * gamma;
+          const V bound2 = (tol * tol) * alpha * beta;
+          // t = num / den = sign(beta - alpha) 2 gamma / (|beta - alpha| + sqrt((beta - alpha)^2 +
+          // 4 gamma^2)), the smaller root of t^2 + 2 zeta t - 1 = 0; then c = den / h, s = num / h
+          // with h = sqrt(den^2 + num^2): two square roots and one division per pair.
+          const V diff = beta - alpha;
+          const V root = vsqrt(diff * diff + 4.0 * gamma2);
+          const V den = vabs(diff) + root;
+          const V num = vcopysign(one, diff) * (2.0 * gamma);
+          const V inv = one / vsqrt(den * den + num * num);
+          cs[k] = select_gt(gamma2, bound2, den * inv, one);
+          ss[k] = select_gt(gamma2, bound2, num * inv, zero);
+          any |= any_gt(gamma2, bound2);
         }
-        // Rotate when gamma^2 > tol^2 alpha beta (no square roots for the test).
-        const V gamma2 = gamma * gamma;
-        const V bound2 = (tol * tol) * alpha * beta;
-        if (!any_gt(gamma2, bound2)) continue;
+        if (!any) continue;
         rotated = true;
-        // t = num / den = sign(beta - alpha) 2 gamma / (|beta - alpha| + sqrt((beta - alpha)^2 +
-        // 4 gamma^2)), the smaller root of t^2 + 2 zeta t - 1 = 0; then c = den / h, s = num / h
-        // with h = sqrt(den^2 + num^2): two square roots and one division per pair.
-        const V diff = beta - alpha;
-        const V root = vsqrt(diff * diff + 4.0 * gamma2);
-        const V den = vabs(diff) + root;
-        const V num = vcopysign(one, diff) * (2.0 * gamma);
-        const V inv = one / vsqrt(den * den + num * num);
-        const V c = select_gt(gamma2, bound2, den * inv, one);
-        const V s = select_gt(gamma2, bound2, num * inv, zero);
-        for (int r = 0; r < length; ++r) {
-          const V x = ap[r], y = aq[r];
-          ap[r] = c * x - s * y;
-          aq[r] = s * x + c * y;
-        }
-        if (v != nullptr) {
-          V* vp = v + p * count;
-          V* vq = v + qc * count;
-          for (int r = 0; r < count; ++r) {
-            const V x = vp[r], y = vq[r];
-            vp[r] = c * x - s * y;
-            vq[r] = s * x + c * y;
+        for (int k = 0; k < slots; ++k) {
+          if (qs[k] >= count) continue;
+          const V c = cs[k], s = ss[k];
+          V* ap = a + ps[k] * length;
+          V* aq = a + qs[k] * length;
+          // The new squared norms as pair_dot() adds them (zero + first pair is the pair: >= 0).
+          V np = zero, nq = zero;
+          int r = 0;
+          for (; r + 1 < length; r += 2) {
+            const V x0 = ap[r], y0 = aq[r], x1 = ap[r + 1], y1 = aq[r + 1];
+            const V u0 = c * x0 - s * y0, w0 = s * x0 + c * y0;
+            const V u1 = c * x1 - s * y1, w1 = s * x1 + c * y1;
+            ap[r] = u0;
+            aq[r] = w0;
+            ap[r + 1] = u1;
+            aq[r + 1] = w1;
+            np = np + (u0 * u0 + u1 * u1);
+            nq = nq + (w0 * w0 + w1 * w1);
+          }
+          if (r < length) {
+            const V x = ap[r], y = aq[r];
+            const V u = c * x - s * y, w = s * x + c * y;
+            ap[r] = u;
+            aq[r] = w;
+            np = np + u * u;
+            nq = nq + w * w;
+          }
+          norm2[ps[k]] = np;
+          norm2[qs[k]] = nq;
+          if (v != nullptr) {
+            V* vp = v + ps[k] * count;
+            V* vq = v + qs[k] * count;
+            for (int i = 0; i < count; ++i) {
+              const V x = vp[i], y = vq[i];
+              vp[i] = c * x - s * y;
+              vq[i] = s * x + c * y;
+            }
           }
         }
       }
@@ -232,16 +301,6 @@ SINGSCOPE_INLINE int hestenes_kernel(V* a, int length, int count, V* v) {
     if (!rotated) break;
   }
   return sweep;
-}
-
-/// Column norms of a (`length` x `count`), i.e. the singular values after hestenes_kernel().
-template <class V>
-SINGSCOPE_INLINE void column_norms(const V* a, int length, int count, V* norms) {
-  for (int p = 0; p < count; ++p) {
-    V s = broadcast_as(a[0], 0.0);
-    for (int r = 0; r < length; ++r) s = s + a[p * length + r] * a[p * length + r];
-    norms[p] = vsqrt(s);
-  }
 }
 
 }  // namespace singscope::numeric::detail

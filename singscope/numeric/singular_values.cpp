@@ -34,8 +34,9 @@ Orthogonalised orthogonalise(const Eigen::Ref<const Eigen::MatrixXd>& j, bool wi
   }
   o.norms.resize(o.count);
   if (o.count == 0) return o;
-  detail::hestenes_kernel(o.a.data(), o.length, o.count, with_vectors ? o.v.data() : nullptr);
-  detail::column_norms(o.a.data(), o.length, o.count, o.norms.data());
+  detail::hestenes_kernel(o.a.data(), o.length, o.count, with_vectors ? o.v.data() : nullptr,
+                          o.norms.data());
+  for (double& x : o.norms) x = std::sqrt(x);
   return o;
 }
 

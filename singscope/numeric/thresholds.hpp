@@ -58,7 +58,8 @@ inline constexpr double witness_merge_distance = 1e-6;
 /// epsilon * |a_p| |a_q| (length = rows of the orthogonalised matrix).
 inline constexpr double jacobi_orthogonality_factor = 1.0;
 
-/// One-sided Jacobi gives up after this many sweeps (6x6 Jacobians need 5 to 8).
+/// One-sided Jacobi gives up after this many sweeps (6x6 Jacobians need 4 to 7, the last finding
+/// every pair orthogonal).
 inline constexpr int jacobi_max_sweeps = 40;
 
 }  // namespace singscope::numeric::thresholds
