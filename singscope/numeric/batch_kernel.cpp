@@ -44,9 +44,9 @@ SINGSCOPE_INLINE void evaluate_sized(const CompiledChain& c, const double* q,
     length = n;
     count = m;
   }
-  hestenes_kernel(a, length, count, static_cast<V*>(nullptr));
-  V norms[6]{};
-  column_norms(a, length, count, norms);
+  V norms[6];
+  hestenes_kernel(a, length, count, static_cast<V*>(nullptr), norms);
+  for (int k = 0; k < count; ++k) norms[k] = vsqrt(norms[k]);
   V lo = norms[0], hi = norms[0], prod = norms[0];
   for (int k = 1; k < count; ++k) {
     lo = vmin(lo, norms[k]);
@@ -150,6 +150,25 @@ void jacobian_batch(const CompiledChain& chain, const double* q, double* jac) {
       jacobian_baseline(chain, q, jac);
       return;
   }
+}
+
+bool evaluate_batch_variant(BatchVariant variant, const CompiledChain& chain, const double* q,
+                            BatchSingularValues& out) {
+  __builtin_cpu_init();
+  switch (variant) {
+    case BatchVariant::avx512:
+      if (!__builtin_cpu_supports("avx512f")) return false;
+      evaluate_avx512(chain, q, out);
+      return true;
+    case BatchVariant::avx2:
+      if (!__builtin_cpu_supports("avx2")) return false;
+      evaluate_avx2(chain, q, out);
+      return true;
+    case BatchVariant::baseline:
+      evaluate_baseline(chain, q, out);
+      return true;
+  }
+  return false;
 }
 
 const char* batch_instruction_set() {
