@@ -180,7 +180,9 @@ int run_path(const RobotOptions& robot, const PathOptions& o) {
         "largest of its equations' first-order distances (a first-order lower bound)",
         det.rows.size(), chain.size(), set.rank, functions.size(),
         unreal ? fmt::format(", leaving out {} proved to have no real point", unreal) : "",
-        set.complete ? "" : "; the decomposition stopped at its work limit: there may be more",
+        set.complete
+            ? ""
+            : "; the decomposition stopped at a work limit or a size bound: there may be more",
         several);
   }
   const numeric::CompiledChain compiled = numeric::compile(manipulators::to_numeric(chain, rows));

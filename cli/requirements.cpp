@@ -46,8 +46,8 @@ void judge_families_within_limits(const reports::SingularSetReport& s, Requireme
   if (!s.complete) {
     r.holds = false;
     r.reasons.push_back(
-        "the singular set is incomplete (a work limit stopped it), so families inside the limits "
-        "may be missing");
+        "the singular set is incomplete (a work limit or a size bound stopped it), so families "
+        "inside the limits may be missing");
   }
   std::size_t missing = 0;
   for (std::size_t i = 0; i < s.components.size(); ++i) {

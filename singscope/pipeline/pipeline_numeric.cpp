@@ -213,8 +213,8 @@ void add_numeric(reports::Analysis& a, const manipulators::Chain& chain,
     if (set != nullptr && !set->complete)
       r.notes.push_back(std::to_string(r.unexplained_near_singular) +
                         " near-singular samples lie near no family found: the singular-set "
-                        "decomposition stopped at its work limit, so families are missing and "
-                        "agreement is not established");
+                        "decomposition stopped at a work limit or a size bound, so families are "
+                        "missing and agreement is not established");
     else
       r.notes.push_back(std::to_string(r.unexplained_near_singular) +
                         " near-singular samples lie near no singularity function: the factor list "

@@ -201,7 +201,7 @@ struct SingularComponentReport {
 /// {q : rank J(q) < min(rows, columns)} for a non-square J, as families (docs/singular-set.md).
 struct SingularSetReport {
   int rank = 0;          ///< the full rank min(rows, columns)
-  bool complete = true;  ///< false: a work limit stopped the decomposition (more may exist)
+  bool complete = true;  ///< false: a work limit or a size bound stopped the decomposition
   std::string method;
   std::vector<SingularComponentReport> components;
   bool operator==(const SingularSetReport&) const = default;

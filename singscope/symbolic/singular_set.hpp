@@ -131,7 +131,7 @@ struct SingularSet {
   int rows = 0, cols = 0;
   int rank = 0;             ///< full rank min(rows, cols)
   bool degenerate = false;  ///< every maximal minor is identically zero
-  bool complete = true;     ///< false when the work budget stopped the decomposition
+  bool complete = true;     ///< false when a work limit or max_decomposition_terms stopped it
   std::string method;       ///< what was done (and, if incomplete, where it stopped)
   std::vector<SingularComponent> components;  ///< codimension-one families first
   int groebner_bases = 0;                     ///< work spent, in Groebner bases

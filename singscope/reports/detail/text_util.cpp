@@ -204,7 +204,8 @@ std::string singular_set_summary(const SingularSetReport& s) {
          std::to_string(s.components.size()) +
          (s.components.size() == 1 ? " family" : " families") +
          (s.complete ? ", the complete list."
-                     : "; the list may be incomplete (a work limit stopped the decomposition).");
+                     : "; the list may be incomplete (a work limit or a size bound stopped the "
+                       "decomposition; its method says which).");
 }
 
 std::string verdict_phrase(VerdictKind verdict) {
