@@ -237,6 +237,8 @@ BOOST_AUTO_TEST_CASE(batch_variants_give_the_same_bits) {
     }
   }
   BOOST_TEST_MESSAGE("variants compared with the baseline: " << compared << " batches");
+  // A CPU with neither AVX2 nor AVX-512 has no other variant to compare: said, not hidden.
+  BOOST_WARN_MESSAGE(compared > 0, "this CPU runs only the baseline variant: nothing compared");
 }
 
 BOOST_AUTO_TEST_CASE(singular_vectors_satisfy_their_equations) {

@@ -67,6 +67,27 @@ BOOST_AUTO_TEST_CASE(rational_and_irrational_roots) {
              numeric(2, 3));
 }
 
+BOOST_AUTO_TEST_CASE(refinement_of_negative_roots_and_roots_on_a_midpoint) {
+  // -sqrt(3) with its big negative bisection ends, to 1e-45: the bracket holds the root (its ends'
+  // squares straddle 3) and is as narrow as asked.
+  const ex p = x * x - 3;
+  const auto roots = isolate_real_roots(p, x);
+  BOOST_REQUIRE(roots.size() == 2u);
+  const numeric width = numeric(1, 10).power(45);
+  const auto r = refine_real_root(p, x, roots[0], width);
+  BOOST_TEST(r.upper - r.lower <= width);
+  BOOST_TEST(r.lower < r.upper);
+  BOOST_TEST(r.lower * r.lower > 3);
+  BOOST_TEST(r.upper * r.upper < 3);
+  BOOST_TEST(to_decimal(r.upper, 30) == "-1.73205080756887729352744634151");
+  // A root that a bisection step lands on exactly: 3/8 in (0, 1), reached at the third midpoint;
+  // the result is that exact root, not a bracket around it.
+  const ex q = (8 * x - 3) * (x - 5);
+  const auto exact = refine_real_root(q, x, RealRoot{0, 1}, width);
+  BOOST_TEST(exact.exact());
+  BOOST_TEST(exact.lower == numeric(3, 8));
+}
+
 BOOST_AUTO_TEST_CASE(repeated_roots_count_once) {
   const ex p = GiNaC::pow(x - 1, 3) * (x * x - 2) * GiNaC::pow(x + numeric(1, 2), 2);
   BOOST_TEST(count_real_roots(p, x) == 4);

@@ -2,6 +2,7 @@
 
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace singscope::symbolic::detail {
@@ -10,6 +11,12 @@ namespace {
 
 /// Numbers below this magnitude go through a machine word instead of decimal text.
 const GiNaC::numeric small_limit(std::numeric_limits<long>::max() / 2);
+
+std::string to_text(const GiNaC::numeric& n) {
+  std::ostringstream text;
+  text << n;
+  return text.str();
+}
 
 void set_from_text(fmpz_t out, const GiNaC::numeric& integer) {
   std::ostringstream text;
@@ -20,6 +27,7 @@ void set_from_text(fmpz_t out, const GiNaC::numeric& integer) {
 }  // namespace
 
 void to_fmpz(fmpz_t out, const GiNaC::numeric& n) {
+  if (!n.is_integer()) throw std::invalid_argument("to_fmpz: " + to_text(n) + " is not an integer");
   if (GiNaC::abs(n) < small_limit)
     fmpz_set_si(out, n.to_long());
   else
@@ -27,6 +35,7 @@ void to_fmpz(fmpz_t out, const GiNaC::numeric& n) {
 }
 
 void to_fmpq(fmpq_t out, const GiNaC::numeric& n) {
+  if (!n.is_rational()) throw std::invalid_argument("to_fmpq: " + to_text(n) + " is not rational");
   const GiNaC::numeric p = n.numer(), q = n.denom();
   if (GiNaC::abs(p) < small_limit && q < small_limit) {
     fmpq_set_si(out, p.to_long(), static_cast<ulong>(q.to_long()));
