@@ -65,7 +65,7 @@ for n in 2 3 4 5 6 7 8; do
   if [ -s "$work/r$n.json" ]; then
     o=$(outcome "$work/r$n.json")
   else
-    o="exit without a report: $(tail -c 160 "$work/stderr" | tr '\n' ' ')"
+    o="no report: $(grep -m1 -o 'error: [^:]*' "$work/stderr" || echo 'no message')"
   fi
   echo "| random ${n}R (\`random_arm.py $n\`), \`analyze --no-numeric\` | $t s | $o |"
 done
