@@ -4,6 +4,7 @@
 #include "singscope/numeric/batch_kernel.hpp"
 
 #include <cstring>
+#include <initializer_list>
 
 #include "singscope/numeric/kernels.hpp"
 
@@ -108,45 +109,60 @@ void jacobian_baseline(const CompiledChain& c, const double* q, double* out) {
   jacobian_impl(c, q, out);
 }
 
-enum class Isa { avx512, avx2, baseline };
-
-Isa detect() {
+bool supported(BatchVariant variant) {
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f")) return Isa::avx512;
-  if (__builtin_cpu_supports("avx2")) return Isa::avx2;
-  return Isa::baseline;
+  switch (variant) {
+    case BatchVariant::avx512:
+      return __builtin_cpu_supports("avx512f");
+    case BatchVariant::avx2:
+      return __builtin_cpu_supports("avx2");
+    case BatchVariant::baseline:
+      return true;
+  }
+  return false;
 }
 
-Isa isa() {
-  static const Isa chosen = detect();
+BatchVariant detect() {
+  for (const BatchVariant v : {BatchVariant::avx512, BatchVariant::avx2})
+    if (supported(v)) return v;
+  return BatchVariant::baseline;
+}
+
+BatchVariant isa() {
+  static const BatchVariant chosen = detect();
   return chosen;
 }
 
-}  // namespace
-
-void evaluate_batch(const CompiledChain& chain, const double* q, BatchSingularValues& out) {
-  switch (isa()) {
-    case Isa::avx512:
+void evaluate_on(BatchVariant variant, const CompiledChain& chain, const double* q,
+                 BatchSingularValues& out) {
+  switch (variant) {
+    case BatchVariant::avx512:
       evaluate_avx512(chain, q, out);
       return;
-    case Isa::avx2:
+    case BatchVariant::avx2:
       evaluate_avx2(chain, q, out);
       return;
-    case Isa::baseline:
+    case BatchVariant::baseline:
       evaluate_baseline(chain, q, out);
       return;
   }
 }
 
+}  // namespace
+
+void evaluate_batch(const CompiledChain& chain, const double* q, BatchSingularValues& out) {
+  evaluate_on(isa(), chain, q, out);
+}
+
 void jacobian_batch(const CompiledChain& chain, const double* q, double* jac) {
   switch (isa()) {
-    case Isa::avx512:
+    case BatchVariant::avx512:
       jacobian_avx512(chain, q, jac);
       return;
-    case Isa::avx2:
+    case BatchVariant::avx2:
       jacobian_avx2(chain, q, jac);
       return;
-    case Isa::baseline:
+    case BatchVariant::baseline:
       jacobian_baseline(chain, q, jac);
       return;
   }
@@ -154,30 +170,18 @@ void jacobian_batch(const CompiledChain& chain, const double* q, double* jac) {
 
 bool evaluate_batch_variant(BatchVariant variant, const CompiledChain& chain, const double* q,
                             BatchSingularValues& out) {
-  __builtin_cpu_init();
-  switch (variant) {
-    case BatchVariant::avx512:
-      if (!__builtin_cpu_supports("avx512f")) return false;
-      evaluate_avx512(chain, q, out);
-      return true;
-    case BatchVariant::avx2:
-      if (!__builtin_cpu_supports("avx2")) return false;
-      evaluate_avx2(chain, q, out);
-      return true;
-    case BatchVariant::baseline:
-      evaluate_baseline(chain, q, out);
-      return true;
-  }
-  return false;
+  if (!supported(variant)) return false;
+  evaluate_on(variant, chain, q, out);
+  return true;
 }
 
 const char* batch_instruction_set() {
   switch (isa()) {
-    case Isa::avx512:
+    case BatchVariant::avx512:
       return "avx512";
-    case Isa::avx2:
+    case BatchVariant::avx2:
       return "avx2";
-    case Isa::baseline:
+    case BatchVariant::baseline:
       return "baseline";
   }
   return "baseline";
