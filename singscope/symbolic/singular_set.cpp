@@ -1934,8 +1934,7 @@ SingularSet singular_set(const ExMatrix& J, const TrigRing& ring,
   std::size_t raw_pieces = 0, dropped = 0;
   std::optional<ChartFamilies> in_charts;
   const std::size_t common_families = out.components.size();
-  std::size_t minor_terms = 0;
-  for (const ex& m : minors) minor_terms += static_cast<std::size_t>(term_count(m));
+  const std::size_t minor_terms = terms_of(minors);
   // (For a square J the rest is empty: det J is the product of its factors.)
   const bool too_large = out.rows != out.cols && minor_terms > options.max_decomposition_terms;
   if (too_large) out.complete = false;

@@ -19,9 +19,7 @@ std::string to_text(const GiNaC::numeric& n) {
 }
 
 void set_from_text(fmpz_t out, const GiNaC::numeric& integer) {
-  std::ostringstream text;
-  text << integer;
-  fmpz_set_str(out, text.str().c_str(), 10);
+  fmpz_set_str(out, to_text(integer).c_str(), 10);
 }
 
 }  // namespace
