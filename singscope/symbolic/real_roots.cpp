@@ -9,6 +9,7 @@
 #include <flint/fmpz_poly_factor.h>
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -148,6 +149,96 @@ GiNaC::numeric root_bound(const fmpz_poly_t p) {
   return result;
 }
 
+/// An interval (L / 2^k, U / 2^k) with integer L < U, the form of every interval that
+/// isolate_real_roots returns (bisections of (-B, B], B an integer). Bisecting it keeps the
+/// integer gap U - L and raises k, and p's sign at M / 2^k is the sign of the integer
+/// 2^(k deg p) p(M / 2^k): the same midpoints as bisection in Q, with neither gcds nor
+/// denominators.
+struct Dyadic {
+  fmpz_t low, high;
+  ulong k = 0;
+  Dyadic() {
+    fmpz_init(low);
+    fmpz_init(high);
+  }
+  ~Dyadic() {
+    fmpz_clear(low);
+    fmpz_clear(high);
+  }
+  Dyadic(const Dyadic&) = delete;
+  Dyadic& operator=(const Dyadic&) = delete;
+
+  /// False unless both denominators are powers of two.
+  bool set(const fmpq_t lower, const fmpq_t upper) {
+    const fmpz* dl = fmpq_denref(lower);
+    const fmpz* du = fmpq_denref(upper);
+    const flint_bitcnt_t vl = fmpz_val2(dl), vu = fmpz_val2(du);
+    if (fmpz_bits(dl) != vl + 1 || fmpz_bits(du) != vu + 1) return false;
+    k = std::max(vl, vu);
+    fmpz_mul_2exp(low, fmpq_numref(lower), k - vl);
+    fmpz_mul_2exp(high, fmpq_numref(upper), k - vu);
+    return true;
+  }
+
+  /// The sign of p at m / 2^k.
+  int sign_at(const fmpz_poly_t p, const fmpz_t m) const {
+    const slong d = fmpz_poly_degree(p);
+    fmpz_t acc, term;
+    fmpz_init(acc);
+    fmpz_init(term);
+    fmpz_poly_get_coeff_fmpz(acc, p, d);
+    for (slong i = d - 1; i >= 0; --i) {
+      fmpz_mul(acc, acc, m);
+      fmpz_poly_get_coeff_fmpz(term, p, i);
+      fmpz_mul_2exp(term, term, k * static_cast<ulong>(d - i));
+      fmpz_add(acc, acc, term);
+    }
+    const int sign = fmpz_sgn(acc);
+    fmpz_clear(acc);
+    fmpz_clear(term);
+    return sign;
+  }
+
+  GiNaC::numeric value(const fmpz_t numerator) const {
+    Q q;
+    fmpz_set(fmpq_numref(q.v), numerator);  // q was 0/1: now numerator / 1, canonical
+    fmpq_div_2exp(q.v, q.v, k);
+    return detail::from_fmpq(q.v);
+  }
+
+  /// Bisects until the width is at most `width` (s_low: p's sign at the lower end).
+  RealRoot bisect(const fmpz_poly_t p, int s_low, const GiNaC::numeric& width) {
+    // Stop when (U - L) / 2^k <= a / b, i.e. (U - L) b <= a 2^k.
+    Q w(width);
+    fmpz_t gap_b, a_scaled, middle;
+    fmpz_init(gap_b);
+    fmpz_init(a_scaled);
+    fmpz_init(middle);
+    fmpz_sub(gap_b, high, low);
+    fmpz_mul(gap_b, gap_b, fmpq_denref(w.v));
+    fmpz_mul_2exp(a_scaled, fmpq_numref(w.v), k);
+    std::optional<RealRoot> exact;
+    while (fmpz_cmp(gap_b, a_scaled) > 0) {
+      fmpz_add(middle, low, high);  // the midpoint at scale k + 1
+      fmpz_mul_2exp(low, low, 1);
+      fmpz_mul_2exp(high, high, 1);
+      fmpz_mul_2exp(a_scaled, a_scaled, 1);
+      ++k;
+      const int sm = sign_at(p, middle);
+      if (sm == 0) {
+        const GiNaC::numeric m = value(middle);
+        exact = RealRoot{m, m};
+        break;
+      }
+      fmpz_swap(sm == s_low ? low : high, middle);
+    }
+    fmpz_clear(gap_b);
+    fmpz_clear(a_scaled);
+    fmpz_clear(middle);
+    return exact ? *exact : RealRoot{value(low), value(high)};
+  }
+};
+
 }  // namespace
 
 long count_real_roots(const GiNaC::ex& p, const GiNaC::symbol& x) {
@@ -249,12 +340,14 @@ RealRoot refine_real_root(const GiNaC::ex& p, const GiNaC::symbol& x, RealRoot r
   ZPoly poly, free;
   to_fmpz_poly(poly.v, p, x);
   square_free_part(free.v, poly.v);
-  Q lower(root.lower), upper(root.upper), limit(width), gap, middle;
+  Q lower(root.lower), upper(root.upper);
   const int s_lower = sign_at(free.v, lower.v);
   if (s_lower == 0) return RealRoot{root.lower, root.lower};
   if (sign_at(free.v, upper.v) == 0) return RealRoot{root.upper, root.upper};
-  // Bisection in FLINT's rationals (the same exact midpoints as in GiNaC's, without converting
-  // each one).
+  if (Dyadic interval; interval.set(lower.v, upper.v))
+    return interval.bisect(free.v, s_lower, width);
+  // Other endpoints: bisection in FLINT's rationals.
+  Q limit(width), gap, middle;
   for (;;) {
     fmpq_sub(gap.v, upper.v, lower.v);
     if (fmpq_cmp(gap.v, limit.v) <= 0) break;

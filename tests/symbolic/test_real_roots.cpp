@@ -88,6 +88,26 @@ BOOST_AUTO_TEST_CASE(refinement_of_negative_roots_and_roots_on_a_midpoint) {
   BOOST_TEST(exact.lower == numeric(3, 8));
 }
 
+BOOST_AUTO_TEST_CASE(refinement_gives_the_bisection_brackets) {
+  // The refinement must return the very bracket plain bisection in Q reaches (reports print
+  // witnesses from it): computed here with GiNaC's rationals, for dyadic ends (the integer path)
+  // and for ends 1/3 and 7/3 (the rational one).
+  const ex p = x * x * x - 2 * x - 5;  // one real root, 2.0945514815...
+  const numeric width = numeric(1, 10).power(25);
+  for (const RealRoot& start : {RealRoot{2, 3}, RealRoot{numeric(1, 3), numeric(7, 3)}}) {
+    numeric lower = start.lower, upper = start.upper;
+    const bool lower_negative = GiNaC::ex_to<numeric>(p.subs(x == lower)).is_negative();
+    while (upper - lower > width) {
+      const numeric m = (lower + upper) / 2;
+      (GiNaC::ex_to<numeric>(p.subs(x == m)).is_negative() == lower_negative ? lower : upper) = m;
+    }
+    const RealRoot r = refine_real_root(p, x, start, width);
+    BOOST_TEST(r.lower == lower);
+    BOOST_TEST(r.upper == upper);
+    BOOST_TEST(to_decimal(r.lower, 20) == "2.0945514815423265915");
+  }
+}
+
 BOOST_AUTO_TEST_CASE(repeated_roots_count_once) {
   const ex p = GiNaC::pow(x - 1, 3) * (x * x - 2) * GiNaC::pow(x + numeric(1, 2), 2);
   BOOST_TEST(count_real_roots(p, x) == 4);
