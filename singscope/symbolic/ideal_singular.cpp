@@ -290,6 +290,14 @@ GiNaC::ex to_ginac(poly p, ring r, const std::vector<GiNaC::symbol>& variables) 
   return result;
 }
 
+/// Whether some term of p has a positive exponent in one of the first k ring variables.
+bool has_eliminated(poly p, std::size_t k, ring r) {
+  for (poly t = p; t != nullptr; t = pNext(t))
+    for (std::size_t i = 1; i <= k; ++i)
+      if (p_GetExp(t, static_cast<int>(i), r) != 0) return true;
+  return false;
+}
+
 /// Stops Singular's Buchberger loop when the deadline passes, until destroyed. The loop in bba()
 /// honours a degree bound (option degBound, variable Kstd1_deg) by dropping every pending
 /// S-pair above it and leaving the loop; the watchdog lowers the bound from "never reached" to -1.
@@ -343,13 +351,21 @@ class Watchdog {
       " MB of allocations in all (a count of work, the same on every machine)");
 }
 
-/// The reduced basis in the ring's order, as GiNaC expressions, plus the dimension if asked; with
-/// `factorising`, Singular's factorising algorithm instead (kStdfac): one reduced basis per piece
-/// of the zero set, unit pieces left out.
+/// What compute_pieces returns besides the basis.
+struct Wanted {
+  bool dimension = false;    ///< the Krull dimension of each piece
+  bool factorising = false;  ///< kStdfac: one reduced basis per piece, unit pieces left out
+  /// Only the basis elements free of the first `eliminated` variables (the elimination ideal's
+  /// generators): the others are never converted to GiNaC.
+  bool free_of_eliminated = false;
+};
+
+/// The reduced basis in the ring's order, as GiNaC expressions, plus what else is `wanted`.
 std::vector<IdealSummary> compute_pieces(const std::vector<GiNaC::ex>& generators,
                                          const std::vector<GiNaC::symbol>& variables,
                                          MonomialOrder order, std::size_t eliminated,
-                                         Deadline deadline, bool want_dimension, bool factorising) {
+                                         Deadline deadline, Wanted wanted) {
+  const bool want_dimension = wanted.dimension, factorising = wanted.factorising;
   if (variables.empty()) throw std::invalid_argument("ideal: the ring needs at least one variable");
   if (order == MonomialOrder::elimination && (eliminated == 0 || eliminated >= variables.size())) {
     throw std::invalid_argument(
@@ -436,7 +452,9 @@ std::vector<IdealSummary> compute_pieces(const std::vector<GiNaC::ex>& generator
       summary.dimension = -1;
     } else {
       for (int i = 0; i < IDELEMS(basis); ++i) {
-        if (basis->m[i] != nullptr) summary.basis.push_back(to_ginac(basis->m[i], r, variables));
+        if (basis->m[i] == nullptr) continue;
+        if (wanted.free_of_eliminated && has_eliminated(basis->m[i], eliminated, r)) continue;
+        summary.basis.push_back(to_ginac(basis->m[i], r, variables));
       }
       if (want_dimension) summary.dimension = scDimInt(basis, nullptr);
     }
@@ -448,9 +466,8 @@ std::vector<IdealSummary> compute_pieces(const std::vector<GiNaC::ex>& generator
 
 IdealSummary compute(const std::vector<GiNaC::ex>& generators,
                      const std::vector<GiNaC::symbol>& variables, MonomialOrder order,
-                     std::size_t eliminated, Deadline deadline, bool want_dimension) {
-  return compute_pieces(generators, variables, order, eliminated, deadline, want_dimension, false)
-      .front();
+                     std::size_t eliminated, Deadline deadline, Wanted wanted = {}) {
+  return compute_pieces(generators, variables, order, eliminated, deadline, wanted).front();
 }
 
 }  // namespace
@@ -469,7 +486,7 @@ std::vector<GiNaC::ex> groebner_basis(const std::vector<GiNaC::ex>& generators,
                                       const std::vector<GiNaC::symbol>& variables,
                                       MonomialOrder order, std::size_t eliminated,
                                       Deadline deadline) {
-  return compute(generators, variables, order, eliminated, deadline, false).basis;
+  return compute(generators, variables, order, eliminated, deadline).basis;
 }
 
 std::vector<GiNaC::ex> eliminate(const std::vector<GiNaC::ex>& generators,
@@ -483,30 +500,30 @@ std::vector<GiNaC::ex> eliminate(const std::vector<GiNaC::ex>& generators,
     return groebner_basis(generators, keep, MonomialOrder::degrevlex, 0, deadline);
   std::vector<GiNaC::symbol> variables = eliminate;
   variables.insert(variables.end(), keep.begin(), keep.end());
-  const auto basis =
-      groebner_basis(generators, variables, MonomialOrder::elimination, eliminate.size(), deadline);
-  std::vector<GiNaC::ex> result;
-  for (const auto& b : basis) {
-    bool free = true;
-    for (const auto& x : eliminate) free = free && !b.has(x);
-    if (free) result.push_back(b);
-  }
-  return result;
+  Wanted wanted;
+  wanted.free_of_eliminated = true;
+  return compute(generators, variables, MonomialOrder::elimination, eliminate.size(), deadline,
+                 wanted)
+      .basis;
 }
 
 std::vector<std::vector<GiNaC::ex>> factorising_bases(const std::vector<GiNaC::ex>& generators,
                                                       const std::vector<GiNaC::symbol>& variables,
                                                       Deadline deadline) {
   std::vector<std::vector<GiNaC::ex>> out;
+  Wanted wanted;
+  wanted.factorising = true;
   for (IdealSummary& piece :
-       compute_pieces(generators, variables, MonomialOrder::degrevlex, 0, deadline, false, true))
+       compute_pieces(generators, variables, MonomialOrder::degrevlex, 0, deadline, wanted))
     out.push_back(std::move(piece.basis));
   return out;
 }
 
 IdealSummary summarize_ideal(const std::vector<GiNaC::ex>& generators,
                              const std::vector<GiNaC::symbol>& variables, Deadline deadline) {
-  return compute(generators, variables, MonomialOrder::degrevlex, 0, deadline, true);
+  Wanted wanted;
+  wanted.dimension = true;
+  return compute(generators, variables, MonomialOrder::degrevlex, 0, deadline, wanted);
 }
 
 int dimension(const std::vector<GiNaC::ex>& generators, const std::vector<GiNaC::symbol>& variables,
