@@ -10,6 +10,7 @@ target_link_libraries(singscope_sweep
 
 add_executable(singscope
   main.cpp
+  usage_errors.cpp
   robot_input.cpp
   analysis_options.cpp
   analyze_verb.cpp

@@ -9,6 +9,7 @@
 #include "cli/parallel_input.hpp"
 #include "cli/requirements.hpp"
 #include "cli/robot_input.hpp"
+#include "cli/usage_errors.hpp"
 #include "cli/verbs.hpp"
 #include "cli/watchdog.hpp"
 #include "singscope/reports/atomic_write.hpp"
@@ -49,7 +50,7 @@ Verb add_check_verb(CLI::App& app) {
   command
       ->add_option("--require", *require,
                    "generic, not-degenerate, agreement, generic-within-limits (repeatable)")
-      ->check(CLI::IsMember(requirement_names()))
+      ->check(one_of(requirement_names()))
       ->take_all();
   command->add_option("--baseline", *baseline,
                       "REPORT.json: require the singularity structure of a stored report");

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/usage_errors.hpp"
 #include "cli/verbs.hpp"
 #include "singscope/manipulators/suggest.hpp"
 #include "singscope/reports/atomic_write.hpp"
@@ -51,7 +52,7 @@ int main(int argc, char** argv) {
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-      return app.exit(e) == 0 ? 0 : exit_usage;
+      return singscope::cli::report_parse_error(app, e, exit_usage);
     }
     for (const auto& verb : verbs)
       if (verb.command->parsed()) return verb.run();

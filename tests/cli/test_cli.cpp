@@ -119,6 +119,35 @@ BOOST_AUTO_TEST_CASE(usage_errors_exit_2) {
   BOOST_TEST(run("list extra").code == 2);
 }
 
+BOOST_AUTO_TEST_CASE(option_mistakes_are_named_with_a_suggestion) {
+  // One "error:" line per problem, a "did you mean" for a misspelt option or choice, and where
+  // the options are listed; the value after an unknown option is not a second problem.
+  const Run option = run("jacobian puma560 --fromat json");
+  BOOST_TEST(option.code == 2);
+  BOOST_TEST(option.err ==
+                 "error: unknown option '--fromat' for jacobian; did you mean '--format'? "
+                 "(singscope jacobian --help lists its options)\n",
+             option.err);
+  const Run two = run("jacobian puma560 extra --frme=3");
+  BOOST_TEST(two.code == 2);
+  BOOST_TEST(two.err.find("error: unexpected argument 'extra' for jacobian") != std::string::npos,
+             two.err);
+  BOOST_TEST(two.err.find("error: unknown option '--frme' for jacobian; did you mean '--frame'?") !=
+                 std::string::npos,
+             two.err);
+  const Run choice = run("check puma560 --require genric");
+  BOOST_TEST(choice.code == 2);
+  BOOST_TEST(choice.err.find("error: --require: 'genric' is not one of generic, not-degenerate, "
+                             "agreement or generic-within-limits; did you mean 'generic'?") !=
+                 std::string::npos,
+             choice.err);
+  const Run missing = run("jacobian");
+  BOOST_TEST(missing.code == 2);
+  BOOST_TEST(missing.err.find("error: ROBOT is required") == 0u, missing.err);
+  BOOST_TEST(run("--bogus").err.find("(singscope --help lists the verbs and options)") !=
+             std::string::npos);
+}
+
 // The verbs that take ROBOT: every one must read the file the same way; these tests use jacobian
 // (the cheapest) and the loop below checks that the others exist.
 namespace {
