@@ -44,8 +44,9 @@ std::vector<SubManipulator> genericity_parts(const Kinematics& kin, const Determ
               {GenericityPart::orienting, {wx, wy, wz}, {3, 4, 5}, D, dD}};
     }
   }
-  const auto J = geometric_jacobian(kin, 0);
-  return {{GenericityPart::whole_arm_corank1, det.rows, first_joints(n), select_rows(J, det.rows),
+  // The determinant's own J: same rank everywhere and same det as the base frame's (whole
+  // blocks of rows), with far smaller entries for an arm without structure.
+  return {{GenericityPart::whole_arm_corank1, det.rows, first_joints(n), det.jacobian,
            det.determinant}};
 }
 

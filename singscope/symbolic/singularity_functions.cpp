@@ -65,7 +65,8 @@ DeterminantAnalysis analyze_determinant(const Kinematics& kin, const std::vector
   out.reference_point =
       about_wrist ? "wrist centre (origin of frame " + std::to_string(*out.wrist_frame) + ")"
                   : J.reference_point;
-  const ExMatrix M = select_rows(J, rows);
+  out.jacobian = select_rows(J, rows);
+  const ExMatrix& M = out.jacobian;
   out.jacobian_seconds = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();

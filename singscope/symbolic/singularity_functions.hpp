@@ -55,9 +55,14 @@ struct DeterminantAnalysis {
   std::vector<GiNaC::ex> minors;              ///< maximal minors (non-square only)
   TrigFactorization minors_common;            ///< common_factors(minors) (non-square only)
   std::vector<std::string> loose_components;  ///< see TrigFactorization
-  int frame = 0;                              ///< frame the determinant was computed in
-  std::string reference_point;                ///< reference point used for the determinant
-  std::optional<int> wrist_frame;             ///< frame whose origin is the wrist centre, if any
+  /// The task rows of J in `frame` about `reference_point`, the matrix det J (or the minors) was
+  /// computed from. For whole v/w blocks of rows it is the base-frame J times an invertible
+  /// matrix (a rotation of each block, a shift of the reference point), so it has the same
+  /// rank everywhere and the same determinant, with smaller entries.
+  std::vector<std::vector<GiNaC::ex>> jacobian;
+  int frame = 0;                   ///< frame the determinant was computed in
+  std::string reference_point;     ///< reference point used for the determinant
+  std::optional<int> wrist_frame;  ///< frame whose origin is the wrist centre, if any
   JointRoles roles;
   double jacobian_seconds = 0, determinant_seconds = 0, factor_seconds = 0;
   double classify_seconds = 0;  ///< of factor_seconds: the geometric classification

@@ -75,6 +75,21 @@ BOOST_AUTO_TEST_CASE(three_joint_arm_is_one_part_and_other_square_arms_get_the_c
   BOOST_TEST(corank1[0].joints.size() == scara.chain.size());
 }
 
+BOOST_AUTO_TEST_CASE(corank1_part_uses_the_determinants_frame_with_the_same_det_as_the_base) {
+  // The UR5 (no spherical wrist): the corank-1 test gets J in the determinant's middle frame; its
+  // determinant must be the analysis's det J and the base frame's, recomputed here by Laplace.
+  Arm ur5("ur5");
+  const auto parts = symbolic::genericity_parts(ur5.kin, ur5.det, ur5.ring);
+  BOOST_REQUIRE_EQUAL(parts.size(), 1u);
+  BOOST_REQUIRE(parts[0].part == GenericityPart::whole_arm_corank1);
+  BOOST_TEST(ur5.det.frame == 3);
+  const GiNaC::ex own = symbolic::determinant(parts[0].block, ur5.ring);
+  const GiNaC::ex base = symbolic::determinant(
+      symbolic::select_rows(symbolic::geometric_jacobian(ur5.kin, 0), ur5.det.rows), ur5.ring);
+  BOOST_TEST(ur5.ring.normal_form(own - ur5.det.determinant).is_zero());
+  BOOST_TEST(ur5.ring.normal_form(own - base).is_zero());
+}
+
 BOOST_AUTO_TEST_CASE(puma_positioning_witness_values_match_the_exact_witness) {
   Arm puma("puma560");
   const auto ga = symbolic::analyze_genericity(puma.chain, puma.ring, puma.kin, puma.det, {});
