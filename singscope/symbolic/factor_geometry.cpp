@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <random>
 #include <set>
+#include <type_traits>
+#include <variant>
 
 #include "singscope/symbolic/expression_text.hpp"
 #include "singscope/symbolic/number_field.hpp"
@@ -27,38 +30,160 @@ namespace {
 // vectors, so sines of angles) in radians, the derivative of a squared distance relative to L^2.
 constexpr double kLengthTolerance = 1e-9, kDirectionTolerance = 1e-9, kRankTolerance = 1e-9;
 
-NV sub(const NV& a, const NV& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-NV add(const NV& a, const NV& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-NV scale(const numeric& s, const NV& a) { return {s * a[0], s * a[1], s * a[2]}; }
-numeric dot(const NV& a, const NV& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-NV cross(const NV& a, const NV& b) {
+/// The scalar of the floating-point tests: its 64-bit significand is that of GiNaC's default
+/// 17-digit floats, which the tests used before they were done in hardware arithmetic.
+using Real = long double;
+template <class T>
+using V3 = std::array<T, 3>;
+using NV = V3<numeric>;
+
+template <class T>
+V3<T> sub(const V3<T>& a, const V3<T>& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+template <class T>
+V3<T> add(const V3<T>& a, const V3<T>& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+template <class T>
+V3<T> scale(const T& s, const V3<T>& a) {
+  return {s * a[0], s * a[1], s * a[2]};
+}
+template <class T>
+T dot(const V3<T>& a, const V3<T>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <class T>
+V3<T> cross(const V3<T>& a, const V3<T>& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 double to_d(const numeric& x) { return x.to_double(); }
-double norm(const NV& a) { return std::sqrt(std::abs(to_d(dot(a, a)))); }
+double to_d(Real x) { return static_cast<double>(x); }
+template <class T>
+double norm(const V3<T>& a) {
+  return std::sqrt(std::abs(to_d(dot(a, a))));
+}
+
+/// A real number as a Real, to its 64 bits: the double nearest, plus the double nearest the rest.
+Real to_real(const numeric& x) {
+  const double hi = x.to_double();
+  if (hi == 0 || !std::isfinite(hi)) return hi;
+  return static_cast<Real>(hi) + static_cast<Real>((x - numeric(hi)).to_double());
+}
 
 bool rational(const ex& e) {
   return GiNaC::is_a<numeric>(e) && GiNaC::ex_to<numeric>(e).is_rational();
 }
 
-/// The kinematics at one point: base-frame axes, reference points and the task Jacobian.
+/// The kinematics at one point: base-frame axes, reference points and the task Jacobian. Exact
+/// (rational numbers) with T = numeric, floating point with T = Real.
+template <class T>
 struct Evaluated {
-  bool exact = false;
-  std::vector<NV> dir, point;  ///< per joint; unit directions in floating point
-  NV tool;
-  std::optional<NV> wrist;
-  std::vector<std::vector<numeric>> jacobian;  ///< task rows x joints, about the tool point
+  static constexpr bool exact = std::is_same_v<T, numeric>;
+  std::vector<V3<T>> dir, point;  ///< per joint; unit directions in floating point
+  V3<T> tool;
+  std::optional<V3<T>> wrist;
+  std::vector<std::vector<T>> jacobian;  ///< task rows x joints, about the tool point
 };
+using AnyEvaluated = std::variant<Evaluated<numeric>, Evaluated<Real>>;
 
 /// A reference point the shoulder and elbow tests move: its name in the report and value.
+template <class T>
 struct NamedPoint {
   std::string name;
-  NV value;
+  V3<T> value;
 };
 
 struct Finding {
   FactorClass klass;
   std::string what;
+};
+
+/// Expanded polynomials with real numeric coefficients, flattened to be evaluated in Real at
+/// many points: term t is coefficient_[t] times, for each of its factors, the value of a symbol
+/// to a power.
+class FlatPolynomials {
+ public:
+  /// False (and nothing kept) if an entry is not such a polynomial (a function, a negative or
+  /// fractional power, a complex coefficient).
+  bool compile(const std::vector<ex>& entries) {
+    for (const ex& e : entries) {
+      const GiNaC::exvector terms =
+          GiNaC::is_a<GiNaC::add>(e) ? GiNaC::exvector(e.begin(), e.end()) : GiNaC::exvector{e};
+      for (const ex& term : terms)
+        if (!add_term(term)) {
+          *this = FlatPolynomials();
+          return false;
+        }
+      entry_end_.push_back(static_cast<std::uint32_t>(coefficient_.size()));
+    }
+    return true;
+  }
+
+  /// The entries' values where the symbols take `at`'s values; false if `at` lacks a symbol an
+  /// entry has or gives it a value that is not a real number.
+  bool evaluate(const GiNaC::exmap& at, std::vector<Real>& out) const {
+    std::vector<Real> x;
+    x.reserve(symbols_.size());
+    for (const ex& s : symbols_) {
+      const auto it = at.find(s);
+      if (it == at.end()) return false;
+      const ex v = GiNaC::is_a<numeric>(it->second) ? it->second : GiNaC::evalf(it->second);
+      if (!GiNaC::is_a<numeric>(v) || !GiNaC::ex_to<numeric>(v).is_real()) return false;
+      x.push_back(to_real(GiNaC::ex_to<numeric>(v)));
+    }
+    out.clear();
+    std::size_t term = 0, factor = 0;
+    for (const std::uint32_t end : entry_end_) {
+      Real sum = 0;
+      for (; term < end; ++term) {
+        Real product = coefficient_[term];
+        for (; factor < factor_end_[term]; ++factor)
+          for (std::uint32_t k = 0; k < factors_[factor].power; ++k)
+            product *= x[factors_[factor].symbol];
+        sum += product;
+      }
+      out.push_back(sum);
+    }
+    return true;
+  }
+
+ private:
+  struct Factor {
+    std::uint32_t symbol, power;
+  };
+
+  bool add_term(const ex& term) {
+    const GiNaC::exvector parts = GiNaC::is_a<GiNaC::mul>(term)
+                                      ? GiNaC::exvector(term.begin(), term.end())
+                                      : GiNaC::exvector{term};
+    numeric c = 1;
+    for (const ex& part : parts) {
+      if (GiNaC::is_a<numeric>(part)) {
+        c *= GiNaC::ex_to<numeric>(part);
+        continue;
+      }
+      const bool power = GiNaC::is_a<GiNaC::power>(part);
+      const ex base = power ? part.op(0) : part, exponent = power ? part.op(1) : ex(1);
+      if (!GiNaC::is_a<GiNaC::symbol>(base) || !exponent.info(GiNaC::info_flags::posint))
+        return false;
+      const auto at = std::find_if(symbols_.begin(), symbols_.end(),
+                                   [&](const ex& s) { return s.is_equal(base); });
+      factors_.push_back({static_cast<std::uint32_t>(at - symbols_.begin()),
+                          static_cast<std::uint32_t>(GiNaC::ex_to<numeric>(exponent).to_int())});
+      if (at == symbols_.end()) symbols_.push_back(base);
+    }
+    if (!c.is_real()) return false;
+    coefficient_.push_back(to_real(c));
+    factor_end_.push_back(static_cast<std::uint32_t>(factors_.size()));
+    return true;
+  }
+
+  std::vector<ex> symbols_;
+  std::vector<Real> coefficient_;          ///< per term
+  std::vector<std::uint32_t> factor_end_;  ///< per term: one past its last factor
+  std::vector<Factor> factors_;
+  std::vector<std::uint32_t> entry_end_;  ///< per entry: one past its last term
 };
 
 }  // namespace
@@ -74,6 +199,8 @@ struct ArmGeometry::Impl {
   // Ring expressions: per joint its axis direction and a point on it, the tool point, the wrist
   // centre; with the exact constants in (when they are rational) and with floating ones in.
   std::vector<ex> exact_entries, float_entries;
+  FlatPolynomials flat;  ///< float_entries, for evaluation in Real
+  bool flat_compiled = false;
   bool constants_exact = true;
   GiNaC::exmap exact_constants;
   double size = 1;
@@ -126,6 +253,7 @@ struct ArmGeometry::Impl {
       float_entries.push_back(GiNaC::evalf(e.subs(floats)).expand());
       if (constants_exact) exact_entries.push_back(e.subs(exact_constants).expand());
     }
+    flat_compiled = flat.compile(float_entries);
     // Arm size: the distances between consecutive frame origins at the zero configuration.
     double total = 0;
     GiNaC::exmap zero;
@@ -153,38 +281,55 @@ struct ArmGeometry::Impl {
 
   double length_tolerance() const { return kLengthTolerance * size; }
 
-  bool zero(const numeric& x, bool exact, double tolerance) const {
+  // Zero tests: exact values must be 0; floating-point ones at most `tolerance` in magnitude,
+  // which the caller gives relative to the arm's size (see kLengthTolerance).
+  static bool zero(const numeric& x, bool exact, double tolerance) {
     return exact ? x.is_zero() : std::abs(to_d(x)) <= tolerance;
   }
-  bool zero(const NV& v, bool exact, double tolerance) const {
+  static bool zero(Real x, bool /*exact: never*/, double tolerance) {
+    return std::abs(x) <= tolerance;
+  }
+  template <class T>
+  static bool zero(const V3<T>& v, bool exact, double tolerance) {
     return zero(v[0], exact, tolerance) && zero(v[1], exact, tolerance) &&
            zero(v[2], exact, tolerance);
   }
 
-  std::optional<Evaluated> evaluate(const ZeroSetPoint& p) const {
-    if (!free_parameter.empty()) return std::nullopt;
-    Evaluated e;
-    std::vector<numeric> values;
-    auto take = [&](const std::vector<ex>& entries, bool exact) {
-      values.clear();
-      for (const ex& x : entries) {
-        const ex v = exact ? x.subs(p.values).expand() : GiNaC::evalf(x.subs(p.values));
-        if (!GiNaC::is_a<numeric>(v) || (exact && !rational(v))) return false;
-        values.push_back(GiNaC::ex_to<numeric>(v));
-      }
-      return true;
-    };
-    e.exact = p.exact && constants_exact && take(exact_entries, true);
-    if (!e.exact && !take(float_entries, false)) return std::nullopt;
+  /// The entries at an exact point, exactly; false if one is not a rational number there.
+  bool exact_values(const ZeroSetPoint& p, std::vector<numeric>& values) const {
+    values.clear();
+    for (const ex& x : exact_entries) {
+      const ex v = x.subs(p.values).expand();
+      if (!rational(v)) return false;
+      values.push_back(GiNaC::ex_to<numeric>(v));
+    }
+    return true;
+  }
+
+  /// The entries at a point in floating point; false if one is not a number there.
+  bool float_values(const ZeroSetPoint& p, std::vector<Real>& values) const {
+    if (flat_compiled) return flat.evaluate(p.values, values);
+    values.clear();  // entries flat could not take: GiNaC's floating-point arithmetic
+    for (const ex& x : float_entries) {
+      const ex v = GiNaC::evalf(x.subs(p.values));
+      if (!GiNaC::is_a<numeric>(v)) return false;
+      values.push_back(to_real(GiNaC::ex_to<numeric>(v)));
+    }
+    return true;
+  }
+
+  template <class T>
+  Evaluated<T> assemble(const std::vector<T>& values) const {
+    Evaluated<T> e;
     std::size_t at = 0;
     auto next = [&] {
-      NV v{values[at], values[at + 1], values[at + 2]};
+      V3<T> v{values[at], values[at + 1], values[at + 2]};
       at += 3;
       return v;
     };
     for (int j = 0; j < n; ++j) {
-      NV d = next();
-      if (!e.exact) d = scale(numeric(1.0 / norm(d)), d);
+      V3<T> d = next();
+      if (!e.exact) d = scale(T(1.0 / norm(d)), d);
       e.dir.push_back(d);
       e.point.push_back(next());
     }
@@ -192,17 +337,30 @@ struct ArmGeometry::Impl {
     if (wrist_frame) e.wrist = next();
     for (TaskRow r : rows) {
       const int i = row_index(r);
-      std::vector<numeric> row;
+      std::vector<T> row;
       for (int j = 0; j < n; ++j) {
         const auto uj = static_cast<std::size_t>(j);
-        NV column_v = revolute[uj] ? cross(e.dir[uj], sub(e.tool, e.point[uj])) : e.dir[uj];
-        NV column_w = revolute[uj] ? e.dir[uj] : NV{0, 0, 0};
+        V3<T> column_v = revolute[uj] ? cross(e.dir[uj], sub(e.tool, e.point[uj])) : e.dir[uj];
+        V3<T> column_w = revolute[uj] ? e.dir[uj] : V3<T>{T(0), T(0), T(0)};
         row.push_back(i < 3 ? column_v[static_cast<std::size_t>(i)]
                             : column_w[static_cast<std::size_t>(i - 3)]);
       }
       e.jacobian.push_back(std::move(row));
     }
     return e;
+  }
+
+  /// Exactly when the point and the constants are exact (and the entries rational there), else
+  /// in floating point; nullopt when an entry is not a number at the point.
+  std::optional<AnyEvaluated> evaluate(const ZeroSetPoint& p) const {
+    if (!free_parameter.empty()) return std::nullopt;
+    if (p.exact && constants_exact) {
+      std::vector<numeric> values;
+      if (exact_values(p, values)) return AnyEvaluated(assemble(values));
+    }
+    std::vector<Real> values;
+    if (!float_values(p, values)) return std::nullopt;
+    return AnyEvaluated(assemble(values));
   }
 
   std::string axis(int j) const { return "the axis of " + names[static_cast<std::size_t>(j)]; }
@@ -217,29 +375,33 @@ struct ArmGeometry::Impl {
   }
 
   /// Where two lines meet (they are not parallel and their distance is zero), else nullopt.
-  std::optional<NV> meet(const Evaluated& e, int a, int b) const {
+  template <class T>
+  std::optional<V3<T>> meet(const Evaluated<T>& e, int a, int b) const {
     const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-    const NV m = cross(e.dir[ua], e.dir[ub]);
+    const V3<T> m = cross(e.dir[ua], e.dir[ub]);
     if (zero(m, e.exact, kDirectionTolerance)) return std::nullopt;
-    const NV offset = sub(e.point[ub], e.point[ua]);
+    const V3<T> offset = sub(e.point[ub], e.point[ua]);
     if (!zero(dot(offset, m), e.exact, length_tolerance())) return std::nullopt;
-    const numeric t = dot(cross(offset, e.dir[ub]), m) / dot(m, m);
+    const T t = dot(cross(offset, e.dir[ub]), m) / dot(m, m);
     return add(e.point[ua], scale(t, e.dir[ua]));
   }
 
-  bool parallel(const Evaluated& e, int a, int b) const {
+  template <class T>
+  bool parallel(const Evaluated<T>& e, int a, int b) const {
     return zero(cross(e.dir[static_cast<std::size_t>(a)], e.dir[static_cast<std::size_t>(b)]),
                 e.exact, kDirectionTolerance);
   }
 
-  bool on_line(const Evaluated& e, const NV& x, int j) const {
+  template <class T>
+  bool on_line(const Evaluated<T>& e, const V3<T>& x, int j) const {
     const auto uj = static_cast<std::size_t>(j);
     return zero(cross(sub(x, e.point[uj]), e.dir[uj]), e.exact, length_tolerance());
   }
 
   /// The points the shoulder and elbow tests move, in the arm's words.
-  std::vector<NamedPoint> reference_points(const Evaluated& e) const {
-    std::vector<NamedPoint> out;
+  template <class T>
+  std::vector<NamedPoint<T>> reference_points(const Evaluated<T>& e) const {
+    std::vector<NamedPoint<T>> out;
     if (e.wrist) out.push_back({"the wrist centre", *e.wrist});
     std::vector<int> rev;
     for (int j = 0; j < n; ++j)
@@ -253,7 +415,8 @@ struct ArmGeometry::Impl {
     return out;
   }
 
-  std::optional<Finding> wrist_test(const Evaluated& e) const {
+  template <class T>
+  std::optional<Finding> wrist_test(const Evaluated<T>& e) const {
     std::vector<int> rev;
     for (int j = 0; j < n; ++j)
       if (revolute[static_cast<std::size_t>(j)]) rev.push_back(j);
@@ -275,14 +438,14 @@ struct ArmGeometry::Impl {
         for (std::size_t l = k + 1; l < rev.size(); ++l) {
           std::array<int, 3> t{rev[i], rev[k], rev[l]};
           // A non-parallel pair (a, b) fixes the meeting point; c must pass through it.
-          std::optional<NV> x;
+          std::optional<V3<T>> x;
           int c = -1;
           for (int s = 0; s < 3 && !x; ++s) {
             x = meet(e, t[static_cast<std::size_t>(s)], t[static_cast<std::size_t>((s + 1) % 3)]);
             c = t[static_cast<std::size_t>((s + 2) % 3)];
           }
           if (!x || !on_line(e, *x, c)) continue;
-          const numeric volume = dot(
+          const T volume = dot(
               e.dir[static_cast<std::size_t>(t[0])],
               cross(e.dir[static_cast<std::size_t>(t[1])], e.dir[static_cast<std::size_t>(t[2])]));
           if (zero(volume, e.exact, kDirectionTolerance))
@@ -298,15 +461,16 @@ struct ArmGeometry::Impl {
     return -1;
   }
 
-  std::optional<Finding> shoulder_test(const Evaluated& e) const {
+  template <class T>
+  std::optional<Finding> shoulder_test(const Evaluated<T>& e) const {
     const int f = first_revolute();
     if (!linear_rows || f < 0 || f + 1 >= n) return std::nullopt;
     const auto uf = static_cast<std::size_t>(f);
-    NV m = cross(e.dir[uf], e.dir[uf + 1]);
+    V3<T> m = cross(e.dir[uf], e.dir[uf + 1]);
     const bool plane = !zero(m, e.exact, kDirectionTolerance);
-    if (plane && !e.exact) m = scale(numeric(1.0 / norm(m)), m);
-    for (const NamedPoint& p : reference_points(e)) {
-      const NV r = sub(p.value, e.point[uf]);
+    if (plane && !e.exact) m = scale(T(1.0 / norm(m)), m);
+    for (const NamedPoint<T>& p : reference_points(e)) {
+      const V3<T> r = sub(p.value, e.point[uf]);
       if (plane ? zero(dot(r, m), e.exact, length_tolerance()) : on_line(e, p.value, f))
         return Finding{FactorClass::shoulder,
                        p.name + (plane ? " lies in the plane through " + axis(f) + " parallel to " +
@@ -319,9 +483,12 @@ struct ArmGeometry::Impl {
   /// Whether turning joint k leaves the squared distance from x to the corner (or to axis k-1)
   /// unchanged altogether (x and the target on axis k's line of rotation, say): then "stationary"
   /// says nothing. Sampled at three angles in floating point; it only guards the elbow test.
-  bool constant_distance(const Evaluated& e, int k, const NV& x,
-                         const std::optional<NV>& corner) const {
-    auto d3 = [](const NV& v) { return std::array<double, 3>{to_d(v[0]), to_d(v[1]), to_d(v[2])}; };
+  template <class T>
+  bool constant_distance(const Evaluated<T>& e, int k, const V3<T>& x,
+                         const std::optional<V3<T>>& corner) const {
+    auto d3 = [](const V3<T>& v) {
+      return std::array<double, 3>{to_d(v[0]), to_d(v[1]), to_d(v[2])};
+    };
     const auto uk = static_cast<std::size_t>(k);
     std::array<double, 3> axis = d3(e.dir[uk]), base = d3(e.point[uk]), p = d3(x);
     const double an = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
@@ -353,29 +520,30 @@ struct ArmGeometry::Impl {
            std::abs(squared(-2.6) - d0) <= tolerance;
   }
 
-  std::optional<Finding> elbow_test(const Evaluated& e) const {
+  template <class T>
+  std::optional<Finding> elbow_test(const Evaluated<T>& e) const {
     if (!linear_rows) return std::nullopt;
     const double tolerance = kLengthTolerance * size * size;
     for (int k = 1; k < n; ++k) {
       const auto uk = static_cast<std::size_t>(k);
       if (!revolute[uk] || !revolute[uk - 1]) continue;
-      std::vector<NamedPoint> moving;
+      std::vector<NamedPoint<T>> moving;
       if (k + 1 < n && parallel(e, k + 1, k - 1))
         moving.push_back({axis(k + 1), e.point[uk + 1]});
       else
         moving = reference_points(e);
-      std::optional<NV> corner;
+      std::optional<V3<T>> corner;
       if (k >= 2 && revolute[uk - 2]) corner = meet(e, k - 2, k - 1);
-      for (const NamedPoint& x : moving) {
-        const NV velocity = cross(e.dir[uk], sub(x.value, e.point[uk]));
+      for (const NamedPoint<T>& x : moving) {
+        const V3<T> velocity = cross(e.dir[uk], sub(x.value, e.point[uk]));
         if (zero(velocity, e.exact, length_tolerance())) continue;  // q_k does not move it
-        numeric g;
+        T g;
         std::string target;
         if (corner) {
           g = dot(sub(x.value, *corner), velocity);
           target = "the point where the axes of " + list({k - 2, k - 1}) + " meet";
         } else {
-          const NV& d = e.dir[uk - 1];
+          const V3<T>& d = e.dir[uk - 1];
           g = dot(cross(d, cross(sub(x.value, e.point[uk - 1]), d)), velocity);
           target = axis(k - 1);
         }
@@ -398,7 +566,8 @@ struct ArmGeometry::Impl {
     return static_cast<int>(a.rank());
   }
 
-  Eigen::MatrixXd scaled(const Evaluated& e, int skip) const {
+  template <class T>
+  Eigen::MatrixXd scaled(const Evaluated<T>& e, int skip) const {
     const std::size_t rows_n = e.jacobian.size();
     Eigen::MatrixXd J(static_cast<Eigen::Index>(rows_n), n - (skip >= 0 ? 1 : 0));
     for (std::size_t i = 0; i < rows_n; ++i)
@@ -419,13 +588,22 @@ struct ArmGeometry::Impl {
     return r;
   }
 
-  std::optional<Finding> prismatic_test(const Evaluated& e) const {
-    const double reference =
-        e.exact ? 0 : Eigen::JacobiSVD<Eigen::MatrixXd>(scaled(e, -1)).singularValues()(0);
-    const int full = e.exact ? exact_rank(e.jacobian, -1) : float_rank(scaled(e, -1), reference);
+  template <class T>
+  std::optional<Finding> prismatic_test(const Evaluated<T>& e) const {
+    // Exact: ranks over Q. Floating point: singular values above kRankTolerance x the largest.
+    double reference = 0;
+    if constexpr (!Evaluated<T>::exact)
+      reference = Eigen::JacobiSVD<Eigen::MatrixXd>(scaled(e, -1)).singularValues()(0);
+    auto rank = [&](int skip) {
+      if constexpr (Evaluated<T>::exact)
+        return exact_rank(e.jacobian, skip);
+      else
+        return float_rank(scaled(e, skip), reference);
+    };
+    const int full = rank(-1);
     for (int j = 0; j < n; ++j) {
       if (revolute[static_cast<std::size_t>(j)]) continue;
-      const int without = e.exact ? exact_rank(e.jacobian, j) : float_rank(scaled(e, j), reference);
+      const int without = rank(j);
       if (without == full)
         return Finding{FactorClass::prismatic,
                        "the sliding direction of " + names[static_cast<std::size_t>(j)] +
@@ -435,7 +613,8 @@ struct ArmGeometry::Impl {
   }
 
   /// The task direction J loses (left singular vector of the smallest singular value), in words.
-  std::string degenerate_direction(const Evaluated& e) const {
+  template <class T>
+  std::string degenerate_direction(const Evaluated<T>& e) const {
     const Eigen::MatrixXd J = scaled(e, -1);
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
     const bool wide = J.rows() <= J.cols();
@@ -456,10 +635,11 @@ struct ArmGeometry::Impl {
            s + (wide ? ")" : ")") + (wide ? " (linear rows divided by the arm size)" : "");
   }
 
-  std::vector<Finding> findings(const Evaluated& e) const {
+  template <class T>
+  std::vector<Finding> findings(const Evaluated<T>& e) const {
     std::vector<Finding> out;
-    for (const auto& test :
-         {&Impl::wrist_test, &Impl::shoulder_test, &Impl::elbow_test, &Impl::prismatic_test})
+    for (const auto& test : {&Impl::wrist_test<T>, &Impl::shoulder_test<T>, &Impl::elbow_test<T>,
+                             &Impl::prismatic_test<T>})
       if (auto f = (this->*test)(e)) out.push_back(*f);
     return out;
   }
@@ -491,7 +671,7 @@ GeometricClass ArmGeometry::classify_at(const std::vector<ZeroSetPoint>& points,
     out.evidence = out.meaning;
     return out;
   }
-  std::vector<Evaluated> at;
+  std::vector<AnyEvaluated> at;
   for (const ZeroSetPoint& p : points)
     if (auto e = m.evaluate(p)) at.push_back(std::move(*e));
   if (at.empty()) {
@@ -501,12 +681,15 @@ GeometricClass ArmGeometry::classify_at(const std::vector<ZeroSetPoint>& points,
   }
   out.checked = true;
   out.points = static_cast<int>(at.size());
-  out.exact_points = static_cast<int>(
-      std::count_if(at.begin(), at.end(), [](const Evaluated& e) { return e.exact; }));
+  out.exact_points =
+      static_cast<int>(std::count_if(at.begin(), at.end(), [](const AnyEvaluated& e) {
+        return std::holds_alternative<Evaluated<numeric>>(e);
+      }));
   std::vector<std::vector<Finding>> all;
-  for (const Evaluated& e : at) all.push_back(m.findings(e));
+  for (const AnyEvaluated& e : at)
+    all.push_back(std::visit([&](const auto& x) { return m.findings(x); }, e));
   const std::string counted =
-      out.points == 1 ? where + (at[0].exact ? " (exact)" : " (floating point)")
+      out.points == 1 ? where + (out.exact_points == 1 ? " (exact)" : " (floating point)")
                       : fmt::format("{} {} ({} exact, {} floating point)", out.points, where,
                                     out.exact_points, out.points - out.exact_points);
   const std::string tolerances = m.tolerance_text(out.exact_points < out.points);
@@ -548,7 +731,8 @@ GeometricClass ArmGeometry::classify_at(const std::vector<ZeroSetPoint>& points,
     return out;
   }
   out.klass = FactorClass::coupled;
-  const std::string direction = m.degenerate_direction(at[0]);
+  const std::string direction =
+      std::visit([&](const auto& x) { return m.degenerate_direction(x); }, at[0]);
   out.meaning =
       "Coupled singularity: none of the wrist, shoulder, elbow and prismatic conditions holds at "
       "all the tested points; " +
