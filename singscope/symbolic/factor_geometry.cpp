@@ -99,13 +99,14 @@ struct Finding {
   std::string what;
 };
 
-/// Expanded polynomials with real numeric coefficients, flattened to be evaluated in Real at
-/// many points: term t is coefficient_[t] times, for each of its factors, the value of a symbol
-/// to a power.
+/// Expanded polynomials with numeric coefficients, flattened to be evaluated at many points:
+/// term t is coefficient_[t] times, for each of its factors, the value of a symbol to a power.
+/// T = numeric: rational coefficients, exact evaluation; T = Real: real ones, floating point.
+template <class T>
 class FlatPolynomials {
  public:
   /// False (and nothing kept) if an entry is not such a polynomial (a function, a negative or
-  /// fractional power, a complex coefficient).
+  /// fractional power, a coefficient that is complex or, for T = numeric, not rational).
   bool compile(const std::vector<ex>& entries) {
     for (const ex& e : entries) {
       const GiNaC::exvector terms =
@@ -120,24 +121,29 @@ class FlatPolynomials {
     return true;
   }
 
-  /// The entries' values where the symbols take `at`'s values; false if `at` lacks a symbol an
-  /// entry has or gives it a value that is not a real number.
-  bool evaluate(const GiNaC::exmap& at, std::vector<Real>& out) const {
-    std::vector<Real> x;
+  /// The entries' values where the symbols take `at`'s values; false if `at` lacks a symbol the
+  /// entries have or gives it a value that is not a number (for T = numeric: not a rational).
+  bool evaluate(const GiNaC::exmap& at, std::vector<T>& out) const {
+    std::vector<T> x;
     x.reserve(symbols_.size());
     for (const ex& s : symbols_) {
       const auto it = at.find(s);
       if (it == at.end()) return false;
-      const ex v = GiNaC::is_a<numeric>(it->second) ? it->second : GiNaC::evalf(it->second);
-      if (!GiNaC::is_a<numeric>(v) || !GiNaC::ex_to<numeric>(v).is_real()) return false;
-      x.push_back(to_real(GiNaC::ex_to<numeric>(v)));
+      if constexpr (std::is_same_v<T, numeric>) {
+        if (!rational(it->second)) return false;
+        x.push_back(GiNaC::ex_to<numeric>(it->second));
+      } else {
+        const ex v = GiNaC::is_a<numeric>(it->second) ? it->second : GiNaC::evalf(it->second);
+        if (!GiNaC::is_a<numeric>(v) || !GiNaC::ex_to<numeric>(v).is_real()) return false;
+        x.push_back(to_real(GiNaC::ex_to<numeric>(v)));
+      }
     }
     out.clear();
     std::size_t term = 0, factor = 0;
     for (const std::uint32_t end : entry_end_) {
-      Real sum = 0;
+      T sum = 0;
       for (; term < end; ++term) {
-        Real product = coefficient_[term];
+        T product = coefficient_[term];
         for (; factor < factor_end_[term]; ++factor)
           for (std::uint32_t k = 0; k < factors_[factor].power; ++k)
             product *= x[factors_[factor].symbol];
@@ -173,14 +179,19 @@ class FlatPolynomials {
                           static_cast<std::uint32_t>(GiNaC::ex_to<numeric>(exponent).to_int())});
       if (at == symbols_.end()) symbols_.push_back(base);
     }
-    if (!c.is_real()) return false;
-    coefficient_.push_back(to_real(c));
+    if constexpr (std::is_same_v<T, numeric>) {
+      if (!c.is_rational()) return false;
+      coefficient_.push_back(c);
+    } else {
+      if (!c.is_real()) return false;
+      coefficient_.push_back(to_real(c));
+    }
     factor_end_.push_back(static_cast<std::uint32_t>(factors_.size()));
     return true;
   }
 
   std::vector<ex> symbols_;
-  std::vector<Real> coefficient_;          ///< per term
+  std::vector<T> coefficient_;             ///< per term
   std::vector<std::uint32_t> factor_end_;  ///< per term: one past its last factor
   std::vector<Factor> factors_;
   std::vector<std::uint32_t> entry_end_;  ///< per entry: one past its last term
@@ -196,15 +207,24 @@ struct ArmGeometry::Impl {
   int n = 0;
   std::vector<char> revolute;
   std::vector<std::string> names;
-  // Ring expressions: per joint its axis direction and a point on it, the tool point, the wrist
-  // centre; with the exact constants in (when they are rational) and with floating ones in.
-  std::vector<ex> exact_entries, float_entries;
-  FlatPolynomials flat;  ///< float_entries, for evaluation in Real
-  bool flat_compiled = false;
   bool constants_exact = true;
-  GiNaC::exmap exact_constants;
+  GiNaC::exmap exact_constants, float_constants;
   double size = 1;
   std::string free_parameter;  ///< a parameter without value (nothing can be evaluated)
+  // The links A_1 ... A_end (12 entries each: R row by row, then p) and the joints' axes in their
+  // axis frames, with the exact constants in (when they are rational) and with floating ones in:
+  // a point's poses are composed from them in numbers. exact_chain / float_chain: they compiled.
+  FlatPolynomials<numeric> exact_links;
+  FlatPolynomials<Real> float_links;
+  std::vector<V3<numeric>> exact_axes;
+  std::vector<V3<Real>> float_axes;
+  std::vector<char> z_axis;  ///< joint j's axis is (0, 0, 1) in its frame (DH)
+  bool exact_chain = false, float_chain = false;
+  // Ring expressions in the layout of values() (per joint its axis direction and a point on it,
+  // the tool point, the wrist centre), with the constants in; made only for the points the
+  // links cannot take (a joint without a value, say), where they give the answer they always did.
+  mutable std::vector<ex> exact_entries, float_entries;
+  mutable bool entries_made = false;
 
   Impl(const Kinematics& k, const std::vector<TaskRow>& r, std::optional<int> w)
       : kin(k), rows(r), wrist_frame(w) {
@@ -217,19 +237,6 @@ struct ArmGeometry::Impl {
     }
     for (const manipulators::Parameter& p : chain.parameters)
       if (!p.value && free_parameter.empty()) free_parameter = p.name;
-    std::vector<ex> entries;
-    for (int j = 0; j < n; ++j) {
-      const Transform pose = kin.relative(0, kin.axis_frame(j));
-      const manipulators::Vec3 d = kin.axis_direction(pose, j);
-      entries.insert(entries.end(), d.begin(), d.end());
-      entries.insert(entries.end(), pose.p.begin(), pose.p.end());
-    }
-    const Transform tool = kin.forward();
-    entries.insert(entries.end(), tool.p.begin(), tool.p.end());
-    if (wrist_frame) {
-      const Transform wc = kin.relative(0, *wrist_frame);
-      entries.insert(entries.end(), wc.p.begin(), wc.p.end());
-    }
     if (!free_parameter.empty()) return;
     // Exact constants: rational parameter values, constant angles with rational cosine and sine.
     exact_constants = chain.parameter_values();
@@ -248,14 +255,37 @@ struct ArmGeometry::Impl {
       }
     }
     if (!kin.ring().radical_constants().empty()) constants_exact = false;
-    const GiNaC::exmap floats = design_values(kin.ring(), chain);
-    for (const ex& e : entries) {
-      float_entries.push_back(GiNaC::evalf(e.subs(floats)).expand());
-      if (constants_exact) exact_entries.push_back(e.subs(exact_constants).expand());
+    float_constants = design_values(kin.ring(), chain);
+    std::vector<ex> links;
+    for (int f = 1; f <= kin.end_frame(); ++f) {
+      const Transform a = kin.relative(f - 1, f);
+      for (const auto& row : a.R) links.insert(links.end(), row.begin(), row.end());
+      links.insert(links.end(), a.p.begin(), a.p.end());
     }
-    flat_compiled = flat.compile(float_entries);
+    std::vector<ex> exact_in, float_in;
+    for (const ex& e : links) {
+      float_in.push_back(GiNaC::evalf(e.subs(float_constants)).expand());
+      if (constants_exact) exact_in.push_back(e.subs(exact_constants).expand());
+    }
+    float_chain = float_links.compile(float_in);
+    exact_chain = constants_exact && exact_links.compile(exact_in);
+    for (int j = 0; j < n; ++j) {
+      const manipulators::Vec3 a = kin.joint_axis(j);
+      z_axis.push_back(a[0].is_zero() && a[1].is_zero() && (a[2] - 1).is_zero());
+      V3<numeric> exact_axis;
+      V3<Real> float_axis;
+      for (std::size_t c = 0; c < 3; ++c) {
+        const ex x = GiNaC::evalf(a[c].subs(float_constants));
+        float_chain = float_chain && GiNaC::is_a<numeric>(x) && GiNaC::ex_to<numeric>(x).is_real();
+        if (float_chain) float_axis[c] = to_real(GiNaC::ex_to<numeric>(x));
+        const ex y = constants_exact ? a[c].subs(exact_constants).expand() : ex(0);
+        exact_chain = exact_chain && rational(y);
+        if (exact_chain) exact_axis[c] = GiNaC::ex_to<numeric>(y);
+      }
+      exact_axes.push_back(exact_axis);
+      float_axes.push_back(float_axis);
+    }
     // Arm size: the distances between consecutive frame origins at the zero configuration.
-    double total = 0;
     GiNaC::exmap zero;
     for (int j = 0; j < n; ++j) {
       if (const TrigVariable* t = kin.ring().joint_pair(j)) {
@@ -265,18 +295,93 @@ struct ArmGeometry::Impl {
         zero[*kin.ring().joint_plain(j)] = 0;
       }
     }
-    std::optional<NV> previous = NV{0, 0, 0};
-    for (int f = 1; f <= kin.end_frame(); ++f) {
-      const Transform pose = kin.relative(0, f);
-      NV o;
-      for (std::size_t c = 0; c < 3; ++c) {
-        const ex x = GiNaC::evalf(pose.p[c].subs(floats).subs(zero));
-        o[c] = GiNaC::is_a<numeric>(x) ? GiNaC::ex_to<numeric>(x) : numeric(0);
+    double total = 0;
+    std::vector<Real> link_values;
+    if (float_chain && float_links.evaluate(zero, link_values)) {
+      const std::vector<std::array<Real, 12>> poses = compose(link_values);
+      for (std::size_t f = 1; f < poses.size(); ++f)
+        total += norm(sub(origin(poses[f]), origin(poses[f - 1])));
+    } else {
+      std::optional<NV> previous = NV{0, 0, 0};
+      for (int f = 1; f <= kin.end_frame(); ++f) {
+        const Transform pose = kin.relative(0, f);
+        NV o;
+        for (std::size_t c = 0; c < 3; ++c) {
+          const ex x = GiNaC::evalf(pose.p[c].subs(float_constants).subs(zero));
+          o[c] = GiNaC::is_a<numeric>(x) ? GiNaC::ex_to<numeric>(x) : numeric(0);
+        }
+        total += norm(sub(o, *previous));
+        previous = o;
       }
-      total += norm(sub(o, *previous));
-      previous = o;
     }
     size = total > 0 ? total : 1;
+  }
+
+  /// The poses of frames 0 ... end in the base (R row by row, then p) from the links' values.
+  template <class T>
+  static std::vector<std::array<T, 12>> compose(const std::vector<T>& link) {
+    std::vector<std::array<T, 12>> pose(link.size() / 12 + 1);
+    pose[0] = {T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0)};
+    for (std::size_t f = 1; f < pose.size(); ++f) {
+      const std::array<T, 12>& b = pose[f - 1];
+      const T* a = &link[12 * (f - 1)];
+      std::array<T, 12>& c = pose[f];
+      for (std::size_t i = 0; i < 3; ++i) {
+        for (std::size_t j = 0; j < 3; ++j)
+          c[3 * i + j] = b[3 * i] * a[j] + b[3 * i + 1] * a[3 + j] + b[3 * i + 2] * a[6 + j];
+        c[9 + i] = b[3 * i] * a[9] + b[3 * i + 1] * a[10] + b[3 * i + 2] * a[11] + b[9 + i];
+      }
+    }
+    return pose;
+  }
+  template <class T>
+  static V3<T> origin(const std::array<T, 12>& pose) {
+    return {pose[9], pose[10], pose[11]};
+  }
+
+  /// The entries at a point from the links' values there: per joint its axis direction and a
+  /// point on it, the tool point, the wrist centre.
+  template <class T>
+  std::vector<T> values(const std::vector<T>& link, const std::vector<V3<T>>& axes) const {
+    const std::vector<std::array<T, 12>> pose = compose(link);
+    std::vector<T> out;
+    for (int j = 0; j < n; ++j) {
+      const auto uj = static_cast<std::size_t>(j);
+      const std::array<T, 12>& a = pose[static_cast<std::size_t>(kin.axis_frame(j))];
+      const V3<T>& k = axes[uj];
+      for (std::size_t i = 0; i < 3; ++i)
+        out.push_back(z_axis[uj] ? a[3 * i + 2]
+                                 : a[3 * i] * k[0] + a[3 * i + 1] * k[1] + a[3 * i + 2] * k[2]);
+      for (std::size_t i = 0; i < 3; ++i) out.push_back(a[9 + i]);
+    }
+    for (std::size_t i = 0; i < 3; ++i) out.push_back(pose.back()[9 + i]);
+    if (wrist_frame)
+      for (std::size_t i = 0; i < 3; ++i)
+        out.push_back(pose[static_cast<std::size_t>(*wrist_frame)][9 + i]);
+    return out;
+  }
+
+  /// The ring expressions of values(), with the constants in (see exact_entries).
+  void make_entries() const {
+    if (entries_made) return;
+    entries_made = true;
+    std::vector<ex> entries;
+    for (int j = 0; j < n; ++j) {
+      const Transform pose = kin.relative(0, kin.axis_frame(j));
+      const manipulators::Vec3 d = kin.axis_direction(pose, j);
+      entries.insert(entries.end(), d.begin(), d.end());
+      entries.insert(entries.end(), pose.p.begin(), pose.p.end());
+    }
+    const Transform tool = kin.forward();
+    entries.insert(entries.end(), tool.p.begin(), tool.p.end());
+    if (wrist_frame) {
+      const Transform wc = kin.relative(0, *wrist_frame);
+      entries.insert(entries.end(), wc.p.begin(), wc.p.end());
+    }
+    for (const ex& e : entries) {
+      float_entries.push_back(GiNaC::evalf(e.subs(float_constants)).expand());
+      if (constants_exact) exact_entries.push_back(e.subs(exact_constants).expand());
+    }
   }
 
   double length_tolerance() const { return kLengthTolerance * size; }
@@ -296,24 +401,35 @@ struct ArmGeometry::Impl {
   }
 
   /// The entries at an exact point, exactly; false if one is not a rational number there.
-  bool exact_values(const ZeroSetPoint& p, std::vector<numeric>& values) const {
-    values.clear();
+  bool exact_values(const ZeroSetPoint& p, std::vector<numeric>& out) const {
+    std::vector<numeric> link;
+    if (exact_chain && exact_links.evaluate(p.values, link)) {
+      out = values(link, exact_axes);
+      return true;
+    }
+    make_entries();
+    out.clear();
     for (const ex& x : exact_entries) {
       const ex v = x.subs(p.values).expand();
       if (!rational(v)) return false;
-      values.push_back(GiNaC::ex_to<numeric>(v));
+      out.push_back(GiNaC::ex_to<numeric>(v));
     }
     return true;
   }
 
   /// The entries at a point in floating point; false if one is not a number there.
-  bool float_values(const ZeroSetPoint& p, std::vector<Real>& values) const {
-    if (flat_compiled) return flat.evaluate(p.values, values);
-    values.clear();  // entries flat could not take: GiNaC's floating-point arithmetic
+  bool float_values(const ZeroSetPoint& p, std::vector<Real>& out) const {
+    std::vector<Real> link;
+    if (float_chain && float_links.evaluate(p.values, link)) {
+      out = values(link, float_axes);
+      return true;
+    }
+    make_entries();
+    out.clear();
     for (const ex& x : float_entries) {
       const ex v = GiNaC::evalf(x.subs(p.values));
       if (!GiNaC::is_a<numeric>(v)) return false;
-      values.push_back(to_real(GiNaC::ex_to<numeric>(v)));
+      out.push_back(to_real(GiNaC::ex_to<numeric>(v)));
     }
     return true;
   }

@@ -155,6 +155,30 @@ BOOST_AUTO_TEST_CASE(a_wrong_class_is_caught_by_its_evidence) {
   BOOST_TEST(g.classify_at(mixed, "points").klass == FactorClass::coupled);
 }
 
+BOOST_AUTO_TEST_CASE(a_joint_nothing_depends_on_may_lack_a_value) {
+  // The PUMA's axes, wrist centre and tool point do not depend on q6: points without its value
+  // are classified as with it (through the ring expressions, since the links need every joint),
+  // exact points and floating-point ones alike.
+  auto a = builtin_arm("puma560");
+  const symbolic::ArmGeometry g(*a.kin, a.rows, a.det.wrist_frame);
+  const auto* q6 = a.ring->joint_pair(5);
+  BOOST_REQUIRE(q6 != nullptr);
+  for (const char* text : {"sin(q5)", "a2*cos(q2) + a3*cos(q2+q3) - d4*sin(q2+q3)"}) {
+    const auto points = g.zero_set_points(factor(a, text)->expression);
+    auto without = points;
+    for (auto& p : without) {
+      p.values.erase(q6->cos);
+      p.values.erase(q6->sin);
+    }
+    const auto with = g.classify_at(points, "points"), lacking = g.classify_at(without, "points");
+    BOOST_TEST(lacking.checked);
+    BOOST_TEST(lacking.points == with.points);
+    BOOST_TEST(lacking.exact_points == with.exact_points);
+    BOOST_TEST(lacking.klass == with.klass);
+    BOOST_TEST(lacking.evidence == with.evidence);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_factor_without_real_zeros_gets_no_class) {
   // RRR with twists pi/2, pi/2, 0 and a3 < a2: a2 + a3 cos(q3) never vanishes.
   auto a = analyse(manipulators::parse_dh(
