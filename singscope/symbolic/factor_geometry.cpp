@@ -878,10 +878,55 @@ void assign(GiNaC::exmap& m, const TrigRing& ring, int j, const numeric& t) {
   }
 }
 
+/// g(c, s) at c = (1 - t^2) / (1 + t^2), s = 2t / (1 + t^2), times (1 + t^2)^D, D the total
+/// degree of g in c and s: a polynomial in t whose real roots are the points of g = 0 on the
+/// circle but (-1, 0) (the numerator of the substituted g times a power of 1 + t^2, which has no
+/// real roots).
+ex tangent_numerator(const ex& g, const GiNaC::symbol& c, const GiNaC::symbol& s,
+                     const GiNaC::symbol& t) {
+  const ex e = g.expand();
+  const GiNaC::exvector terms =
+      GiNaC::is_a<GiNaC::add>(e) ? GiNaC::exvector(e.begin(), e.end()) : GiNaC::exvector{e};
+  int total = 0;
+  for (const ex& term : terms) total = std::max(total, term.degree(c) + term.degree(s));
+  ex h = 0;
+  for (const ex& term : terms) {
+    const int a = term.degree(c), b = term.degree(s);
+    h += term.coeff(c, a).coeff(s, b) * GiNaC::pow(1 - t * t, a) * GiNaC::pow(2 * t, b) *
+         GiNaC::pow(1 + t * t, total - a - b);
+  }
+  return h.expand();
+}
+
 /// Rational roots of a univariate polynomial over Q (its linear factors over Q).
 std::vector<numeric> rational_roots(const ex& h, const GiNaC::symbol& x) {
   std::vector<numeric> out;
-  const ex f = GiNaC::factor(h.expand());
+  const ex e = h.expand();
+  // Degree at most 2 with rational coefficients: the roots by the formula, rational exactly when
+  // the discriminant is the square of a rational; else the factorisation.
+  const int degree = e.degree(x);
+  std::array<numeric, 3> k;
+  bool small = degree <= 2;
+  for (int i = 0; i < 3 && small; ++i) {
+    const ex c = e.coeff(x, i);
+    small = rational(c);
+    if (small) k[static_cast<std::size_t>(i)] = GiNaC::ex_to<numeric>(c);
+  }
+  if (small) {
+    if (degree == 1) out.push_back(-k[0] / k[1]);
+    if (degree == 2) {
+      const numeric d = k[1] * k[1] - 4 * k[2] * k[0];
+      if (d.is_zero()) out.push_back(-k[1] / (2 * k[2]));
+      const numeric p = d.numer(), q = d.denom();
+      const numeric rp = d.is_positive() ? GiNaC::isqrt(p) : 0, rq = GiNaC::isqrt(q);
+      if (d.is_positive() && rp * rp == p && rq * rq == q) {
+        out.push_back((-k[1] - rp / rq) / (2 * k[2]));
+        out.push_back((-k[1] + rp / rq) / (2 * k[2]));
+      }
+    }
+    return out;
+  }
+  const ex f = GiNaC::factor(e);
   const GiNaC::exvector parts =
       GiNaC::is_a<GiNaC::mul>(f) ? GiNaC::exvector(f.begin(), f.end()) : GiNaC::exvector{f};
   for (ex part : parts) {
@@ -934,8 +979,7 @@ std::vector<ZeroSetPoint> ArmGeometry::zero_set_points(const ex& factor) const {
         const int j = vars[v];
         std::vector<GiNaC::exmap> solutions;
         if (const TrigVariable* pair = ring.joint_pair(j)) {
-          const ex h = GiNaC::numer(GiNaC::normal(g.subs(GiNaC::exmap{
-              {pair->cos, (1 - t * t) / (1 + t * t)}, {pair->sin, 2 * t / (1 + t * t)}})));
+          const ex h = tangent_numerator(g, pair->cos, pair->sin, t);
           if (!h.info(GiNaC::info_flags::rational_polynomial)) continue;
           if (g.subs(GiNaC::exmap{{pair->cos, -1}, {pair->sin, 0}}).expand().is_zero())
             solutions.push_back({{pair->cos, -1}, {pair->sin, 0}});
