@@ -83,7 +83,6 @@ struct Evaluated {
   std::vector<V3<T>> dir, point;  ///< per joint; unit directions in floating point
   V3<T> tool;
   std::optional<V3<T>> wrist;
-  std::vector<std::vector<T>> jacobian;  ///< task rows x joints, about the tool point
 };
 using AnyEvaluated = std::variant<Evaluated<numeric>, Evaluated<Real>>;
 
@@ -386,8 +385,9 @@ struct ArmGeometry::Impl {
 
   double length_tolerance() const { return kLengthTolerance * size; }
 
-  // Zero tests: exact values must be 0; floating-point ones at most `tolerance` in magnitude,
-  // which the caller gives relative to the arm's size (see kLengthTolerance).
+  // Zero tests: exact values must be 0; floating-point ones at most `tolerance` in magnitude:
+  // length_tolerance() (kLengthTolerance x arm size) for lengths, kDirectionTolerance for
+  // products of unit vectors, kLengthTolerance x size^2 for derivatives of squared distances.
   static bool zero(const numeric& x, bool exact, double tolerance) {
     return exact ? x.is_zero() : std::abs(to_d(x)) <= tolerance;
   }
@@ -451,6 +451,13 @@ struct ArmGeometry::Impl {
     }
     e.tool = next();
     if (wrist_frame) e.wrist = next();
+    return e;
+  }
+
+  /// The task Jacobian at the point (task rows x joints), about the tool point.
+  template <class T>
+  std::vector<std::vector<T>> jacobian(const Evaluated<T>& e) const {
+    std::vector<std::vector<T>> out;
     for (TaskRow r : rows) {
       const int i = row_index(r);
       std::vector<T> row;
@@ -461,9 +468,9 @@ struct ArmGeometry::Impl {
         row.push_back(i < 3 ? column_v[static_cast<std::size_t>(i)]
                             : column_w[static_cast<std::size_t>(i - 3)]);
       }
-      e.jacobian.push_back(std::move(row));
+      out.push_back(std::move(row));
     }
-    return e;
+    return out;
   }
 
   /// Exactly when the point and the constants are exact (and the entries rational there), else
@@ -682,15 +689,17 @@ struct ArmGeometry::Impl {
     return static_cast<int>(a.rank());
   }
 
+  /// The Jacobian in doubles without column `skip`, its linear rows' revolute entries divided by
+  /// the arm size (so that all are of order 1).
   template <class T>
-  Eigen::MatrixXd scaled(const Evaluated<T>& e, int skip) const {
-    const std::size_t rows_n = e.jacobian.size();
+  Eigen::MatrixXd scaled(const std::vector<std::vector<T>>& jac, int skip) const {
+    const std::size_t rows_n = jac.size();
     Eigen::MatrixXd J(static_cast<Eigen::Index>(rows_n), n - (skip >= 0 ? 1 : 0));
     for (std::size_t i = 0; i < rows_n; ++i)
       for (int j = 0, c = 0; j < n; ++j)
         if (j != skip)
           J(static_cast<Eigen::Index>(i), c++) =
-              to_d(e.jacobian[i][static_cast<std::size_t>(j)]) /
+              to_d(jac[i][static_cast<std::size_t>(j)]) /
               (row_index(rows[i]) < 3 && revolute[static_cast<std::size_t>(j)] ? size : 1.0);
     return J;
   }
@@ -706,15 +715,18 @@ struct ArmGeometry::Impl {
 
   template <class T>
   std::optional<Finding> prismatic_test(const Evaluated<T>& e) const {
+    if (std::all_of(revolute.begin(), revolute.end(), [](char r) { return r; }))
+      return std::nullopt;
     // Exact: ranks over Q. Floating point: singular values above kRankTolerance x the largest.
+    const std::vector<std::vector<T>> jac = jacobian(e);
     double reference = 0;
     if constexpr (!Evaluated<T>::exact)
-      reference = Eigen::JacobiSVD<Eigen::MatrixXd>(scaled(e, -1)).singularValues()(0);
+      reference = Eigen::JacobiSVD<Eigen::MatrixXd>(scaled(jac, -1)).singularValues()(0);
     auto rank = [&](int skip) {
       if constexpr (Evaluated<T>::exact)
-        return exact_rank(e.jacobian, skip);
+        return exact_rank(jac, skip);
       else
-        return float_rank(scaled(e, skip), reference);
+        return float_rank(scaled(jac, skip), reference);
     };
     const int full = rank(-1);
     for (int j = 0; j < n; ++j) {
@@ -731,7 +743,7 @@ struct ArmGeometry::Impl {
   /// The task direction J loses (left singular vector of the smallest singular value), in words.
   template <class T>
   std::string degenerate_direction(const Evaluated<T>& e) const {
-    const Eigen::MatrixXd J = scaled(e, -1);
+    const Eigen::MatrixXd J = scaled(jacobian(e), -1);
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
     const bool wide = J.rows() <= J.cols();
     const Eigen::VectorXd v = wide ? Eigen::VectorXd(svd.matrixU().col(J.rows() - 1))
