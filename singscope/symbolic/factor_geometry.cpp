@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <random>
 #include <set>
+#include <type_traits>
+#include <variant>
 
 #include "singscope/symbolic/expression_text.hpp"
 #include "singscope/symbolic/number_field.hpp"
@@ -27,38 +30,170 @@ namespace {
 // vectors, so sines of angles) in radians, the derivative of a squared distance relative to L^2.
 constexpr double kLengthTolerance = 1e-9, kDirectionTolerance = 1e-9, kRankTolerance = 1e-9;
 
-NV sub(const NV& a, const NV& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-NV add(const NV& a, const NV& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-NV scale(const numeric& s, const NV& a) { return {s * a[0], s * a[1], s * a[2]}; }
-numeric dot(const NV& a, const NV& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-NV cross(const NV& a, const NV& b) {
+/// The scalar of the floating-point tests: its 64-bit significand is that of GiNaC's default
+/// 17-digit floats, which the tests used before they were done in hardware arithmetic.
+using Real = long double;
+template <class T>
+using V3 = std::array<T, 3>;
+using NV = V3<numeric>;
+
+template <class T>
+V3<T> sub(const V3<T>& a, const V3<T>& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+template <class T>
+V3<T> add(const V3<T>& a, const V3<T>& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+template <class T>
+V3<T> scale(const T& s, const V3<T>& a) {
+  return {s * a[0], s * a[1], s * a[2]};
+}
+template <class T>
+T dot(const V3<T>& a, const V3<T>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <class T>
+V3<T> cross(const V3<T>& a, const V3<T>& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 double to_d(const numeric& x) { return x.to_double(); }
-double norm(const NV& a) { return std::sqrt(std::abs(to_d(dot(a, a)))); }
+double to_d(Real x) { return static_cast<double>(x); }
+template <class T>
+double norm(const V3<T>& a) {
+  return std::sqrt(std::abs(to_d(dot(a, a))));
+}
+
+/// A real number as a Real, to its 64 bits: the double nearest, plus the double nearest the rest.
+Real to_real(const numeric& x) {
+  const double hi = x.to_double();
+  if (hi == 0 || !std::isfinite(hi)) return hi;
+  return static_cast<Real>(hi) + static_cast<Real>((x - numeric(hi)).to_double());
+}
 
 bool rational(const ex& e) {
   return GiNaC::is_a<numeric>(e) && GiNaC::ex_to<numeric>(e).is_rational();
 }
 
-/// The kinematics at one point: base-frame axes, reference points and the task Jacobian.
+/// The kinematics at one point: base-frame axes, reference points and the task Jacobian. Exact
+/// (rational numbers) with T = numeric, floating point with T = Real.
+template <class T>
 struct Evaluated {
-  bool exact = false;
-  std::vector<NV> dir, point;  ///< per joint; unit directions in floating point
-  NV tool;
-  std::optional<NV> wrist;
-  std::vector<std::vector<numeric>> jacobian;  ///< task rows x joints, about the tool point
+  static constexpr bool exact = std::is_same_v<T, numeric>;
+  std::vector<V3<T>> dir, point;  ///< per joint; unit directions in floating point
+  V3<T> tool;
+  std::optional<V3<T>> wrist;
 };
+using AnyEvaluated = std::variant<Evaluated<numeric>, Evaluated<Real>>;
 
 /// A reference point the shoulder and elbow tests move: its name in the report and value.
+template <class T>
 struct NamedPoint {
   std::string name;
-  NV value;
+  V3<T> value;
 };
 
 struct Finding {
   FactorClass klass;
   std::string what;
+};
+
+/// Expanded polynomials with numeric coefficients, flattened to be evaluated at many points:
+/// term t is coefficient_[t] times, for each of its factors, the value of a symbol to a power.
+/// T = numeric: rational coefficients, exact evaluation; T = Real: real ones, floating point.
+template <class T>
+class FlatPolynomials {
+ public:
+  /// False (and nothing kept) if an entry is not such a polynomial (a function, a negative or
+  /// fractional power, a coefficient that is complex or, for T = numeric, not rational).
+  bool compile(const std::vector<ex>& entries) {
+    for (const ex& e : entries) {
+      const GiNaC::exvector terms =
+          GiNaC::is_a<GiNaC::add>(e) ? GiNaC::exvector(e.begin(), e.end()) : GiNaC::exvector{e};
+      for (const ex& term : terms)
+        if (!add_term(term)) {
+          *this = FlatPolynomials();
+          return false;
+        }
+      entry_end_.push_back(static_cast<std::uint32_t>(coefficient_.size()));
+    }
+    return true;
+  }
+
+  /// The entries' values where the symbols take `at`'s values; false if `at` lacks a symbol the
+  /// entries have or gives it a value that is not a number (for T = numeric: not a rational).
+  bool evaluate(const GiNaC::exmap& at, std::vector<T>& out) const {
+    std::vector<T> x;
+    x.reserve(symbols_.size());
+    for (const ex& s : symbols_) {
+      const auto it = at.find(s);
+      if (it == at.end()) return false;
+      if constexpr (std::is_same_v<T, numeric>) {
+        if (!rational(it->second)) return false;
+        x.push_back(GiNaC::ex_to<numeric>(it->second));
+      } else {
+        const ex v = GiNaC::is_a<numeric>(it->second) ? it->second : GiNaC::evalf(it->second);
+        if (!GiNaC::is_a<numeric>(v) || !GiNaC::ex_to<numeric>(v).is_real()) return false;
+        x.push_back(to_real(GiNaC::ex_to<numeric>(v)));
+      }
+    }
+    out.clear();
+    std::size_t term = 0, factor = 0;
+    for (const std::uint32_t end : entry_end_) {
+      T sum = 0;
+      for (; term < end; ++term) {
+        T product = coefficient_[term];
+        for (; factor < factor_end_[term]; ++factor)
+          for (std::uint32_t k = 0; k < factors_[factor].power; ++k)
+            product *= x[factors_[factor].symbol];
+        sum += product;
+      }
+      out.push_back(sum);
+    }
+    return true;
+  }
+
+ private:
+  struct Factor {
+    std::uint32_t symbol, power;
+  };
+
+  bool add_term(const ex& term) {
+    const GiNaC::exvector parts = GiNaC::is_a<GiNaC::mul>(term)
+                                      ? GiNaC::exvector(term.begin(), term.end())
+                                      : GiNaC::exvector{term};
+    numeric c = 1;
+    for (const ex& part : parts) {
+      if (GiNaC::is_a<numeric>(part)) {
+        c *= GiNaC::ex_to<numeric>(part);
+        continue;
+      }
+      const bool power = GiNaC::is_a<GiNaC::power>(part);
+      const ex base = power ? part.op(0) : part, exponent = power ? part.op(1) : ex(1);
+      if (!GiNaC::is_a<GiNaC::symbol>(base) || !exponent.info(GiNaC::info_flags::posint))
+        return false;
+      const auto at = std::find_if(symbols_.begin(), symbols_.end(),
+                                   [&](const ex& s) { return s.is_equal(base); });
+      factors_.push_back({static_cast<std::uint32_t>(at - symbols_.begin()),
+                          static_cast<std::uint32_t>(GiNaC::ex_to<numeric>(exponent).to_int())});
+      if (at == symbols_.end()) symbols_.push_back(base);
+    }
+    if constexpr (std::is_same_v<T, numeric>) {
+      if (!c.is_rational()) return false;
+      coefficient_.push_back(c);
+    } else {
+      if (!c.is_real()) return false;
+      coefficient_.push_back(to_real(c));
+    }
+    factor_end_.push_back(static_cast<std::uint32_t>(factors_.size()));
+    return true;
+  }
+
+  std::vector<ex> symbols_;
+  std::vector<T> coefficient_;             ///< per term
+  std::vector<std::uint32_t> factor_end_;  ///< per term: one past its last factor
+  std::vector<Factor> factors_;
+  std::vector<std::uint32_t> entry_end_;  ///< per entry: one past its last term
 };
 
 }  // namespace
@@ -71,13 +206,24 @@ struct ArmGeometry::Impl {
   int n = 0;
   std::vector<char> revolute;
   std::vector<std::string> names;
-  // Ring expressions: per joint its axis direction and a point on it, the tool point, the wrist
-  // centre; with the exact constants in (when they are rational) and with floating ones in.
-  std::vector<ex> exact_entries, float_entries;
   bool constants_exact = true;
-  GiNaC::exmap exact_constants;
+  GiNaC::exmap exact_constants, float_constants;
   double size = 1;
   std::string free_parameter;  ///< a parameter without value (nothing can be evaluated)
+  // The links A_1 ... A_end (12 entries each: R row by row, then p) and the joints' axes in their
+  // axis frames, with the exact constants in (when they are rational) and with floating ones in:
+  // a point's poses are composed from them in numbers. exact_chain / float_chain: they compiled.
+  FlatPolynomials<numeric> exact_links;
+  FlatPolynomials<Real> float_links;
+  std::vector<V3<numeric>> exact_axes;
+  std::vector<V3<Real>> float_axes;
+  std::vector<char> z_axis;  ///< joint j's axis is (0, 0, 1) in its frame (DH)
+  bool exact_chain = false, float_chain = false;
+  // Ring expressions in the layout of values() (per joint its axis direction and a point on it,
+  // the tool point, the wrist centre), with the constants in; made only for the points the
+  // links cannot take (a joint without a value, say), where they give the answer they always did.
+  mutable std::vector<ex> exact_entries, float_entries;
+  mutable bool entries_made = false;
 
   Impl(const Kinematics& k, const std::vector<TaskRow>& r, std::optional<int> w)
       : kin(k), rows(r), wrist_frame(w) {
@@ -90,19 +236,6 @@ struct ArmGeometry::Impl {
     }
     for (const manipulators::Parameter& p : chain.parameters)
       if (!p.value && free_parameter.empty()) free_parameter = p.name;
-    std::vector<ex> entries;
-    for (int j = 0; j < n; ++j) {
-      const Transform pose = kin.relative(0, kin.axis_frame(j));
-      const manipulators::Vec3 d = kin.axis_direction(pose, j);
-      entries.insert(entries.end(), d.begin(), d.end());
-      entries.insert(entries.end(), pose.p.begin(), pose.p.end());
-    }
-    const Transform tool = kin.forward();
-    entries.insert(entries.end(), tool.p.begin(), tool.p.end());
-    if (wrist_frame) {
-      const Transform wc = kin.relative(0, *wrist_frame);
-      entries.insert(entries.end(), wc.p.begin(), wc.p.end());
-    }
     if (!free_parameter.empty()) return;
     // Exact constants: rational parameter values, constant angles with rational cosine and sine.
     exact_constants = chain.parameter_values();
@@ -121,13 +254,37 @@ struct ArmGeometry::Impl {
       }
     }
     if (!kin.ring().radical_constants().empty()) constants_exact = false;
-    const GiNaC::exmap floats = design_values(kin.ring(), chain);
-    for (const ex& e : entries) {
-      float_entries.push_back(GiNaC::evalf(e.subs(floats)).expand());
-      if (constants_exact) exact_entries.push_back(e.subs(exact_constants).expand());
+    float_constants = design_values(kin.ring(), chain);
+    std::vector<ex> links;
+    for (int f = 1; f <= kin.end_frame(); ++f) {
+      const Transform a = kin.relative(f - 1, f);
+      for (const auto& row : a.R) links.insert(links.end(), row.begin(), row.end());
+      links.insert(links.end(), a.p.begin(), a.p.end());
+    }
+    std::vector<ex> exact_in, float_in;
+    for (const ex& e : links) {
+      float_in.push_back(GiNaC::evalf(e.subs(float_constants)).expand());
+      if (constants_exact) exact_in.push_back(e.subs(exact_constants).expand());
+    }
+    float_chain = float_links.compile(float_in);
+    exact_chain = constants_exact && exact_links.compile(exact_in);
+    for (int j = 0; j < n; ++j) {
+      const manipulators::Vec3 a = kin.joint_axis(j);
+      z_axis.push_back(a[0].is_zero() && a[1].is_zero() && (a[2] - 1).is_zero());
+      V3<numeric> exact_axis;
+      V3<Real> float_axis;
+      for (std::size_t c = 0; c < 3; ++c) {
+        const ex x = GiNaC::evalf(a[c].subs(float_constants));
+        float_chain = float_chain && GiNaC::is_a<numeric>(x) && GiNaC::ex_to<numeric>(x).is_real();
+        if (float_chain) float_axis[c] = to_real(GiNaC::ex_to<numeric>(x));
+        const ex y = constants_exact ? a[c].subs(exact_constants).expand() : ex(0);
+        exact_chain = exact_chain && rational(y);
+        if (exact_chain) exact_axis[c] = GiNaC::ex_to<numeric>(y);
+      }
+      exact_axes.push_back(exact_axis);
+      float_axes.push_back(float_axis);
     }
     // Arm size: the distances between consecutive frame origins at the zero configuration.
-    double total = 0;
     GiNaC::exmap zero;
     for (int j = 0; j < n; ++j) {
       if (const TrigVariable* t = kin.ring().joint_pair(j)) {
@@ -137,72 +294,196 @@ struct ArmGeometry::Impl {
         zero[*kin.ring().joint_plain(j)] = 0;
       }
     }
-    std::optional<NV> previous = NV{0, 0, 0};
-    for (int f = 1; f <= kin.end_frame(); ++f) {
-      const Transform pose = kin.relative(0, f);
-      NV o;
-      for (std::size_t c = 0; c < 3; ++c) {
-        const ex x = GiNaC::evalf(pose.p[c].subs(floats).subs(zero));
-        o[c] = GiNaC::is_a<numeric>(x) ? GiNaC::ex_to<numeric>(x) : numeric(0);
+    double total = 0;
+    std::vector<Real> link_values;
+    if (float_chain && float_links.evaluate(zero, link_values)) {
+      const std::vector<std::array<Real, 12>> poses = compose(link_values);
+      for (std::size_t f = 1; f < poses.size(); ++f)
+        total += norm(sub(origin(poses[f]), origin(poses[f - 1])));
+    } else {
+      std::optional<NV> previous = NV{0, 0, 0};
+      for (int f = 1; f <= kin.end_frame(); ++f) {
+        const Transform pose = kin.relative(0, f);
+        NV o;
+        for (std::size_t c = 0; c < 3; ++c) {
+          const ex x = GiNaC::evalf(pose.p[c].subs(float_constants).subs(zero));
+          o[c] = GiNaC::is_a<numeric>(x) ? GiNaC::ex_to<numeric>(x) : numeric(0);
+        }
+        total += norm(sub(o, *previous));
+        previous = o;
       }
-      total += norm(sub(o, *previous));
-      previous = o;
     }
     size = total > 0 ? total : 1;
   }
 
+  /// The poses of frames 0 ... end in the base (R row by row, then p) from the links' values.
+  template <class T>
+  static std::vector<std::array<T, 12>> compose(const std::vector<T>& link) {
+    std::vector<std::array<T, 12>> pose(link.size() / 12 + 1);
+    pose[0] = {T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0)};
+    for (std::size_t f = 1; f < pose.size(); ++f) {
+      const std::array<T, 12>& b = pose[f - 1];
+      const T* a = &link[12 * (f - 1)];
+      std::array<T, 12>& c = pose[f];
+      for (std::size_t i = 0; i < 3; ++i) {
+        for (std::size_t j = 0; j < 3; ++j)
+          c[3 * i + j] = b[3 * i] * a[j] + b[3 * i + 1] * a[3 + j] + b[3 * i + 2] * a[6 + j];
+        c[9 + i] = b[3 * i] * a[9] + b[3 * i + 1] * a[10] + b[3 * i + 2] * a[11] + b[9 + i];
+      }
+    }
+    return pose;
+  }
+  template <class T>
+  static V3<T> origin(const std::array<T, 12>& pose) {
+    return {pose[9], pose[10], pose[11]};
+  }
+
+  /// The entries at a point from the links' values there: per joint its axis direction and a
+  /// point on it, the tool point, the wrist centre.
+  template <class T>
+  std::vector<T> values(const std::vector<T>& link, const std::vector<V3<T>>& axes) const {
+    const std::vector<std::array<T, 12>> pose = compose(link);
+    std::vector<T> out;
+    for (int j = 0; j < n; ++j) {
+      const auto uj = static_cast<std::size_t>(j);
+      const std::array<T, 12>& a = pose[static_cast<std::size_t>(kin.axis_frame(j))];
+      const V3<T>& k = axes[uj];
+      for (std::size_t i = 0; i < 3; ++i)
+        out.push_back(z_axis[uj] ? a[3 * i + 2]
+                                 : a[3 * i] * k[0] + a[3 * i + 1] * k[1] + a[3 * i + 2] * k[2]);
+      for (std::size_t i = 0; i < 3; ++i) out.push_back(a[9 + i]);
+    }
+    for (std::size_t i = 0; i < 3; ++i) out.push_back(pose.back()[9 + i]);
+    if (wrist_frame)
+      for (std::size_t i = 0; i < 3; ++i)
+        out.push_back(pose[static_cast<std::size_t>(*wrist_frame)][9 + i]);
+    return out;
+  }
+
+  /// The ring expressions of values(), with the constants in (see exact_entries).
+  void make_entries() const {
+    if (entries_made) return;
+    entries_made = true;
+    std::vector<ex> entries;
+    for (int j = 0; j < n; ++j) {
+      const Transform pose = kin.relative(0, kin.axis_frame(j));
+      const manipulators::Vec3 d = kin.axis_direction(pose, j);
+      entries.insert(entries.end(), d.begin(), d.end());
+      entries.insert(entries.end(), pose.p.begin(), pose.p.end());
+    }
+    const Transform tool = kin.forward();
+    entries.insert(entries.end(), tool.p.begin(), tool.p.end());
+    if (wrist_frame) {
+      const Transform wc = kin.relative(0, *wrist_frame);
+      entries.insert(entries.end(), wc.p.begin(), wc.p.end());
+    }
+    for (const ex& e : entries) {
+      float_entries.push_back(GiNaC::evalf(e.subs(float_constants)).expand());
+      if (constants_exact) exact_entries.push_back(e.subs(exact_constants).expand());
+    }
+  }
+
   double length_tolerance() const { return kLengthTolerance * size; }
 
-  bool zero(const numeric& x, bool exact, double tolerance) const {
+  // Zero tests: exact values must be 0; floating-point ones at most `tolerance` in magnitude:
+  // length_tolerance() (kLengthTolerance x arm size) for lengths, kDirectionTolerance for
+  // products of unit vectors, kLengthTolerance x size^2 for derivatives of squared distances.
+  static bool zero(const numeric& x, bool exact, double tolerance) {
     return exact ? x.is_zero() : std::abs(to_d(x)) <= tolerance;
   }
-  bool zero(const NV& v, bool exact, double tolerance) const {
+  static bool zero(Real x, bool /*exact: never*/, double tolerance) {
+    return std::abs(x) <= tolerance;
+  }
+  template <class T>
+  static bool zero(const V3<T>& v, bool exact, double tolerance) {
     return zero(v[0], exact, tolerance) && zero(v[1], exact, tolerance) &&
            zero(v[2], exact, tolerance);
   }
 
-  std::optional<Evaluated> evaluate(const ZeroSetPoint& p) const {
-    if (!free_parameter.empty()) return std::nullopt;
-    Evaluated e;
-    std::vector<numeric> values;
-    auto take = [&](const std::vector<ex>& entries, bool exact) {
-      values.clear();
-      for (const ex& x : entries) {
-        const ex v = exact ? x.subs(p.values).expand() : GiNaC::evalf(x.subs(p.values));
-        if (!GiNaC::is_a<numeric>(v) || (exact && !rational(v))) return false;
-        values.push_back(GiNaC::ex_to<numeric>(v));
-      }
+  /// The entries at an exact point, exactly; false if one is not a rational number there.
+  bool exact_values(const ZeroSetPoint& p, std::vector<numeric>& out) const {
+    std::vector<numeric> link;
+    if (exact_chain && exact_links.evaluate(p.values, link)) {
+      out = values(link, exact_axes);
       return true;
-    };
-    e.exact = p.exact && constants_exact && take(exact_entries, true);
-    if (!e.exact && !take(float_entries, false)) return std::nullopt;
+    }
+    make_entries();
+    out.clear();
+    for (const ex& x : exact_entries) {
+      const ex v = x.subs(p.values).expand();
+      if (!rational(v)) return false;
+      out.push_back(GiNaC::ex_to<numeric>(v));
+    }
+    return true;
+  }
+
+  /// The entries at a point in floating point; false if one is not a number there.
+  bool float_values(const ZeroSetPoint& p, std::vector<Real>& out) const {
+    std::vector<Real> link;
+    if (float_chain && float_links.evaluate(p.values, link)) {
+      out = values(link, float_axes);
+      return true;
+    }
+    make_entries();
+    out.clear();
+    for (const ex& x : float_entries) {
+      const ex v = GiNaC::evalf(x.subs(p.values));
+      if (!GiNaC::is_a<numeric>(v)) return false;
+      out.push_back(to_real(GiNaC::ex_to<numeric>(v)));
+    }
+    return true;
+  }
+
+  template <class T>
+  Evaluated<T> assemble(const std::vector<T>& values) const {
+    Evaluated<T> e;
     std::size_t at = 0;
     auto next = [&] {
-      NV v{values[at], values[at + 1], values[at + 2]};
+      V3<T> v{values[at], values[at + 1], values[at + 2]};
       at += 3;
       return v;
     };
     for (int j = 0; j < n; ++j) {
-      NV d = next();
-      if (!e.exact) d = scale(numeric(1.0 / norm(d)), d);
+      V3<T> d = next();
+      if (!e.exact) d = scale(T(1.0 / norm(d)), d);
       e.dir.push_back(d);
       e.point.push_back(next());
     }
     e.tool = next();
     if (wrist_frame) e.wrist = next();
+    return e;
+  }
+
+  /// The task Jacobian at the point (task rows x joints), about the tool point.
+  template <class T>
+  std::vector<std::vector<T>> jacobian(const Evaluated<T>& e) const {
+    std::vector<std::vector<T>> out;
     for (TaskRow r : rows) {
       const int i = row_index(r);
-      std::vector<numeric> row;
+      std::vector<T> row;
       for (int j = 0; j < n; ++j) {
         const auto uj = static_cast<std::size_t>(j);
-        NV column_v = revolute[uj] ? cross(e.dir[uj], sub(e.tool, e.point[uj])) : e.dir[uj];
-        NV column_w = revolute[uj] ? e.dir[uj] : NV{0, 0, 0};
+        V3<T> column_v = revolute[uj] ? cross(e.dir[uj], sub(e.tool, e.point[uj])) : e.dir[uj];
+        V3<T> column_w = revolute[uj] ? e.dir[uj] : V3<T>{T(0), T(0), T(0)};
         row.push_back(i < 3 ? column_v[static_cast<std::size_t>(i)]
                             : column_w[static_cast<std::size_t>(i - 3)]);
       }
-      e.jacobian.push_back(std::move(row));
+      out.push_back(std::move(row));
     }
-    return e;
+    return out;
+  }
+
+  /// Exactly when the point and the constants are exact (and the entries rational there), else
+  /// in floating point; nullopt when an entry is not a number at the point.
+  std::optional<AnyEvaluated> evaluate(const ZeroSetPoint& p) const {
+    if (!free_parameter.empty()) return std::nullopt;
+    if (p.exact && constants_exact) {
+      std::vector<numeric> values;
+      if (exact_values(p, values)) return AnyEvaluated(assemble(values));
+    }
+    std::vector<Real> values;
+    if (!float_values(p, values)) return std::nullopt;
+    return AnyEvaluated(assemble(values));
   }
 
   std::string axis(int j) const { return "the axis of " + names[static_cast<std::size_t>(j)]; }
@@ -217,29 +498,33 @@ struct ArmGeometry::Impl {
   }
 
   /// Where two lines meet (they are not parallel and their distance is zero), else nullopt.
-  std::optional<NV> meet(const Evaluated& e, int a, int b) const {
+  template <class T>
+  std::optional<V3<T>> meet(const Evaluated<T>& e, int a, int b) const {
     const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-    const NV m = cross(e.dir[ua], e.dir[ub]);
+    const V3<T> m = cross(e.dir[ua], e.dir[ub]);
     if (zero(m, e.exact, kDirectionTolerance)) return std::nullopt;
-    const NV offset = sub(e.point[ub], e.point[ua]);
+    const V3<T> offset = sub(e.point[ub], e.point[ua]);
     if (!zero(dot(offset, m), e.exact, length_tolerance())) return std::nullopt;
-    const numeric t = dot(cross(offset, e.dir[ub]), m) / dot(m, m);
+    const T t = dot(cross(offset, e.dir[ub]), m) / dot(m, m);
     return add(e.point[ua], scale(t, e.dir[ua]));
   }
 
-  bool parallel(const Evaluated& e, int a, int b) const {
+  template <class T>
+  bool parallel(const Evaluated<T>& e, int a, int b) const {
     return zero(cross(e.dir[static_cast<std::size_t>(a)], e.dir[static_cast<std::size_t>(b)]),
                 e.exact, kDirectionTolerance);
   }
 
-  bool on_line(const Evaluated& e, const NV& x, int j) const {
+  template <class T>
+  bool on_line(const Evaluated<T>& e, const V3<T>& x, int j) const {
     const auto uj = static_cast<std::size_t>(j);
     return zero(cross(sub(x, e.point[uj]), e.dir[uj]), e.exact, length_tolerance());
   }
 
   /// The points the shoulder and elbow tests move, in the arm's words.
-  std::vector<NamedPoint> reference_points(const Evaluated& e) const {
-    std::vector<NamedPoint> out;
+  template <class T>
+  std::vector<NamedPoint<T>> reference_points(const Evaluated<T>& e) const {
+    std::vector<NamedPoint<T>> out;
     if (e.wrist) out.push_back({"the wrist centre", *e.wrist});
     std::vector<int> rev;
     for (int j = 0; j < n; ++j)
@@ -253,7 +538,8 @@ struct ArmGeometry::Impl {
     return out;
   }
 
-  std::optional<Finding> wrist_test(const Evaluated& e) const {
+  template <class T>
+  std::optional<Finding> wrist_test(const Evaluated<T>& e) const {
     std::vector<int> rev;
     for (int j = 0; j < n; ++j)
       if (revolute[static_cast<std::size_t>(j)]) rev.push_back(j);
@@ -275,14 +561,14 @@ struct ArmGeometry::Impl {
         for (std::size_t l = k + 1; l < rev.size(); ++l) {
           std::array<int, 3> t{rev[i], rev[k], rev[l]};
           // A non-parallel pair (a, b) fixes the meeting point; c must pass through it.
-          std::optional<NV> x;
+          std::optional<V3<T>> x;
           int c = -1;
           for (int s = 0; s < 3 && !x; ++s) {
             x = meet(e, t[static_cast<std::size_t>(s)], t[static_cast<std::size_t>((s + 1) % 3)]);
             c = t[static_cast<std::size_t>((s + 2) % 3)];
           }
           if (!x || !on_line(e, *x, c)) continue;
-          const numeric volume = dot(
+          const T volume = dot(
               e.dir[static_cast<std::size_t>(t[0])],
               cross(e.dir[static_cast<std::size_t>(t[1])], e.dir[static_cast<std::size_t>(t[2])]));
           if (zero(volume, e.exact, kDirectionTolerance))
@@ -298,15 +584,16 @@ struct ArmGeometry::Impl {
     return -1;
   }
 
-  std::optional<Finding> shoulder_test(const Evaluated& e) const {
+  template <class T>
+  std::optional<Finding> shoulder_test(const Evaluated<T>& e) const {
     const int f = first_revolute();
     if (!linear_rows || f < 0 || f + 1 >= n) return std::nullopt;
     const auto uf = static_cast<std::size_t>(f);
-    NV m = cross(e.dir[uf], e.dir[uf + 1]);
+    V3<T> m = cross(e.dir[uf], e.dir[uf + 1]);
     const bool plane = !zero(m, e.exact, kDirectionTolerance);
-    if (plane && !e.exact) m = scale(numeric(1.0 / norm(m)), m);
-    for (const NamedPoint& p : reference_points(e)) {
-      const NV r = sub(p.value, e.point[uf]);
+    if (plane && !e.exact) m = scale(T(1.0 / norm(m)), m);
+    for (const NamedPoint<T>& p : reference_points(e)) {
+      const V3<T> r = sub(p.value, e.point[uf]);
       if (plane ? zero(dot(r, m), e.exact, length_tolerance()) : on_line(e, p.value, f))
         return Finding{FactorClass::shoulder,
                        p.name + (plane ? " lies in the plane through " + axis(f) + " parallel to " +
@@ -319,9 +606,12 @@ struct ArmGeometry::Impl {
   /// Whether turning joint k leaves the squared distance from x to the corner (or to axis k-1)
   /// unchanged altogether (x and the target on axis k's line of rotation, say): then "stationary"
   /// says nothing. Sampled at three angles in floating point; it only guards the elbow test.
-  bool constant_distance(const Evaluated& e, int k, const NV& x,
-                         const std::optional<NV>& corner) const {
-    auto d3 = [](const NV& v) { return std::array<double, 3>{to_d(v[0]), to_d(v[1]), to_d(v[2])}; };
+  template <class T>
+  bool constant_distance(const Evaluated<T>& e, int k, const V3<T>& x,
+                         const std::optional<V3<T>>& corner) const {
+    auto d3 = [](const V3<T>& v) {
+      return std::array<double, 3>{to_d(v[0]), to_d(v[1]), to_d(v[2])};
+    };
     const auto uk = static_cast<std::size_t>(k);
     std::array<double, 3> axis = d3(e.dir[uk]), base = d3(e.point[uk]), p = d3(x);
     const double an = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
@@ -353,29 +643,30 @@ struct ArmGeometry::Impl {
            std::abs(squared(-2.6) - d0) <= tolerance;
   }
 
-  std::optional<Finding> elbow_test(const Evaluated& e) const {
+  template <class T>
+  std::optional<Finding> elbow_test(const Evaluated<T>& e) const {
     if (!linear_rows) return std::nullopt;
     const double tolerance = kLengthTolerance * size * size;
     for (int k = 1; k < n; ++k) {
       const auto uk = static_cast<std::size_t>(k);
       if (!revolute[uk] || !revolute[uk - 1]) continue;
-      std::vector<NamedPoint> moving;
+      std::vector<NamedPoint<T>> moving;
       if (k + 1 < n && parallel(e, k + 1, k - 1))
         moving.push_back({axis(k + 1), e.point[uk + 1]});
       else
         moving = reference_points(e);
-      std::optional<NV> corner;
+      std::optional<V3<T>> corner;
       if (k >= 2 && revolute[uk - 2]) corner = meet(e, k - 2, k - 1);
-      for (const NamedPoint& x : moving) {
-        const NV velocity = cross(e.dir[uk], sub(x.value, e.point[uk]));
+      for (const NamedPoint<T>& x : moving) {
+        const V3<T> velocity = cross(e.dir[uk], sub(x.value, e.point[uk]));
         if (zero(velocity, e.exact, length_tolerance())) continue;  // q_k does not move it
-        numeric g;
+        T g;
         std::string target;
         if (corner) {
           g = dot(sub(x.value, *corner), velocity);
           target = "the point where the axes of " + list({k - 2, k - 1}) + " meet";
         } else {
-          const NV& d = e.dir[uk - 1];
+          const V3<T>& d = e.dir[uk - 1];
           g = dot(cross(d, cross(sub(x.value, e.point[uk - 1]), d)), velocity);
           target = axis(k - 1);
         }
@@ -398,14 +689,17 @@ struct ArmGeometry::Impl {
     return static_cast<int>(a.rank());
   }
 
-  Eigen::MatrixXd scaled(const Evaluated& e, int skip) const {
-    const std::size_t rows_n = e.jacobian.size();
+  /// The Jacobian in doubles without column `skip`, its linear rows' revolute entries divided by
+  /// the arm size (so that all are of order 1).
+  template <class T>
+  Eigen::MatrixXd scaled(const std::vector<std::vector<T>>& jac, int skip) const {
+    const std::size_t rows_n = jac.size();
     Eigen::MatrixXd J(static_cast<Eigen::Index>(rows_n), n - (skip >= 0 ? 1 : 0));
     for (std::size_t i = 0; i < rows_n; ++i)
       for (int j = 0, c = 0; j < n; ++j)
         if (j != skip)
           J(static_cast<Eigen::Index>(i), c++) =
-              to_d(e.jacobian[i][static_cast<std::size_t>(j)]) /
+              to_d(jac[i][static_cast<std::size_t>(j)]) /
               (row_index(rows[i]) < 3 && revolute[static_cast<std::size_t>(j)] ? size : 1.0);
     return J;
   }
@@ -419,13 +713,25 @@ struct ArmGeometry::Impl {
     return r;
   }
 
-  std::optional<Finding> prismatic_test(const Evaluated& e) const {
-    const double reference =
-        e.exact ? 0 : Eigen::JacobiSVD<Eigen::MatrixXd>(scaled(e, -1)).singularValues()(0);
-    const int full = e.exact ? exact_rank(e.jacobian, -1) : float_rank(scaled(e, -1), reference);
+  template <class T>
+  std::optional<Finding> prismatic_test(const Evaluated<T>& e) const {
+    if (std::all_of(revolute.begin(), revolute.end(), [](char r) { return r; }))
+      return std::nullopt;
+    // Exact: ranks over Q. Floating point: singular values above kRankTolerance x the largest.
+    const std::vector<std::vector<T>> jac = jacobian(e);
+    double reference = 0;
+    if constexpr (!Evaluated<T>::exact)
+      reference = Eigen::JacobiSVD<Eigen::MatrixXd>(scaled(jac, -1)).singularValues()(0);
+    auto rank = [&](int skip) {
+      if constexpr (Evaluated<T>::exact)
+        return exact_rank(jac, skip);
+      else
+        return float_rank(scaled(jac, skip), reference);
+    };
+    const int full = rank(-1);
     for (int j = 0; j < n; ++j) {
       if (revolute[static_cast<std::size_t>(j)]) continue;
-      const int without = e.exact ? exact_rank(e.jacobian, j) : float_rank(scaled(e, j), reference);
+      const int without = rank(j);
       if (without == full)
         return Finding{FactorClass::prismatic,
                        "the sliding direction of " + names[static_cast<std::size_t>(j)] +
@@ -435,8 +741,9 @@ struct ArmGeometry::Impl {
   }
 
   /// The task direction J loses (left singular vector of the smallest singular value), in words.
-  std::string degenerate_direction(const Evaluated& e) const {
-    const Eigen::MatrixXd J = scaled(e, -1);
+  template <class T>
+  std::string degenerate_direction(const Evaluated<T>& e) const {
+    const Eigen::MatrixXd J = scaled(jacobian(e), -1);
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
     const bool wide = J.rows() <= J.cols();
     const Eigen::VectorXd v = wide ? Eigen::VectorXd(svd.matrixU().col(J.rows() - 1))
@@ -456,10 +763,11 @@ struct ArmGeometry::Impl {
            s + (wide ? ")" : ")") + (wide ? " (linear rows divided by the arm size)" : "");
   }
 
-  std::vector<Finding> findings(const Evaluated& e) const {
+  template <class T>
+  std::vector<Finding> findings(const Evaluated<T>& e) const {
     std::vector<Finding> out;
-    for (const auto& test :
-         {&Impl::wrist_test, &Impl::shoulder_test, &Impl::elbow_test, &Impl::prismatic_test})
+    for (const auto& test : {&Impl::wrist_test<T>, &Impl::shoulder_test<T>, &Impl::elbow_test<T>,
+                             &Impl::prismatic_test<T>})
       if (auto f = (this->*test)(e)) out.push_back(*f);
     return out;
   }
@@ -491,7 +799,7 @@ GeometricClass ArmGeometry::classify_at(const std::vector<ZeroSetPoint>& points,
     out.evidence = out.meaning;
     return out;
   }
-  std::vector<Evaluated> at;
+  std::vector<AnyEvaluated> at;
   for (const ZeroSetPoint& p : points)
     if (auto e = m.evaluate(p)) at.push_back(std::move(*e));
   if (at.empty()) {
@@ -501,12 +809,15 @@ GeometricClass ArmGeometry::classify_at(const std::vector<ZeroSetPoint>& points,
   }
   out.checked = true;
   out.points = static_cast<int>(at.size());
-  out.exact_points = static_cast<int>(
-      std::count_if(at.begin(), at.end(), [](const Evaluated& e) { return e.exact; }));
+  out.exact_points =
+      static_cast<int>(std::count_if(at.begin(), at.end(), [](const AnyEvaluated& e) {
+        return std::holds_alternative<Evaluated<numeric>>(e);
+      }));
   std::vector<std::vector<Finding>> all;
-  for (const Evaluated& e : at) all.push_back(m.findings(e));
+  for (const AnyEvaluated& e : at)
+    all.push_back(std::visit([&](const auto& x) { return m.findings(x); }, e));
   const std::string counted =
-      out.points == 1 ? where + (at[0].exact ? " (exact)" : " (floating point)")
+      out.points == 1 ? where + (out.exact_points == 1 ? " (exact)" : " (floating point)")
                       : fmt::format("{} {} ({} exact, {} floating point)", out.points, where,
                                     out.exact_points, out.points - out.exact_points);
   const std::string tolerances = m.tolerance_text(out.exact_points < out.points);
@@ -548,7 +859,8 @@ GeometricClass ArmGeometry::classify_at(const std::vector<ZeroSetPoint>& points,
     return out;
   }
   out.klass = FactorClass::coupled;
-  const std::string direction = m.degenerate_direction(at[0]);
+  const std::string direction =
+      std::visit([&](const auto& x) { return m.degenerate_direction(x); }, at[0]);
   out.meaning =
       "Coupled singularity: none of the wrist, shoulder, elbow and prismatic conditions holds at "
       "all the tested points; " +
@@ -578,10 +890,55 @@ void assign(GiNaC::exmap& m, const TrigRing& ring, int j, const numeric& t) {
   }
 }
 
+/// g(c, s) at c = (1 - t^2) / (1 + t^2), s = 2t / (1 + t^2), times (1 + t^2)^D, D the total
+/// degree of g in c and s: a polynomial in t whose real roots are the points of g = 0 on the
+/// circle but (-1, 0) (the numerator of the substituted g times a power of 1 + t^2, which has no
+/// real roots).
+ex tangent_numerator(const ex& g, const GiNaC::symbol& c, const GiNaC::symbol& s,
+                     const GiNaC::symbol& t) {
+  const ex e = g.expand();
+  const GiNaC::exvector terms =
+      GiNaC::is_a<GiNaC::add>(e) ? GiNaC::exvector(e.begin(), e.end()) : GiNaC::exvector{e};
+  int total = 0;
+  for (const ex& term : terms) total = std::max(total, term.degree(c) + term.degree(s));
+  ex h = 0;
+  for (const ex& term : terms) {
+    const int a = term.degree(c), b = term.degree(s);
+    h += term.coeff(c, a).coeff(s, b) * GiNaC::pow(1 - t * t, a) * GiNaC::pow(2 * t, b) *
+         GiNaC::pow(1 + t * t, total - a - b);
+  }
+  return h.expand();
+}
+
 /// Rational roots of a univariate polynomial over Q (its linear factors over Q).
 std::vector<numeric> rational_roots(const ex& h, const GiNaC::symbol& x) {
   std::vector<numeric> out;
-  const ex f = GiNaC::factor(h.expand());
+  const ex e = h.expand();
+  // Degree at most 2 with rational coefficients: the roots by the formula, rational exactly when
+  // the discriminant is the square of a rational; else the factorisation.
+  const int degree = e.degree(x);
+  std::array<numeric, 3> k;
+  bool small = degree <= 2;
+  for (int i = 0; i < 3 && small; ++i) {
+    const ex c = e.coeff(x, i);
+    small = rational(c);
+    if (small) k[static_cast<std::size_t>(i)] = GiNaC::ex_to<numeric>(c);
+  }
+  if (small) {
+    if (degree == 1) out.push_back(-k[0] / k[1]);
+    if (degree == 2) {
+      const numeric d = k[1] * k[1] - 4 * k[2] * k[0];
+      if (d.is_zero()) out.push_back(-k[1] / (2 * k[2]));
+      const numeric p = d.numer(), q = d.denom();
+      const numeric rp = d.is_positive() ? GiNaC::isqrt(p) : 0, rq = GiNaC::isqrt(q);
+      if (d.is_positive() && rp * rp == p && rq * rq == q) {
+        out.push_back((-k[1] - rp / rq) / (2 * k[2]));
+        out.push_back((-k[1] + rp / rq) / (2 * k[2]));
+      }
+    }
+    return out;
+  }
+  const ex f = GiNaC::factor(e);
   const GiNaC::exvector parts =
       GiNaC::is_a<GiNaC::mul>(f) ? GiNaC::exvector(f.begin(), f.end()) : GiNaC::exvector{f};
   for (ex part : parts) {
@@ -634,8 +991,7 @@ std::vector<ZeroSetPoint> ArmGeometry::zero_set_points(const ex& factor) const {
         const int j = vars[v];
         std::vector<GiNaC::exmap> solutions;
         if (const TrigVariable* pair = ring.joint_pair(j)) {
-          const ex h = GiNaC::numer(GiNaC::normal(g.subs(GiNaC::exmap{
-              {pair->cos, (1 - t * t) / (1 + t * t)}, {pair->sin, 2 * t / (1 + t * t)}})));
+          const ex h = tangent_numerator(g, pair->cos, pair->sin, t);
           if (!h.info(GiNaC::info_flags::rational_polynomial)) continue;
           if (g.subs(GiNaC::exmap{{pair->cos, -1}, {pair->sin, 0}}).expand().is_zero())
             solutions.push_back({{pair->cos, -1}, {pair->sin, 0}});
