@@ -27,6 +27,9 @@
 #include <Singular/feOpt.h>  // after libsingular.h, which defines the macros it uses
 #include <Singular/ipshell.h>
 #include <Singular/lists.h>
+#include <Singular/cntrlc.h>  // siRandomStart
+#include <factory/factory.h>
+#include <misc/sirandom.h>
 // clang-format on
 
 #ifndef SINGSCOPE_SINGULAR_LIBRARY
@@ -168,6 +171,11 @@ void ensure_singular() {
   // which was nearly all of siInit's cost (about 11 M instructions, 4 % of a PUMA 560 analysis).
   feSetOptValue(FE_OPT_NO_STDLIB, 1);
   siInit(path.data());
+  // siInit seeds Singular's and factory's random generators from the clock; minAssGTZ and the
+  // factorising algorithms may draw from them, so fix the seed: the same input, the same work.
+  siSeed = 1;
+  siRandomStart = 1;
+  factoryseed(1);
   // GMP's own allocator, wrapped so that GroebnerWorkLimit can count (blocks allocated before
   // this point are freed by the same free function).
   mp_get_memory_functions(&gmp_allocate, &gmp_reallocate, &gmp_free);
