@@ -84,6 +84,26 @@ void judge_families_within_limits(const reports::SingularSetReport& s, Requireme
                         " families are proved to miss the joint limits");
 }
 
+/// Why the report has no genericity entry: the arm is degenerate (det J, or every maximal minor,
+/// identically zero), or a limit stopped the analysis before a verdict (the notes say where).
+std::string no_genericity_reason(const reports::Analysis& a) {
+  if (a.determinant.degenerate)
+    return std::string(a.determinant.square ? "det J" : "every maximal minor of J") +
+           " is identically zero for the task " + a.task_name +
+           ": the arm is singular everywhere, so there is no genericity verdict (choose another "
+           "task with --task, or fix the design)";
+  if (!a.complete) {
+    std::string why = "the analysis stopped at a limit before any genericity verdict";
+    for (const auto& n : a.notes)
+      if (n.find("limit") != std::string::npos) {
+        why += " (" + n + ")";
+        break;
+      }
+    return why + "; try a larger --timeout";
+  }
+  return "no part of the arm was tested for genericity (the report's notes say why)";
+}
+
 }  // namespace
 
 RequirementResult judge(const std::string& requirement, const reports::Analysis& a) {
@@ -91,9 +111,7 @@ RequirementResult judge(const std::string& requirement, const reports::Analysis&
   if (requirement == "generic") {
     if (a.genericity.empty()) {
       r.holds = false;
-      r.reasons.push_back(
-          "no sub-manipulator could be tested for genericity (Pai & Leu's test needs a 3-joint arm "
-          "with a 3-D task or a 6-joint arm with a spherical wrist)");
+      r.reasons.push_back(no_genericity_reason(a));
     }
     for (const reports::GenericityReport& g : a.genericity) {
       if (g.verdict == VerdictKind::generic) {

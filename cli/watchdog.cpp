@@ -62,8 +62,9 @@ std::string partial_analysis_message(double timeout_seconds) {
     which = std::string("--timeout ") + seconds + " s, or a size or work limit";
   }
   return "error: a limit was reached (" + which +
-         "; the report's notes say where); the report is partial and the verdicts not reached are "
-         "undecided; try --no-numeric, fewer --samples" +
+         "; the report's notes say where); the report is partial: a verdict whose test was stopped "
+         "is undecided, one whose stage was not reached is missing; try --no-numeric, fewer "
+         "--samples" +
          (timeout_seconds > 0 ? ", or a larger --timeout" : "");
 }
 

@@ -69,3 +69,8 @@ singscope_add_test(thresholds_cli SOURCES test_thresholds_cli.cpp LIBS nlohmann_
 target_compile_definitions(test_thresholds_cli PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
 target_include_directories(test_thresholds_cli PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_thresholds_cli singscope)
+
+singscope_add_test(report_wording SOURCES test_report_wording.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_report_wording PRIVATE SINGSCOPE_EXE="$<TARGET_FILE:singscope>")
+target_include_directories(test_report_wording PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_report_wording singscope)
