@@ -39,7 +39,7 @@ struct FunctionConditions {
 };
 
 /// `chain` should be compiled without translational scaling (reach 1) when the numbers are to be
-/// compared with a controller's condition number of J in metres and radians.
+/// compared with a controller's condition number of J in the same length unit and radians.
 std::vector<FunctionConditions> condition_thresholds(
     const CompiledChain& chain, std::span<const NumericTrigPolynomial> functions,
     const ConditionThresholdOptions& options);

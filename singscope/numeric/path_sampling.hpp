@@ -17,9 +17,10 @@
 namespace singscope::numeric {
 
 struct SegmentApproach {
-  int factor = -1;         ///< function of smallest distance (-1: no function)
-  double s = 0;            ///< where, in [0, 1]
-  double distance = 0;     ///< |s_i| / |grad s_i| there (radians, or metres for prismatic joints)
+  int factor = -1;  ///< function of smallest distance (-1: no function)
+  double s = 0;     ///< where, in [0, 1]
+  double distance =
+      0;  ///< |s_i| / |grad s_i| there (radians, or the length unit for prismatic joints)
   double sigma_s = 0;      ///< where sigma_min / sigma_max is smallest
   double sigma_ratio = 0;  ///< that value
   /// Per function: its smallest distance on the segment (refined for the functions sampled within

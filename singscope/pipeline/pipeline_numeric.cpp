@@ -253,7 +253,7 @@ void add_thresholds(reports::Analysis& a, const manipulators::Chain& chain,
                     const symbolic::TrigRing& ring, const symbolic::DeterminantAnalysis& det,
                     const AnalyzeOptions& options) {
   NumericChain nc = manipulators::to_numeric(chain, det.rows);
-  nc.reach = 1;  // the controller's J: metres and radians, unscaled
+  nc.reach = 1;  // the controller's J: the input's length unit and radians, unscaled
   const numeric::CompiledChain compiled = numeric::compile(nc);
   std::vector<NumericTrigPolynomial> polys;
   for (const auto& f : det.factors)
@@ -273,8 +273,10 @@ void add_thresholds(reports::Analysis& a, const manipulators::Chain& chain,
       std::to_string(options.seed) +
       "), q = p +- delta * grad s_i(p) / |grad s_i(p)| for delta = 1, 2, 5 degrees; kappa = "
       "sigma_max / "
-      "sigma_min of the task Jacobian J(q) about the end point, base frame, metres and radians, no "
-      "scaling (one-sided Jacobi SVD); q is used when it is within the limits and every other "
+      "sigma_min of the task Jacobian J(q) about the end point, base frame, lengths in the input's "
+      "own unit (metres for a URDF that follows its convention) and angles in radians, no "
+      "scaling (one-sided Jacobi SVD), so kappa depends on the length unit; q is used when it is "
+      "within the limits and every other "
       "function's first-order distance there is at least 10 degrees; min, median and max over the "
       "points used (measured, not bounds: a threshold at or below min triggers at least delta away "
       "at every point measured)";

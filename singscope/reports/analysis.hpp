@@ -207,8 +207,8 @@ struct SingularSetReport {
   bool operator==(const SingularSetReport&) const = default;
 };
 
-/// Condition numbers sigma_max / sigma_min of J (metres and radians, no scaling) at a joint-space
-/// distance from one singularity function's zero set (`analyze --thresholds`).
+/// Condition numbers sigma_max / sigma_min of J (the input's length unit and radians, no scaling)
+/// at a joint-space distance from one singularity function's zero set (`analyze --thresholds`).
 struct ThresholdRow {
   double degrees = 0;  ///< the distance, stepped along the unit normal of the zero set
   int points = 0;      ///< stepped points measured (0: no row; min/median/max meaningless)

@@ -48,3 +48,29 @@ BOOST_AUTO_TEST_CASE(check_generic_stopped_by_the_timeout_names_the_limit) {
     BOOST_TEST(r.out.find("3-joint arm") == std::string::npos, r.out);
   }
 }
+
+// singscope keeps the file's length unit (an arm in millimetres stays in millimetres), so the
+// generated headers and the --thresholds text say so instead of "metres and radians", and say
+// that a condition number depends on the length unit.
+BOOST_AUTO_TEST_CASE(units_are_the_input_s_own_in_codegen_and_thresholds) {
+  ScratchDir dir("singscope-wording-units");
+  for (const std::string lang : {"cpp", "c"}) {
+    const SplitResult r = run_singscope("codegen elbow --lang " + lang, dir);
+    BOOST_TEST_REQUIRE(r.status == 0, r.err);
+    BOOST_TEST(r.out.find("metres and radians") == std::string::npos);
+    BOOST_TEST(r.out.find("lengths in the arm file's own unit") != std::string::npos);
+    BOOST_TEST(r.out.find("depends on the length") != std::string::npos);
+  }
+  const SplitResult nonsquare = run_singscope("codegen panda", dir);
+  BOOST_TEST_REQUIRE(nonsquare.status == 0, nonsquare.err);
+  BOOST_TEST(nonsquare.out.find("Units mix metres") == std::string::npos);
+  for (const std::string format : {"text", "md", "tex", "json"}) {
+    const SplitResult r =
+        run_singscope("analyze elbow --no-numeric --thresholds --format " + format, dir);
+    BOOST_TEST_REQUIRE(r.status == 0, r.err);
+    BOOST_TEST_CONTEXT(format) {
+      BOOST_TEST(r.out.find("metres and radians") == std::string::npos);
+      BOOST_TEST(r.out.find("depends on the length unit") != std::string::npos);
+    }
+  }
+}

@@ -424,7 +424,8 @@ long long histogram_peak(const NumericReport& numeric) {
 }
 
 std::string thresholds_usage(const ThresholdsReport& t) {
-  return "kappa = sigma_max/sigma_min of J (metres and radians) at configurations stepped 1, 2 or "
+  return "kappa = sigma_max/sigma_min of J (lengths in the arm file's own unit, metres for a URDF "
+         "that follows its convention; angles in radians) at configurations stepped 1, 2 or "
          "5 degrees "
          "along the unit normal of the zero set from real points of it, away (" +
          format_number(t.isolation) +
@@ -432,7 +433,10 @@ std::string thresholds_usage(const ThresholdsReport& t) {
          "column "
          "trips at least that far from the singularity at every point measured; one above the max "
          "column "
-         "trips only closer. Measured, not bounds.";
+         "trips only closer. Measured, not bounds. kappa mixes lengths and angles, so it depends "
+         "on "
+         "the length unit (its translational rows grow 1000 times from metres to millimetres): "
+         "compare it only with a kappa of J in the same unit.";
 }
 
 }  // namespace singscope::reports::detail
