@@ -21,6 +21,7 @@ reports::GenericityReport report_of(const symbolic::PartGenericity& p,
   g.certificate = p.design.certificate;
   g.conditions = p.conditions;
   g.degenerate_if = p.degenerate_if;
+  g.degenerate_if_false_at_values = p.degenerate_if_false;
   for (const auto& w : p.design.witness) g.witness[w.joint] = w.text;
   if (p.design.kind == VerdictKind::non_generic && !p.design.witness_point.empty()) {
     g.witness_rank = p.witness_rank;

@@ -151,6 +151,9 @@ struct GenericityReport {
   VerdictKind verdict = VerdictKind::undecided;
   std::vector<std::string> conditions;     ///< parameter equations under which non-generic
   std::vector<std::string> degenerate_if;  ///< parameter equations making det vanish identically
+  /// The entries of degenerate_if proved false at the design's parameter values (the family's
+  /// degenerate cases this design is not in); the text renderers leave them out.
+  std::vector<std::string> degenerate_if_false_at_values;
   std::map<std::string, std::string> witness;  ///< variable -> exact value (expression syntax)
   std::optional<int> witness_rank;             ///< exact, or certified (both bounds equal)
   /// An approximate witness: certified lower and upper bounds on the rank of J at the true point.

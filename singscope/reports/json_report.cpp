@@ -218,6 +218,7 @@ void fields(IO& io, Like<GenericityReport, IO>& g) {
   io.required("method", g.method);
   io.optional("part", g.part);
   io.optional("degenerate_if", g.degenerate_if);
+  io.nonempty("degenerate_if_false_at_values", g.degenerate_if_false_at_values);
   io.optional("witness_rank", g.witness_rank);
   io.optional("witness_rank_bounds", g.witness_rank_bounds);
   io.nonempty("witness_rank_method", g.witness_rank_method);

@@ -591,9 +591,9 @@ void genericity_section(std::string& out, const Analysis& a) {
       for (const auto& e : g.conditions) c.push_back(tt(e));
       out += "\\item non-generic if: " + join(c, "; ") + "\n";
     }
-    if (!g.degenerate_if.empty()) {
+    if (const auto d = detail::degenerate_if_shown(g); !d.empty()) {
       std::vector<std::string> c;
-      for (const auto& e : g.degenerate_if) c.push_back(tt(e));
+      for (const auto& e : d) c.push_back(tt(e));
       out += "\\item assumed away (degenerate): " + join(c, "; ") + "\n";
     }
     if (!g.certificate.empty()) out += "\\item certificate: " + escape(g.certificate) + "\n";

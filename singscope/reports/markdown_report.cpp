@@ -288,8 +288,8 @@ void genericity_section(std::string& out, const Analysis& a) {
             *g.witness_inside_limits ? "; inside the joint limits" : "; outside the joint limits";
       out += "- witness (det J = 0 and ∇det J = 0): " + code(join(w, ", ")) + extra + "\n";
     }
-    if (!g.degenerate_if.empty()) {
-      const auto c = codes(g.degenerate_if);
+    if (const auto d = detail::degenerate_if_shown(g); !d.empty()) {
+      const auto c = codes(d);
       out += "- assumed away (degenerate): " + join(c, ", ") + "\n";
     }
     if (!g.method.empty()) out += "- method: " + prose(g.method) + "\n";

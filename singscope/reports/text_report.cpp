@@ -184,8 +184,8 @@ void genericity_section(std::string& out, const Analysis& a) {
     out += fmt::format("  {} ({}; task {}): {}\n", to_string(g.part), join(g.joints, " "), g.task,
                        detail::verdict_phrase(g.verdict));
     if (!g.conditions.empty()) out += "      non-generic if: " + join(g.conditions, "; ") + "\n";
-    if (!g.degenerate_if.empty())
-      out += "      assuming not: " + join(g.degenerate_if, "; ") + " (degenerate)\n";
+    if (const auto d = detail::degenerate_if_shown(g); !d.empty())
+      out += "      assuming not: " + join(d, "; ") + " (degenerate)\n";
     if (!g.certificate.empty()) out += "      certificate: " + g.certificate + "\n";
     if (!g.witness.empty()) {
       std::vector<std::string> w;

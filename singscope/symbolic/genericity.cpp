@@ -116,23 +116,78 @@ namespace {
 Verdict over_q_only(const std::string& why) {
   Verdict v;
   v.method = "undecided: " + why +
-             ", and the exact test works over the rationals; give rational values "
-             "(decimals are exact), or name the constant as a parameter without a value to get the "
-             "family's conditions";
+             ", and the exact test works over the rationals and their square roots; give lengths "
+             "as rationals or decimals (both are read exactly) and angles exactly (60deg, pi/3), "
+             "or name the constant as a parameter without a value to get the family's conditions";
   return v;
 }
 
 /// The first atom of e that is neither a symbol nor a rational number (for the message).
-std::string first_irrational(const ex& e) {
+ex first_irrational(const ex& e) {
   for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
     const ex& x = *it;
     if (GiNaC::is_a<GiNaC::symbol>(x) || GiNaC::is_a<GiNaC::add>(x) || GiNaC::is_a<GiNaC::mul>(x))
       continue;
     if (GiNaC::is_a<numeric>(x) && x.info(GiNaC::info_flags::rational)) continue;
     if (GiNaC::is_a<GiNaC::power>(x) && x.op(1).info(GiNaC::info_flags::nonnegint)) continue;
-    return to_text(x);
+    return x;
   }
-  return to_text(e);
+  return e;
+}
+
+/// The constant angle whose cosine or sine `atom` holds when that cosine is not algebraic (a 0.3
+/// rad twist): as a named constant of `parameters`, or as sin(0.3) left in a length expression.
+std::optional<ex> transcendental_angle_in(const ex& atom,
+                                          const std::vector<GenericityParameter>& parameters,
+                                          const std::vector<std::string>& transcendental) {
+  for (const auto& p : parameters) {
+    if (!p.angle || !p.value ||
+        std::find(transcendental.begin(), transcendental.end(), p.name) == transcendental.end())
+      continue;
+    if (atom.has(p.cos) || atom.has(p.sin) || atom.has(GiNaC::cos(*p.value)) ||
+        atom.has(GiNaC::sin(*p.value)))
+      return *p.value;
+  }
+  for (auto it = atom.preorder_begin(); it != atom.preorder_end(); ++it) {
+    if (!GiNaC::is_a<GiNaC::function>(*it) || it->nops() != 1) continue;
+    const std::string name = GiNaC::ex_to<GiNaC::function>(*it).get_name();
+    const ex angle = it->op(0);
+    if ((name == "sin" || name == "cos") && GiNaC::is_a<numeric>(GiNaC::evalf(angle)) &&
+        !algebraic_cos_sin(angle))
+      return angle;
+  }
+  return std::nullopt;
+}
+
+/// Why D is not a polynomial over Q when the culprit `atom` involves a constant angle without an
+/// algebraic cosine: the real reason and the fix, or nullopt for another culprit.
+std::optional<std::string> transcendental_angle_reason(
+    const ex& atom, const std::vector<GenericityParameter>& parameters,
+    const std::vector<std::string>& transcendental) {
+  const auto value = transcendental_angle_in(atom, parameters, transcendental);
+  if (!value) return std::nullopt;
+  const bool divides =
+      GiNaC::is_a<GiNaC::power>(atom) && atom.op(1).info(GiNaC::info_flags::negative);
+  const std::string angle = manipulators::to_decimal_string(*value, 12);
+  // The nearest whole degree, when the decimal is within 0.01 degree of it (1.0472: 60deg).
+  const double degrees = GiNaC::ex_to<numeric>(GiNaC::evalf(*value * 180 / GiNaC::Pi)).to_double();
+  const double whole = std::round(degrees);
+  const std::string example =
+      std::abs(degrees - whole) < 0.01 && whole != 0
+          ? manipulators::short_number(whole, 6) + "deg, if that is what " + angle + " stands for"
+          : "60deg or pi/3";
+  // Lindemann-Weierstrass: cos x and sin x are transcendental for a rational x != 0.
+  const bool rational = value->info(GiNaC::info_flags::rational);
+  return "det J " + std::string(divides ? "divides by " : "has ") +
+         to_text(divides ? GiNaC::pow(atom.op(0), -atom.op(1)) : atom) + ": the angle " + angle +
+         " rad has " +
+         (rational ? "no algebraic cosine and sine (they are transcendental)"
+                   : "no cosine and sine in square roots") +
+         ", so they enter as named constants and det J is not a polynomial in them over the "
+         "rationals, which the exact test needs; an exact angle such as " +
+         example +
+         ", makes the field exact, or name the angle as a parameter without a value to get the "
+         "family's conditions";
 }
 
 }  // namespace
@@ -273,7 +328,15 @@ Verdict decide_without_offsets(const ex& determinant, const std::vector<Generici
         (GiNaC::pow(roots[i], 4) - field.atoms()[used_atoms[i]].radicand.subs(atom_as_square))
             .expand());
   const ex d = d_field.subs(atom_as_square).expand();
-  if (!polynomial_over_q(d)) return over_q_only("det J has the constant " + first_irrational(d));
+  if (!polynomial_over_q(d)) {
+    const ex atom = first_irrational(d);
+    if (const auto why = transcendental_angle_reason(atom, parameters, transcendental)) {
+      Verdict v;
+      v.method = "undecided: " + *why;
+      return v;
+    }
+    return over_q_only("det J has the constant " + to_text(atom));
+  }
 
   Verdict verdict;
   if (!used_atoms.empty()) verdict.field = field.name_of(used_atoms);
@@ -292,6 +355,7 @@ Verdict decide_without_offsets(const ex& determinant, const std::vector<Generici
     verdict.method =
         "det J vanishes identically: the arm is degenerate and Theorem 2 does not apply";
     verdict.degenerate_if.push_back("always");
+    verdict.degenerate_pieces.push_back({});
     return verdict;
   }
   // Joints that D does not involve have zero derivative: they drop out (any value, witness 0).
@@ -380,6 +444,7 @@ Verdict decide_without_offsets(const ex& determinant, const std::vector<Generici
     decided.certificate.clear();
     decided.conditions.clear();
     decided.degenerate_if.clear();
+    decided.degenerate_pieces.clear();
   }
   if (intervals && decided.kind != VerdictKind::generic && decided.kind != VerdictKind::non_generic)
     add_interval_reason(decided, *intervals, s);

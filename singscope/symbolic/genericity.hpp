@@ -113,6 +113,9 @@ struct Verdict {
   /// each irreducible factor of the joint-free content, then the pieces of the zero set of the
   /// coefficients of D / content.
   std::vector<std::string> degenerate_if;
+  /// The same alternatives as polynomials in the ring's parameter symbols, entry by entry: each
+  /// entry's generators, all zero where that alternative holds (empty for "always").
+  std::vector<std::vector<GiNaC::ex>> degenerate_pieces;
   /// non_generic with joint limits given: true when the witness lies inside every joint's limits
   /// (decide_genericity then prefers such a witness), false when no real point of the
   /// non-generic set lies inside them (every branch found was checked), nullopt when that could

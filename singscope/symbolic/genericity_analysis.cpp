@@ -11,6 +11,7 @@
 #include "singscope/symbolic/corank_two_witness.hpp"
 #include "singscope/symbolic/enclosures.hpp"
 #include "singscope/symbolic/expression_text.hpp"
+#include "singscope/symbolic/interval_polynomial.hpp"
 #include "singscope/symbolic/trig_factorization.hpp"
 #include "singscope/symbolic/witness_limits.hpp"
 #include "singscope/vocabulary/errors.hpp"
@@ -74,6 +75,61 @@ std::vector<GenericityParameter> genericity_parameters(const ex& D,
     out.push_back(GenericityParameter::plain(p.name, s, with_values ? p.value : std::nullopt));
   }
   return out;
+}
+
+/// The design's constants by ring symbol: exact values where they are algebraic (parameter values,
+/// the cosine of pi/3, square roots), and an enclosure of every one (the only form of a
+/// transcendental angle's cosine and sine). A parameter without a value is in neither.
+struct DesignValues {
+  GiNaC::exmap exact;
+  std::map<ex, Interval, GiNaC::ex_is_less> enclosed;
+};
+
+DesignValues design_values(const manipulators::Chain& chain, const TrigRing& ring) {
+  DesignValues v;
+  const GiNaC::exmap values = chain.parameter_values();
+  auto add = [&](const ex& symbol, const ex& value, bool exact) {
+    try {
+      v.enclosed[symbol] = enclose(value);
+      if (exact) v.exact[symbol] = value;
+    } catch (const std::invalid_argument&) {  // not a real number: a free parameter in it
+    }
+  };
+  for (const manipulators::Parameter& p : chain.parameters)
+    if (p.value) add(manipulators::symbol_named(p.name), p.value->subs(values), true);
+  for (const TrigVariable& t : ring.trig_variables()) {
+    if (t.joint >= 0) continue;
+    if (t.algebraic) {
+      add(t.cos, t.algebraic->first.subs(values), true);
+      add(t.sin, t.algebraic->second.subs(values), true);
+    } else {
+      const ex angle = t.angle.subs(values);
+      add(t.cos, GiNaC::cos(angle), false);
+      add(t.sin, GiNaC::sin(angle), false);
+    }
+  }
+  for (const auto& r : ring.radical_constants()) add(r.symbol, r.value.subs(values), true);
+  return v;
+}
+
+/// Whether the alternative `piece` (all its generators zero) is proved false at the design: some
+/// generator is a nonzero rational after exact substitution, or its enclosure excludes 0.
+bool false_at_design(const std::vector<ex>& piece, const DesignValues& v) {
+  for (const ex& g : piece) {
+    const ex e = g.subs(v.exact).expand();
+    if (e.info(GiNaC::info_flags::rational)) {
+      if (!e.is_zero()) return true;
+      continue;
+    }
+    try {
+      Interval sum = point(0);
+      for (const auto& t : compile_interval_polynomial(g, {}, v.enclosed).terms)
+        sum = sum + t.coefficient;
+      if (!sum.contains_zero()) return true;
+    } catch (const std::invalid_argument&) {  // a symbol without a value
+    }
+  }
+  return false;
 }
 
 /// An undecided design whose det J involves exactly four revolute joints: a real configuration
@@ -206,6 +262,12 @@ PartGenericity decide(const SubManipulator& p, const manipulators::Chain& chain,
     out.design.method +=
         "; the family's conditions (the parameters left free) were not decided: " + family.method;
   out.degenerate_if = family.degenerate_if;
+  if (family.degenerate_pieces.size() == family.degenerate_if.size()) {
+    const DesignValues values = design_values(chain, ring);
+    for (std::size_t i = 0; i < family.degenerate_if.size(); ++i)
+      if (false_at_design(family.degenerate_pieces[i], values))
+        out.degenerate_if_false.push_back(family.degenerate_if[i]);
+  }
   if (!out.design.limits_method.empty())
     out.design.method += "; joint limits: " + out.design.limits_method;
   if (!out.design.field.empty())

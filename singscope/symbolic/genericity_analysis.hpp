@@ -25,6 +25,10 @@ struct PartGenericity {
   Verdict design;
   /// The family's (parameters free) conditions for non-genericity and for det J = 0 identically.
   std::vector<std::string> conditions, degenerate_if;
+  /// The entries of degenerate_if proved false at the design's values (every parameter with a
+  /// value): some generator of the alternative is a nonzero rational after exact substitution, or
+  /// its outward-rounded interval enclosure excludes 0 (a transcendental angle's cos and sin).
+  std::vector<std::string> degenerate_if_false;
   /// Rank of the sub-manipulator's Jacobian at the witness (non_generic only): exact at an exact
   /// witness; at an approximate one only when the certified bounds meet.
   std::optional<int> witness_rank;

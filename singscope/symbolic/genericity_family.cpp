@@ -119,7 +119,10 @@ Verdict decide_family(const CorankOneSystem& s, const std::vector<GenericityJoin
   // zero set of the coefficients of D/h not already inside V(content).
   const std::vector<ex> content_factors =
       content_constant ? std::vector<ex>{} : distinct_factors(content);
-  for (const auto& f : content_factors) verdict.degenerate_if.push_back(to_text(f) + " = 0");
+  for (const auto& f : content_factors) {
+    verdict.degenerate_if.push_back(to_text(f) + " = 0");
+    verdict.degenerate_pieces.push_back({f});
+  }
   std::vector<ex> rest_coefficients;
   for (const auto& c : coefficients)
     rest_coefficients.push_back(GiNaC::normal(c / content).expand());
@@ -128,11 +131,26 @@ Verdict decide_family(const CorankOneSystem& s, const std::vector<GenericityJoin
     bool covered = false;
     for (const auto& f : content_factors)
       covered = covered || in_radical(f, piece, s.free_parameters, options.deadline);
-    if (!covered)
+    if (!covered) {
       verdict.degenerate_if.push_back(
           piece_text(piece, s.parameter_circles, s.free_parameters, options.deadline));
+      verdict.degenerate_pieces.push_back(piece);
+    }
   }
-  std::sort(verdict.degenerate_if.begin(), verdict.degenerate_if.end());  // as the conditions below
+  // Sorted by text, as the conditions below, the pieces along.
+  std::vector<std::size_t> order(verdict.degenerate_if.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return verdict.degenerate_if[a] < verdict.degenerate_if[b];
+  });
+  std::vector<std::string> texts;
+  std::vector<std::vector<ex>> pieces;
+  for (std::size_t i : order) {
+    texts.push_back(verdict.degenerate_if[i]);
+    pieces.push_back(verdict.degenerate_pieces[i]);
+  }
+  verdict.degenerate_if = std::move(texts);
+  verdict.degenerate_pieces = std::move(pieces);
   if (const auto too_big = groebner_work_limit(s.d, options)) {
     verdict.kind = VerdictKind::undecided;
     verdict.method = *too_big;

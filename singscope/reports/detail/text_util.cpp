@@ -423,6 +423,15 @@ long long histogram_peak(const NumericReport& numeric) {
   return peak;
 }
 
+std::vector<std::string> degenerate_if_shown(const GenericityReport& g) {
+  std::vector<std::string> out;
+  for (const auto& c : g.degenerate_if)
+    if (std::find(g.degenerate_if_false_at_values.begin(), g.degenerate_if_false_at_values.end(),
+                  c) == g.degenerate_if_false_at_values.end())
+      out.push_back(c);
+  return out;
+}
+
 std::string thresholds_usage(const ThresholdsReport& t) {
   return "kappa = sigma_max/sigma_min of J (lengths in the arm file's own unit, metres for a URDF "
          "that follows its convention; angles in radians) at configurations stepped 1, 2 or "

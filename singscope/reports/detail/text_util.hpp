@@ -58,6 +58,10 @@ std::string joint_type(const ManipulatorReport& manipulator, const std::string& 
 std::string component_witness_text(const SingularComponentReport& c,
                                    const std::vector<std::string>& variables);
 
+/// The entries of g.degenerate_if a reader of this design needs: those not proved false at its
+/// values (the family's other degenerate cases are noise for it; the JSON keeps them all).
+std::vector<std::string> degenerate_if_shown(const GenericityReport& g);
+
 /// What the --thresholds table means for a servo, one paragraph (the same words in every format).
 std::string thresholds_usage(const ThresholdsReport& t);
 
