@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "singscope/manipulators/to_numeric.hpp"
@@ -31,11 +32,47 @@ std::string describe_direction(const Eigen::VectorXd& u, const std::vector<std::
   return out.empty() ? "a mixed direction" : out;
 }
 
+/// Median over a coarse grid of the (x, y) slice through q of |f_k| for every singularity function
+/// but the drawn one, multiplied: zero when some other function vanishes on the whole slice (the
+/// UR5's sin(q5) with q5 fixed at pi), so that the picture would be singular everywhere. Also
+/// whether the drawn function changes sign on the grid (its zero set crosses the slice).
+struct SliceScore {
+  bool crosses = false;
+  double others = 0;
+};
+
+SliceScore score_slice(const std::vector<NumericTrigPolynomial>& polys, int drawn,
+                       std::vector<double> q, int x, int y, const reports::SlicePicture& pic) {
+  constexpr int kGrid = 9;
+  SliceScore s;
+  s.others = 1;
+  std::vector<std::vector<double>> values(polys.size());
+  for (int r = 0; r < kGrid; ++r)
+    for (int c = 0; c < kGrid; ++c) {
+      q[static_cast<std::size_t>(x)] = pic.x_lo + (pic.x_hi - pic.x_lo) * (c + 0.5) / kGrid;
+      q[static_cast<std::size_t>(y)] = pic.y_lo + (pic.y_hi - pic.y_lo) * (r + 0.5) / kGrid;
+      for (std::size_t k = 0; k < polys.size(); ++k)
+        values[k].push_back(numeric::evaluate(polys[k], q));
+    }
+  for (std::size_t k = 0; k < polys.size(); ++k) {
+    auto& v = values[k];
+    if (static_cast<int>(k) == drawn) {
+      const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+      s.crosses = *lo < 0 && *hi > 0;
+      continue;
+    }
+    for (double& x_k : v) x_k = std::abs(x_k);
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    s.others *= v[v.size() / 2];
+  }
+  return s;
+}
+
 reports::SlicePicture slice(const symbolic::GenericityAnalysis& genericity, int index,
                             const symbolic::SingularityFunction& f,
                             const numeric::CompiledChain& compiled,
-                            const NumericTrigPolynomial& poly, const manipulators::Chain& chain,
-                            int resolution) {
+                            const std::vector<NumericTrigPolynomial>& polys,
+                            const manipulators::Chain& chain, int resolution) {
   const int n = static_cast<int>(chain.size());
   reports::SlicePicture pic;
   pic.factor = index;
@@ -44,23 +81,22 @@ reports::SlicePicture slice(const symbolic::GenericityAnalysis& genericity, int 
   if (y < 0) y = x;
   pic.x_variable = chain.joints[static_cast<std::size_t>(x)].variable;
   pic.y_variable = chain.joints[static_cast<std::size_t>(y)].variable;
-  std::vector<double> q(static_cast<std::size_t>(n));
+  std::vector<double> lo(static_cast<std::size_t>(n)), hi(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) {
     const manipulators::Joint& joint = chain.joints[static_cast<std::size_t>(j)];
-    const double lo = manipulators::to_double(joint.limits.lo, chain),
-                 hi = manipulators::to_double(joint.limits.hi, chain);
-    // Other joints at a stated, deliberately unspecial value (30% into their range).
-    q[static_cast<std::size_t>(j)] = lo + 0.3 * (hi - lo);
-    if (j == x) {
-      pic.x_lo = lo;
-      pic.x_hi = hi;
-    }
-    if (j == y) {
-      pic.y_lo = lo;
-      pic.y_hi = hi;
-    }
+    lo[static_cast<std::size_t>(j)] = manipulators::to_double(joint.limits.lo, chain);
+    hi[static_cast<std::size_t>(j)] = manipulators::to_double(joint.limits.hi, chain);
   }
-  // Use a witness's values for the other joints when one involves both plotted joints.
+  pic.x_lo = lo[static_cast<std::size_t>(x)];
+  pic.x_hi = hi[static_cast<std::size_t>(x)];
+  pic.y_lo = lo[static_cast<std::size_t>(y)];
+  pic.y_hi = hi[static_cast<std::size_t>(y)];
+  // Candidates for the other joints, in order of preference: a witness's values when one involves
+  // both plotted joints (the picture then marks it), then fractions of each joint's range, 30%
+  // first (a stated, deliberately unspecial value), shifted from joint to joint so that the
+  // candidates mix.
+  std::vector<std::vector<double>> candidates;
+  std::optional<std::pair<double, double>> witness;
   for (const symbolic::PartGenericity& part : genericity.parts) {
     const auto& w = part.design.witness;
     auto has = [&](const std::string& v) {
@@ -68,14 +104,50 @@ reports::SlicePicture slice(const symbolic::GenericityAnalysis& genericity, int 
                          [&](const symbolic::WitnessValue& value) { return value.joint == v; });
     };
     if (w.empty() || !has(pic.x_variable) || !has(pic.y_variable)) continue;
+    std::vector<double> q(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j)
+      q[static_cast<std::size_t>(j)] =
+          lo[static_cast<std::size_t>(j)] +
+          0.3 * (hi[static_cast<std::size_t>(j)] - lo[static_cast<std::size_t>(j)]);
     for (const symbolic::WitnessValue& value : w)
       for (int j = 0; j < n; ++j)
         if (chain.joints[static_cast<std::size_t>(j)].variable == value.joint)
           q[static_cast<std::size_t>(j)] = value.value;
-    pic.witnesses.emplace_back(q[static_cast<std::size_t>(x)], q[static_cast<std::size_t>(y)]);
+    witness = std::pair{q[static_cast<std::size_t>(x)], q[static_cast<std::size_t>(y)]};
+    candidates.push_back(std::move(q));
     break;
   }
-  fill_slice(pic, compiled, poly, chain, std::move(q), x, y);
+  const std::vector<double> fractions{0.3, 0.1, 0.2, 0.4, 0.6, 0.7, 0.8, 0.9};
+  for (std::size_t c = 0; c < fractions.size(); ++c) {
+    std::vector<double> q(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j) {
+      const double t =
+          fractions[(c + static_cast<std::size_t>(j) * (c == 0 ? 0 : 1)) % fractions.size()];
+      q[static_cast<std::size_t>(j)] =
+          lo[static_cast<std::size_t>(j)] +
+          t * (hi[static_cast<std::size_t>(j)] - lo[static_cast<std::size_t>(j)]);
+    }
+    candidates.push_back(std::move(q));
+  }
+  // The first candidate whose slice the drawn function crosses and where the product of the
+  // others is at least half the best such product: deterministic, and a slice singular
+  // everywhere (another function zero on all of it) loses to any that is not.
+  std::vector<SliceScore> scores;
+  for (const auto& q : candidates) scores.push_back(score_slice(polys, index, q, x, y, pic));
+  const bool any_crosses =
+      std::any_of(scores.begin(), scores.end(), [](const SliceScore& s) { return s.crosses; });
+  double best = 0;
+  for (const auto& s : scores)
+    if (s.crosses || !any_crosses) best = std::max(best, s.others);
+  std::size_t chosen = 0;
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+    if ((scores[c].crosses || !any_crosses) && scores[c].others >= 0.5 * best) {
+      chosen = c;
+      break;
+    }
+  if (witness && chosen == 0) pic.witnesses.push_back(*witness);
+  fill_slice(pic, compiled, polys[static_cast<std::size_t>(index)], chain, candidates[chosen], x,
+             y);
   return pic;
 }
 
@@ -245,8 +317,8 @@ void add_numeric(reports::Analysis& a, const manipulators::Chain& chain,
   a.numeric = r;
   if (options.pictures)
     for (std::size_t i = 0; i < det.factors.size(); ++i)
-      a.pictures.push_back(slice(genericity, static_cast<int>(i), det.factors[i], compiled,
-                                 polys[i], chain, options.picture_resolution));
+      a.pictures.push_back(slice(genericity, static_cast<int>(i), det.factors[i], compiled, polys,
+                                 chain, options.picture_resolution));
 }
 
 void add_thresholds(reports::Analysis& a, const manipulators::Chain& chain,

@@ -22,3 +22,7 @@ foreach(case IN ITEMS the_rule_picks_the_iiwa_elbow_first_then_a_codimension_two
                       analyze_writes_the_family_pictures_beside_the_report)
   add_test(NAME family_pictures.${case} COMMAND test_family_pictures --run_test=${case})
 endforeach()
+# The factor pictures' slices: not singular everywhere, the drawn function crossing them.
+singscope_add_test(factor_pictures SOURCES test_factor_pictures.cpp
+                   LIBS singscope::pipeline singscope::manipulators)
+target_include_directories(test_factor_pictures PRIVATE ${PROJECT_SOURCE_DIR})
