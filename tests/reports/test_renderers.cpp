@@ -203,3 +203,24 @@ BOOST_AUTO_TEST_CASE(text_report_is_aligned_and_complete) {
   for (std::size_t at = text.find(" \n"); at != std::string::npos; at = std::string::npos)
     BOOST_ERROR("trailing blank at offset " << at);
 }
+
+// A degenerate case proved false at the design's values is the family's, not this design's: the
+// text, Markdown and LaTeX reports leave it out of "assuming not" (the JSON keeps both lists).
+BOOST_AUTO_TEST_CASE(degenerate_cases_false_at_the_values_are_left_out) {
+  reports::Analysis a = scara();
+  a.genericity[0].degenerate_if = {"a1 = 0", "a3 = 0"};
+  a.genericity[0].degenerate_if_false_at_values = {"a1 = 0"};
+  const std::string text = reports::render_text(a);
+  BOOST_TEST(text.find("assuming not: a3 = 0 (degenerate)") != std::string::npos, text);
+  const std::string md = reports::render_markdown(a);
+  BOOST_TEST(md.find("- assumed away (degenerate): `a3 = 0`\n") != std::string::npos, md);
+  const std::string tex = reports::render_latex(a);
+  BOOST_TEST(tex.find("assumed away (degenerate): \\texttt{a3 = 0}\n") != std::string::npos, tex);
+  const std::string json = reports::render_json(a);
+  const std::size_t key = json.find("\"degenerate_if_false_at_values\"");
+  BOOST_TEST_REQUIRE(key != std::string::npos, json);
+  BOOST_TEST(json.find("\"a1 = 0\"", key) < json.find(']', key), json);
+  a.genericity[0].degenerate_if_false_at_values = {"a1 = 0", "a3 = 0"};
+  BOOST_TEST(reports::render_text(a).find("assuming not") == std::string::npos);
+  BOOST_TEST(reports::render_markdown(a).find("- assumed away") == std::string::npos);
+}
