@@ -96,6 +96,13 @@ std::vector<Case> make_cases() {
   cases.push_back(
       {"parallel rpr3",
        pipeline::analyze(manipulators::parse_parallel(rpr3->yaml, rpr3->name), cheap(true))});
+  // The family's degenerate cases L1 = 0, L2 = 0, false at the design's values.
+  cases.push_back(
+      {"RRP + roll with values",
+       from_dh("name: RRP+roll\nconvention: standard\nparameters: {L1: 400, L2: 250}\njoints:\n"
+               "  - {type: R, a: L1, d: 300}\n  - {type: R, a: L2, alpha: 180deg}\n"
+               "  - {type: P, limits: [0, 200]}\n  - {type: R, d: 80, theta: 0.3}\n",
+               cheap(false))});
   // Fixtures, and what no real run here gives: an approximate witness with certified rank bounds.
   cases.push_back({"PUMA 560 fixture", puma560()});
   cases.push_back({"SCARA fixture", scara()});
@@ -284,6 +291,8 @@ BOOST_AUTO_TEST_CASE(the_real_analyses_are_what_the_set_says) {
   BOOST_TEST(!all[4].analysis.manipulator.assumptions.empty());
   BOOST_TEST(all[5].analysis.parallel.has_value());
   BOOST_TEST(all[5].analysis.parallel->numeric.has_value());
+  BOOST_TEST_REQUIRE(all[6].analysis.genericity.size() == 1u);
+  BOOST_TEST(all[6].analysis.genericity[0].degenerate_if_false_at_values.size() == 2u);
 }
 
 /// Removes, at the first occurrence of each schema path in `value`, that key alone, and checks
