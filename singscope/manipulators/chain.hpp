@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "singscope/vocabulary/errors.hpp"
 #include "singscope/vocabulary/kinds.hpp"
 #include "singscope/vocabulary/source_location.hpp"
 
@@ -75,8 +76,12 @@ struct Chain {
   /// the tip link; its axis is unused). Applied after `tool` if both were set.
   std::optional<OriginAxis> tool_origin;
   /// What was assumed while reading the input (e.g. an rpy angle snapped to pi/2), one sentence
-  /// each, for the report.
+  /// each, for the report. Each of `warnings` is one of them too (Diagnostic::located).
   std::vector<std::string> assumptions;
+  /// What the reader noticed in valid input, with its location: likely mistakes
+  /// (Severity::warning, e.g. degrees written without `deg`) and values that could be written
+  /// exactly (Severity::note, e.g. 1.0472 for pi/3). The program prints them on stderr.
+  std::vector<Diagnostic> warnings;
   /// |written - taken| in radians of each decimal angle snapped to a multiple of pi/4 while
   /// reading (angle_snapping.hpp), for the bound on the change of J (snap_change_bound).
   std::vector<double> snapped_angles;

@@ -2,7 +2,8 @@
 
 namespace singscope {
 
-std::string Diagnostic::format() const {
+namespace {
+std::string location_prefix(const SourceLocation& where) {
   std::string out;
   if (!where.file.empty()) {
     out += where.file;
@@ -11,8 +12,21 @@ std::string Diagnostic::format() const {
   } else if (where.known()) {
     out += "<input>:" + std::to_string(where.line) + ':' + std::to_string(where.column) + ": ";
   }
-  return out + "error: " + message;
+  return out;
 }
+}  // namespace
+
+std::string Diagnostic::format() const {
+  const char* word = severity == Severity::warning ? "warning: "
+                     : severity == Severity::note  ? "note: "
+                                                   : "error: ";
+  std::string out = location_prefix(where);
+  out += word;
+  out += message;
+  return out;
+}
+
+std::string Diagnostic::located() const { return location_prefix(where) + message; }
 
 namespace {
 std::string join(const std::vector<Diagnostic>& ds) {

@@ -10,12 +10,19 @@
 
 namespace singscope {
 
+/// How bad a Diagnostic is: an error stops the run (InputError); a warning is valid input that
+/// is likely a mistake (degrees written without `deg`); a note says how to write it exactly.
+enum class Severity { error, warning, note };
+
 /// One problem in the input, with its location when it comes from a file.
 struct Diagnostic {
   SourceLocation where;
   std::string message;  ///< "what is wrong; expected ..." without the "error:" prefix
-  /// "FILE:LINE:COL: error: message" (or "error: message" without a location).
+  Severity severity = Severity::error;
+  /// "FILE:LINE:COL: error: message" ("warning:", "note:"; "error: message" without a location).
   std::string format() const;
+  /// "FILE:LINE:COL: message": the sentence without the severity, as reports list it.
+  std::string located() const;
 };
 
 /// Invalid input or usage (exit 2). Carries every problem found, one message each.
