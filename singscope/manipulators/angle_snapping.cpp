@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "singscope/manipulators/chain.hpp"
@@ -45,6 +46,49 @@ std::string snap_assumption(const std::string& what, const std::string& text,
   os << what << " " << text << " taken as " << s.text << " exactly (difference " << s.difference
      << " rad; --angles as-written keeps it)";
   return os.str();
+}
+
+std::optional<double> looks_like_degrees(const GiNaC::ex& written) {
+  if (!GiNaC::is_a<GiNaC::numeric>(written)) return std::nullopt;
+  const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(written);
+  if (!v.is_rational()) return std::nullopt;
+  const double x = v.to_double();
+  if (!(std::abs(x) > degrees_threshold)) return std::nullopt;
+  return x * 180 / M_PI;
+}
+
+std::string degrees_sentence(const std::string& what, const std::string& text, double degrees) {
+  std::ostringstream os;
+  os << what << " = " << text << " is read in radians (" << std::fixed << std::setprecision(1)
+     << degrees << " degrees)";
+  return os.str();
+}
+
+std::optional<NearSixth> near_sixth(const GiNaC::ex& written, const AngleReading& reading) {
+  if (reading.as_written || !GiNaC::is_a<GiNaC::numeric>(written)) return std::nullopt;
+  const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(written);
+  if (!v.is_rational() || v.is_zero()) return std::nullopt;
+  const long k = std::lround(v.to_double() / (M_PI / 6));
+  if (k % 3 == 0) return std::nullopt;  // a multiple of pi/2: the pi/4 rule's
+  const GiNaC::ex exact = GiNaC::numeric(k, 6) * GiNaC::Pi;
+  const double difference =
+      std::abs(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(written - exact)).to_double());
+  if (!(difference <= reading.tolerance)) return std::nullopt;
+  const long n = k % 2 == 0 ? k / 2 : k, d = k % 2 == 0 ? 3 : 6;
+  const std::string num = n == 1 ? "pi" : n == -1 ? "-pi" : std::to_string(n) + "*pi";
+  return NearSixth{num + "/" + std::to_string(d), std::to_string(30 * k) + "deg", difference};
+}
+
+std::string near_sixth_sentence(const std::string& what, const std::string& text,
+                                const NearSixth& n) {
+  std::ostringstream os;
+  os.precision(1);
+  os << what << " = " << text << " is " << std::scientific << n.difference << " from " << n.text;
+  return os.str();
+}
+
+std::string near_sixth_reason(const NearSixth& n) {
+  return " (the cosine and sine of " + n.text + " are in Q(sqrt(3)))";
 }
 
 namespace {
