@@ -279,6 +279,10 @@ class Parser {
       if (scale < -2 * max_literal_digits) fail("number is absurdly small", at);
       value *= GiNaC::numeric(10).power(scale);
     }
+    if (const std::size_t deg_at = spaced_deg(); deg_at != 0)
+      fail("'deg' after a space; write " + std::string(s_.substr(at, pos_ - at)) +
+               "deg without a space",
+           deg_at);
     if (!at_end() && is_name_start(s_[pos_])) {
       const std::size_t suffix_at = pos_;
       std::string suffix;
@@ -289,6 +293,14 @@ class Parser {
       return GiNaC::ex(value) * GiNaC::Pi / 180;
     }
     return value;
+  }
+
+  /// Where `deg` starts when blanks and then the word `deg` follow (as in `90 deg`), else 0.
+  std::size_t spaced_deg() const {
+    std::size_t j = pos_;
+    while (j < s_.size() && (s_[j] == ' ' || s_[j] == '\t')) ++j;
+    if (j == pos_ || s_.compare(j, 3, "deg") != 0) return 0;
+    return j + 3 < s_.size() && is_name_char(s_[j + 3]) ? 0 : j;
   }
 
   GiNaC::ex name_or_call() {
@@ -314,9 +326,9 @@ class Parser {
     if (std::find(names_.begin(), names_.end(), name) != names_.end()) return symbol_named(name);
     std::vector<std::string> candidates = names_;
     candidates.push_back("pi");
-    fail("unknown name '" + name + "'; expected " + describe_names(names_) +
-             did_you_mean(name, candidates),
-         at);
+    throw ExpressionError("unknown name '" + name + "'; expected " + describe_names(names_) +
+                              did_you_mean(name, candidates),
+                          static_cast<int>(at) + 1, name);
   }
 
   GiNaC::ex call_function(const std::string& f, std::size_t at) {

@@ -26,12 +26,17 @@ inline constexpr int max_intermediate_bits = 1 << 15;
 /// A malformed expression. column() is 1-based, counted in the text given to parse_expression.
 class ExpressionError : public std::runtime_error {
  public:
-  ExpressionError(std::string message, int column)
-      : std::runtime_error(std::move(message)), column_(column) {}
+  ExpressionError(std::string message, int column, std::string unknown_name = {})
+      : std::runtime_error(std::move(message)),
+        column_(column),
+        unknown_name_(std::move(unknown_name)) {}
   int column() const { return column_; }
+  /// The name the error is about when it is an unknown name (else empty).
+  const std::string& unknown_name() const { return unknown_name_; }
 
  private:
   int column_;
+  std::string unknown_name_;
 };
 
 /// Parses `text` (docs/dh-files.md): numbers (`0.4318` = 2159/5000, `1e-3` = 1/1000), a degree

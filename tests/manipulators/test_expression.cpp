@@ -132,6 +132,8 @@ BOOST_AUTO_TEST_CASE(errors_carry_the_column) {
   check_failure("1 + 2)", 6, "unbalanced ')'");
   check_failure("1 2", 3, "expected an operator");
   check_failure("90rad", 3, "suffix 'deg'");
+  check_failure("90 deg", 4, "write 90deg without a space");
+  check_failure("-1.5 deg", 6, "write 1.5deg without a space");
   check_failure("foo(1)", 1, "unknown function 'foo'");
   check_failure("sine(1)", 1, "did you mean 'sin'");
   check_failure("sin", 1, "needs an argument");
