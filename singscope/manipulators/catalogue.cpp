@@ -7,6 +7,7 @@
 
 #include "singscope/manipulators/catalogue_files.hpp"
 #include "singscope/manipulators/dh_file.hpp"
+#include "singscope/manipulators/input_file.hpp"
 #include "singscope/manipulators/parallel.hpp"
 #include "singscope/manipulators/suggest.hpp"
 #include "singscope/manipulators/urdf_file.hpp"
@@ -85,11 +86,8 @@ Chain builtin(std::string_view name) {
 
 Chain load_robot(const std::string& spec, const UrdfChainOptions& urdf) {
   if (spec == "-") {
-    // A URDF is XML, which starts with '<' (after a byte-order mark and blanks); no DH file does.
     const std::string text = read_stdin();
-    std::size_t first = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
-    first = text.find_first_not_of(" \t\r\n", first);
-    if (first != std::string::npos && text[first] == '<') return parse_urdf(text, "<stdin>", urdf);
+    if (looks_like_xml(text)) return parse_urdf(text, "<stdin>", urdf);
     if (!urdf.base.empty() || !urdf.tip.empty())
       throw InputError("--base and --tip pick the chain of a URDF; standard input holds a DH file");
     return parse_dh(text, "<stdin>", urdf.angles);
@@ -99,11 +97,23 @@ Chain load_robot(const std::string& spec, const UrdfChainOptions& urdf) {
   if (std::filesystem::is_directory(path, ec))
     throw InputError("'" + spec + "' is a directory; expected a DH file or a built-in name");
   if (std::filesystem::exists(path, ec)) {
-    if (path.extension() == ".urdf") return load_urdf_file(spec, urdf);
-    if (!urdf.base.empty() || !urdf.tip.empty())
-      throw InputError("--base and --tip pick the chain of a .urdf file; '" + spec +
-                       "' is a DH file");
-    return load_dh_file(spec, urdf.angles);
+    // .urdf is URDF and .yaml/.yml a DH file; any other name (arm.xml, robot_description) is
+    // read by its content, as standard input is.
+    const std::string ext = path.extension().string();
+    if (ext == ".urdf") return load_urdf_file(spec, urdf);
+    const auto dh_only = [&] {
+      if (!urdf.base.empty() || !urdf.tip.empty())
+        throw InputError("--base and --tip pick the chain of a URDF file; '" + spec +
+                         "' is a DH file");
+    };
+    if (ext == ".yaml" || ext == ".yml") {
+      dh_only();
+      return load_dh_file(spec, urdf.angles);
+    }
+    const std::string text = read_input_file(spec, "DH");
+    if (looks_like_xml(text)) return parse_urdf(text, spec, urdf);
+    dh_only();
+    return parse_dh(text, spec, urdf.angles);
   }
   if (!urdf.base.empty() || !urdf.tip.empty())
     throw InputError("--base and --tip pick the chain of a .urdf file; '" + spec + "' is not one");

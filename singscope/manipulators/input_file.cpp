@@ -24,4 +24,10 @@ std::string read_input_file(const std::string& path, const std::string& kind) {
   return text;
 }
 
+bool looks_like_xml(std::string_view text) {
+  std::size_t first = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  first = text.find_first_not_of(" \t\r\n", first);
+  return first != std::string_view::npos && text[first] == '<';
+}
+
 }  // namespace singscope::manipulators

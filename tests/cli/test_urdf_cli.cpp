@@ -142,6 +142,33 @@ BOOST_AUTO_TEST_CASE(a_urdf_on_standard_input) {
   BOOST_TEST(contains(bad.err, "malformed XML"), bad.err);
 }
 
+BOOST_AUTO_TEST_CASE(a_urdf_under_another_extension_is_read_by_its_content) {
+  ScratchDir dir("singscope-urdf-cli");
+  const std::string ur5 =
+      read_file(source_dir() / "singscope/manipulators/catalogue/urdf/ur5.urdf");
+  const SplitResult reference = run_in(dir, exe() + " jacobian " + urdf("ur5"));
+  BOOST_TEST_REQUIRE(reference.status == 0, reference.err);
+  for (const std::string name : {"arm.xml", "arm.txt", "arm"}) {
+    write_file(dir.path() / name, "\xEF\xBB\xBF\n  " + ur5);
+    const SplitResult r = run_in(dir, exe() + " jacobian " + name);
+    BOOST_TEST(r.status == 0, name << ": " << r.err);
+    BOOST_TEST(r.out == reference.out, name);
+    BOOST_TEST(run_in(dir, exe() + " jacobian " + name + " --tip wrist_3_link").status == 0, name);
+  }
+  // A DH file under another extension is still a DH file.
+  write_file(dir.path() / "arm.dh",
+             "name: a\nconvention: standard\njoints:\n  - {type: R, a: 1}\n");
+  BOOST_TEST(run_in(dir, exe() + " jacobian arm.dh").status == 0);
+  // .yaml stays a DH file; XML in one gets a short message, not the file's text.
+  write_file(dir.path() / "arm.yaml", ur5);
+  const SplitResult yaml = run_in(dir, exe() + " jacobian arm.yaml");
+  BOOST_TEST(yaml.status == 2);
+  BOOST_TEST(
+      contains(yaml.err, "arm.yaml:1:1: error: the file looks like URDF (XML), not a DH file"),
+      yaml.err);
+  BOOST_TEST(yaml.err.size() < 300u, yaml.err);
+}
+
 BOOST_AUTO_TEST_CASE(baseline_between_the_urdf_and_the_dh_report_of_one_arm) {
   ScratchDir dir("singscope-urdf-cli");
   const SplitResult dh =
