@@ -39,6 +39,11 @@ class DhReader {
       : text_(text), file_(file), angles_(angles) {}
 
   Chain read() {
+    if (looks_like_xml(text_))
+      throw InputError(
+          "the file looks like URDF (XML), not a DH file; name it .urdf (or anything but "
+          ".yaml/.yml), or give it on standard input",
+          SourceLocation{file_, 1, 1});
     std::vector<YAML::Node> docs;
     try {
       docs = load_yaml_documents(text_);  // not YAML::LoadAll: it can loop for ever
@@ -92,6 +97,24 @@ class DhReader {
   void error(SourceLocation at, std::string message) {
     diagnostics_.push_back({std::move(at), std::move(message)});
   }
+  /// A warning or note about valid input: for stderr, and (located) among the assumptions.
+  void notice(SourceLocation at, std::string message, Severity severity) {
+    Diagnostic d{std::move(at), std::move(message), severity};
+    assumptions_.push_back(d.located());
+    warnings_.push_back(std::move(d));
+  }
+  /// Warns when `value` (the text `text`, at `at`) looks like degrees written without `deg`.
+  void check_degrees(const GiNaC::ex& value, const std::string& text, const std::string& what,
+                     const SourceLocation& at) {
+    const auto degrees = looks_like_degrees(value);
+    if (!degrees) return;
+    const bool literal =
+        !text.empty() && text.find_first_not_of("+-0123456789.eE") == std::string::npos;
+    notice(at,
+           degrees_sentence(what, text, *degrees) + "; write " +
+               (literal ? text + "deg" : "(" + text + ")*pi/180") + " if degrees were meant",
+           Severity::warning);
+  }
 
   /// The value's node, or the key's when the value is null (yaml-cpp places a missing value oddly).
   static const YAML::Node& anchor(const Entry& e) {
@@ -135,10 +158,12 @@ class DhReader {
     return std::nullopt;
   }
 
-  /// Parses the expression in a scalar; diagnostics point at the offending character.
+  /// Parses the expression in a scalar; diagnostics point at the offending character. Where
+  /// `parameters_allowed`, an unknown name suggests declaring it.
   std::optional<GiNaC::ex> expression(const YAML::Node& node, const YAML::Node& fallback,
                                       const std::string& what,
-                                      const std::vector<std::string>& names) {
+                                      const std::vector<std::string>& names,
+                                      bool parameters_allowed = false) {
     const YAML::Node& at = node.IsNull() || node.Mark().line < 0 ? fallback : node;
     if (!node.IsScalar()) {
       error(at, what + " is " + yaml_node_text(node) +
@@ -148,7 +173,14 @@ class DhReader {
     try {
       return parse_expression(node.Scalar(), names);
     } catch (const ExpressionError& e) {
-      error(at, what + ": " + e.what(), e.column() - 1);
+      const std::string& name = e.unknown_name();
+      error(at,
+            what + ": " + e.what() +
+                (parameters_allowed && !name.empty()
+                     ? "; if '" + name + "' is a parameter, declare it under parameters: (" + name +
+                           ": 0.4, or " + name + ": ~ to keep it symbolic)"
+                     : std::string()),
+            e.column() - 1);
       return std::nullopt;
     }
   }
@@ -220,7 +252,8 @@ class DhReader {
     }
 
     if (auto it = top.find("task"); it != top.end()) chain.task = read_task(it->second);
-    chain.assumptions.insert(chain.assumptions.end(), snapped_.begin(), snapped_.end());
+    chain.assumptions.insert(chain.assumptions.end(), assumptions_.begin(), assumptions_.end());
+    chain.warnings = warnings_;
     chain.snapped_angles = snapped_differences_;
     return chain;
   }
@@ -273,7 +306,7 @@ class DhReader {
                              std::pair{"d", &row.d}, std::pair{"theta", &row.theta}}) {
       auto it = fields.find(key);
       if (it == fields.end()) continue;
-      if (auto v = expression(it->second.value, it->second.key, what + " " + key, names)) {
+      if (auto v = expression(it->second.value, it->second.key, what + " " + key, names, true)) {
         if (!is_real_valued(*v)) {
           error(anchor(it->second),
                 what + " " + key + " is not a real number; expected a real length or angle");
@@ -281,13 +314,20 @@ class DhReader {
         }
         *slot = *v;
         if (std::string(key) == "alpha" || std::string(key) == "theta") {
+          const SourceLocation at = where(anchor(it->second));
+          const std::string& text = it->second.value.Scalar();
+          check_degrees(*v, text, what + " " + key, at);
           if (const auto s = snap_angle(*v, angles_)) {
             *slot = s->exact;
             snapped_differences_.push_back(s->difference);
-            const SourceLocation at = where(anchor(it->second));
-            snapped_.push_back(at.file + ":" + std::to_string(at.line) + ":" +
-                               std::to_string(at.column) + ": " +
-                               snap_assumption(what + " " + key, it->second.value.Scalar(), *s));
+            assumptions_.push_back(at.file + ":" + std::to_string(at.line) + ":" +
+                                   std::to_string(at.column) + ": " +
+                                   snap_assumption(what + " " + key, text, *s));
+          } else if (const auto n = near_sixth(*v, angles_)) {
+            notice(at,
+                   near_sixth_sentence(what + " " + key, text, *n) + "; write " + n->degrees +
+                       " (or " + n->text + ") for an exact analysis" + near_sixth_reason(*n),
+                   Severity::note);
           }
         }
       }
@@ -374,12 +414,12 @@ class DhReader {
       const bool revolute = j.type == JointType::revolute;
       j.limits = revolute ? Limits{-GiNaC::Pi, GiNaC::Pi} : Limits{-1, 1};
       if (auto it = fields.find("limits"); it != fields.end())
-        read_limits(it->second, what, j.limits);
+        read_limits(it->second, what, revolute, j.limits);
       chain.joints.push_back(std::move(j));
     }
   }
 
-  void read_limits(const Entry& e, const std::string& what, Limits& limits) {
+  void read_limits(const Entry& e, const std::string& what, bool revolute, Limits& limits) {
     if (!e.value.IsSequence() || e.value.size() != 2) {
       error(anchor(e),
             what + " limits is " + yaml_node_text(e.value) +
@@ -403,6 +443,10 @@ class DhReader {
       return;
     }
     limits = {*lo, *hi};
+    if (revolute) {
+      check_degrees(*lo, e.value[0].Scalar(), what + " lower limit", where(e.value[0]));
+      check_degrees(*hi, e.value[1].Scalar(), what + " upper limit", where(e.value[1]));
+    }
   }
 
   std::optional<std::vector<TaskRow>> read_task(const Entry& e) {
@@ -444,7 +488,9 @@ class DhReader {
   std::string_view text_;
   const std::string& file_;
   AngleReading angles_;
-  std::vector<std::string> snapped_;  ///< assumptions: decimal angles taken as multiples of pi/4
+  /// Decimal angles taken as multiples of pi/4, and the sentences of warnings_, in reading order.
+  std::vector<std::string> assumptions_;
+  std::vector<Diagnostic> warnings_;
   std::vector<double> snapped_differences_;
   std::vector<Diagnostic> diagnostics_;
 };

@@ -342,6 +342,112 @@ BOOST_AUTO_TEST_CASE(decimal_angles_copied_from_manuals_snap_to_quarter_turns) {
   BOOST_TEST(w.assumptions.empty());
 }
 
+namespace {
+
+/// The assumption of `c` that contains `part`, or "" (with a test failure listing them all).
+std::string assumption_with(const manipulators::Chain& c, const std::string& part) {
+  for (const std::string& a : c.assumptions)
+    if (a.find(part) != std::string::npos) return a;
+  std::string all;
+  for (const std::string& a : c.assumptions) all += "  " + a + "\n";
+  BOOST_ERROR("no assumption contains '" << part << "'; they are:\n" << all);
+  return "";
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(degrees_written_without_deg_are_radians_with_a_warning) {
+  const std::string text =
+      "name: units\nconvention: standard\njoints:\n"
+      "  - {type: R, alpha: 90, d: 0.3, limits: [-170, 170]}\n"
+      "  - {type: R, a: 0.4, theta: 180}\n"
+      "  - {type: R, a: 0.3, alpha: -90}\n"
+      "  - {type: P, theta: 200, limits: [0, 300]}\n";
+  const manipulators::Chain c = manipulators::parse_dh(text, "u.yaml");
+  // Valid input: the values stay radians, exactly as written.
+  BOOST_TEST((c.joints[0].dh.alpha - 90).is_zero());
+  BOOST_TEST((c.joints[0].limits.hi - 170).is_zero());
+  BOOST_TEST((c.joints[1].dh.theta - 180).is_zero());
+  BOOST_TEST(assumption_with(c, "joint 1 alpha = 90 ") ==
+             "u.yaml:4:22: joint 1 alpha = 90 is read in radians (5156.6 degrees); write 90deg "
+             "if degrees were meant");
+  BOOST_TEST(assumption_with(c, "joint 1 lower limit = -170 ").rfind("u.yaml:4:43: ", 0) == 0);
+  BOOST_TEST(assumption_with(c, "joint 1 upper limit = 170 ").rfind("u.yaml:4:49: ", 0) == 0);
+  BOOST_TEST(assumption_with(c, "joint 2 theta = 180 ").find("(10313.2 degrees); write 180deg") !=
+             std::string::npos);
+  BOOST_TEST(assumption_with(c, "joint 3 alpha = -90 ").find("write -90deg") != std::string::npos);
+  BOOST_TEST(assumption_with(c, "joint 4 theta = 200 ").rfind("u.yaml:7:22: ", 0) == 0);
+  // A prismatic joint's limits are lengths: 300 is no angle.
+  BOOST_TEST(c.assumptions.size() == 6u);
+  // The same sentences as warnings for stderr, in reading order.
+  BOOST_REQUIRE(c.warnings.size() == 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    BOOST_TEST((c.warnings[i].severity == Severity::warning));
+    BOOST_TEST(c.warnings[i].located() == c.assumptions[i]);
+  }
+  BOOST_TEST(c.warnings[0].format() ==
+             "u.yaml:4:22: warning: joint 1 alpha = 90 is read in radians (5156.6 degrees); write "
+             "90deg if degrees were meant");
+}
+
+BOOST_AUTO_TEST_CASE(radians_and_degrees_written_as_such_do_not_warn) {
+  // Full turns as UR arms write them (6.2832, 6.28318530718), pi, deg and multiples of pi, and
+  // angles below a full turn.
+  const manipulators::Chain c = manipulators::parse_dh(
+      "name: fine\nconvention: standard\njoints:\n"
+      "  - {type: R, alpha: pi/2, limits: [-6.2832, 6.2832]}\n"
+      "  - {type: R, alpha: 90deg, theta: 3*pi, limits: [-6.28318530718, 6.28318530718]}\n"
+      "  - {type: R, alpha: -6.29, theta: 2.5, limits: [-360deg, 2*pi]}\n"
+      "  - {type: R, alpha: 0.3}\n",
+      "f.yaml");
+  BOOST_TEST(c.assumptions.empty(), (c.assumptions.empty() ? "" : c.assumptions.front()));
+  BOOST_TEST(c.warnings.empty());
+}
+
+BOOST_AUTO_TEST_CASE(decimals_near_sixths_of_a_turn_get_a_hint) {
+  const std::string text =
+      "name: tilt\nconvention: standard\njoints:\n"
+      "  - {type: R, alpha: 0.5236, d: 0.2}\n"
+      "  - {type: R, alpha: 1.0472, theta: 2.0944}\n"
+      "  - {type: R, alpha: -0.5236, theta: 0.7854}\n"
+      "  - {type: R, alpha: 30.0001deg, theta: pi/3}\n"
+      "  - {type: R, alpha: 1.06, theta: 1.0}\n";
+  const manipulators::Chain c = manipulators::parse_dh(text, "t.yaml");
+  // Kept as written (the contract snaps multiples of pi/4 only).
+  BOOST_TEST((c.joints[1].dh.alpha - GiNaC::numeric(1309, 1250)).is_zero());
+  BOOST_TEST(assumption_with(c, "joint 2 alpha = 1.0472") ==
+             "t.yaml:5:22: joint 2 alpha = 1.0472 is 2.4e-06 from pi/3; write 60deg (or pi/3) for "
+             "an exact analysis (the cosine and sine of pi/3 are in Q(sqrt(3)))");
+  BOOST_TEST(
+      assumption_with(c, "joint 1 alpha = 0.5236").find("from pi/6; write 30deg (or pi/6)") !=
+      std::string::npos);
+  BOOST_TEST(assumption_with(c, "joint 2 theta = 2.0944").find("from 2*pi/3; write 120deg") !=
+             std::string::npos);
+  BOOST_TEST(assumption_with(c, "joint 3 alpha = -0.5236").find("write -30deg (or -pi/6)") !=
+             std::string::npos);
+  assumption_with(c, "joint 3 theta 0.7854 taken as pi/4 exactly");  // snapped, no hint
+  // 30.0001deg, pi/3, 1.06 (0.013 from pi/3) and 1.0 give none.
+  BOOST_TEST(c.assumptions.size() == 5u);
+  BOOST_TEST(c.warnings.size() == 4u);
+  for (const Diagnostic& d : c.warnings) BOOST_TEST((d.severity == Severity::note));
+  // --angle-tolerance applies; --angles as-written keeps every decimal without a word.
+  BOOST_TEST(manipulators::parse_dh(text, "t.yaml", manipulators::AngleReading{false, 1e-6})
+                 .assumptions.empty());
+  BOOST_TEST(manipulators::parse_dh(text, "t.yaml", manipulators::AngleReading{true, 1e-3})
+                 .assumptions.empty());
+}
+
+BOOST_AUTO_TEST_CASE(an_undeclared_name_suggests_declaring_it) {
+  check_error(head + "joints:\n  - {type: R, a: a4}\n", 4, 18,
+              "unknown name 'a4'; expected a number or pi; if 'a4' is a parameter, declare it "
+              "under parameters: (a4: 0.4, or a4: ~ to keep it symbolic)");
+  // Limits take no parameters, so they do not suggest one.
+  const auto ds = diagnostics_of(head + "joints:\n  - {type: R, limits: [-b, b]}\n");
+  BOOST_REQUIRE(!ds.empty());
+  for (const Diagnostic& d : ds)
+    BOOST_TEST(d.message.find("declare") == std::string::npos, d.message);
+}
+
 BOOST_AUTO_TEST_CASE(the_snap_bound_holds_for_the_jacobian) {
   // The bound of snap_change_bound against J of the snapped and of the as-written table, both from
   // the independent numeric DH reference, at 200 random configurations.
