@@ -220,24 +220,61 @@ std::optional<ex> number(const TiXmlElement* e, const char* attr, const std::str
   throw InputError(what + ": " + attr + "=\"" + text + "\" is not a decimal number", el.at(e));
 }
 
+/// Where attribute `name` of `e` is (the element when TinyXML gives no position).
+SourceLocation attribute_at(const TiXmlElement* e, const char* name, const Elements& el) {
+  for (const TiXmlAttribute* a = e ? e->FirstAttribute() : nullptr; a; a = a->Next())
+    if (std::string_view(a->Name()) == name && a->Row() > 0)
+      return {el.file(), a->Row(), a->Column()};
+  return el.at(e);
+}
+
+/// A warning or note about valid input: for stderr, and (located) among the assumptions.
+void notice(Chain& chain, SourceLocation at, std::string message, Severity severity) {
+  Diagnostic d{std::move(at), std::move(message), severity};
+  chain.assumptions.push_back(d.located());
+  chain.warnings.push_back(std::move(d));
+}
+
+/// Warns when `value` (written `text`) looks like degrees, which URDF cannot mean.
+void check_degrees(Chain& chain, const ex& value, const std::string& text, const std::string& what,
+                   const SourceLocation& at) {
+  const auto degrees = looks_like_degrees(value);
+  if (!degrees) return;
+  std::ostringstream radians;
+  radians.precision(8);
+  radians << GiNaC::ex_to<GiNaC::numeric>(value).to_double() * M_PI / 180;
+  notice(chain, at,
+         degrees_sentence(what, text, *degrees) + "; URDF angles are radians: write " +
+             radians.str() + " if " + text + " degrees were meant",
+         Severity::warning);
+}
+
 /// rpy angles near k pi/4 become k pi/4 (angle_snapping.hpp); each such change is an assumption
-/// that quotes the attribute's own text (`text`, may be null).
+/// that quotes the attribute's own text (`text`, may be null). An angle that looks like degrees
+/// gets a warning, one near a multiple of pi/6 a note (both located at `at`).
 Vec3 snap_rpy(const Vec3& rpy, const char* text, const std::string& what,
-              const AngleReading& angles, std::vector<std::string>& assumptions,
-              std::vector<double>& differences) {
+              const AngleReading& angles, const SourceLocation& at, Chain& chain) {
   static const char* names[3] = {"roll", "pitch", "yaw"};
   std::vector<std::string> words;
   std::istringstream in(text ? text : "");
   for (std::string w; in >> w;) words.push_back(w);
   Vec3 out = rpy;
   for (std::size_t i = 0; i < 3; ++i) {
+    const std::string written = i < words.size() ? words[i] : to_expression_string(rpy[i]);
+    check_degrees(chain, rpy[i], written, what + " <origin> rpy " + names[i], at);
     const auto s = snap_angle(rpy[i], angles);
-    if (!s) continue;
+    if (!s) {
+      if (const auto n = near_sixth(rpy[i], angles))
+        notice(chain, at,
+               near_sixth_sentence(what + " <origin> rpy " + names[i], written, *n) +
+                   ", which a URDF cannot write exactly: it is kept as written; write " +
+                   n->degrees + " in a DH file for an exact analysis" + near_sixth_reason(*n),
+               Severity::note);
+      continue;
+    }
     out[i] = s->exact;
-    differences.push_back(s->difference);
-    assumptions.push_back(
-        snap_assumption(what + ": rpy " + names[i],
-                        i < words.size() ? words[i] : to_expression_string(rpy[i]), *s));
+    chain.snapped_angles.push_back(s->difference);
+    chain.assumptions.push_back(snap_assumption(what + ": rpy " + names[i], written, *s));
   }
   return out;
 }
@@ -430,7 +467,7 @@ Chain parse_urdf(std::string_view text, const std::string& file, const UrdfChain
     const Vec3 xyz = numbers(origin, "xyz", Vec3{0, 0, 0}, what + " <origin>", el);
     const Vec3 rpy = snap_rpy(numbers(origin, "rpy", Vec3{0, 0, 0}, what + " <origin>", el),
                               origin ? origin->Attribute("rpy") : nullptr, what, options.angles,
-                              chain.assumptions, chain.snapped_angles);
+                              attribute_at(origin, "rpy", el), chain);
     append(pending, {xyz, rpy});
     if (uj.type == urdf::Joint::FIXED) {
       last_fixed = uj.name;
@@ -454,9 +491,15 @@ Chain parse_urdf(std::string_view text, const std::string& file, const UrdfChain
       const TiXmlElement* limit = e ? e->FirstChildElement("limit") : nullptr;
       const auto lo = number(limit, "lower", what + " <limit>", el),
                  hi = number(limit, "upper", what + " <limit>", el);
-      if (lo && hi && GiNaC::ex_to<GiNaC::numeric>(*lo) < GiNaC::ex_to<GiNaC::numeric>(*hi))
+      if (lo && hi && GiNaC::ex_to<GiNaC::numeric>(*lo) < GiNaC::ex_to<GiNaC::numeric>(*hi)) {
         j.limits = Limits{*lo, *hi};
-      else
+        if (revolute) {
+          check_degrees(chain, *lo, attribute(limit, "lower"), what + " <limit> lower",
+                        attribute_at(limit, "lower", el));
+          check_degrees(chain, *hi, attribute(limit, "upper"), what + " <limit> upper",
+                        attribute_at(limit, "upper", el));
+        }
+      } else
         chain.assumptions.push_back(what + ": no usable <limit lower upper>; sampled over [" +
                                     to_expression_string(j.limits.lo) + ", " +
                                     to_expression_string(j.limits.hi) + "]");

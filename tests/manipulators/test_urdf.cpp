@@ -165,6 +165,59 @@ BOOST_AUTO_TEST_CASE(truncated_angles_snap_to_multiples_of_a_quarter_turn) {
   BOOST_TEST(t.assumptions.size() == 1u);
 }
 
+BOOST_AUTO_TEST_CASE(degrees_written_in_a_urdf_warn_and_stay_radians) {
+  const std::string text = robot(
+      "a b c d",
+      joint("j", "revolute", "a", "b",
+            "    <origin rpy=\"90 0 0\"/>\n    <limit lower=\"-180\" upper=\"180\" effort=\"1\" "
+            "velocity=\"1\"/>\n") +
+          joint("ur", "revolute", "b", "c",
+                "    <origin rpy=\"0 -6.2832 0\"/>\n    <limit lower=\"-6.2832\" "
+                "upper=\"6.28318530718\" effort=\"1\" velocity=\"1\"/>\n") +
+          joint("p", "prismatic", "c", "d",
+                "    <limit lower=\"0\" upper=\"40\" effort=\"1\" velocity=\"1\"/>\n"));
+  const manipulators::Chain c = manipulators::parse_urdf(text, "d.urdf");
+  BOOST_TEST(same(c.joints[0].origin_axis->rpy, manipulators::Vec3{90, 0, 0}));  // as written
+  BOOST_TEST((c.joints[0].limits.lo + 180).is_zero());
+  std::string all;
+  for (const std::string& a : c.assumptions) all += a + "\n";
+  BOOST_TEST_INFO("assumptions:\n" << all);
+  // None for UR's full turns (the rpy one is snapped to -2 pi, as before) or the prismatic stroke.
+  BOOST_REQUIRE(c.assumptions.size() == 4u);
+  BOOST_TEST(contains(c.assumptions[3], "pitch -6.2832 taken as -2*pi exactly"));
+  BOOST_REQUIRE(c.warnings.size() == 3u);
+  BOOST_TEST((c.warnings[0].severity == Severity::warning));
+  BOOST_TEST(c.warnings[0].located() == c.assumptions[0]);
+  BOOST_TEST(c.assumptions[0] ==
+             "d.urdf:10:13: joint 'j' <origin> rpy roll = 90 is read in radians (5156.6 degrees); "
+             "URDF angles are radians: write 1.5707963 if 90 degrees were meant");
+  BOOST_TEST(contains(c.assumptions[1],
+                      "d.urdf:11:12: joint 'j' <limit> lower = -180 is read in "
+                      "radians (-10313.2 degrees)"));
+  BOOST_TEST(contains(c.assumptions[1], "write -3.1415927 if -180 degrees were meant"));
+  BOOST_TEST(c.assumptions[2].rfind("d.urdf:11:25: joint 'j' <limit> upper = 180 ", 0) == 0);
+}
+
+BOOST_AUTO_TEST_CASE(urdf_decimals_near_sixths_of_a_turn_get_a_hint) {
+  const std::string text =
+      robot("a b", joint("j", "continuous", "a", "b", "    <origin rpy=\"0 1.0472 1.5708\"/>\n"));
+  const manipulators::Chain c = manipulators::parse_urdf(text, "s.urdf");
+  BOOST_TEST(same(c.joints[0].origin_axis->rpy,
+                  manipulators::Vec3{0, numeric(1309, 1250), GiNaC::Pi / 2}));
+  BOOST_REQUIRE(c.assumptions.size() == 2u);
+  BOOST_TEST(
+      c.assumptions[0] ==
+          "s.urdf:8:13: joint 'j' <origin> rpy pitch = 1.0472 is 2.4e-06 from pi/3, which a "
+          "URDF cannot write exactly: it is kept as written; write 60deg in a DH file for an "
+          "exact analysis (the cosine and sine of pi/3 are in Q(sqrt(3)))",
+      c.assumptions[0]);
+  BOOST_TEST(contains(c.assumptions[1], "yaw 1.5708 taken as pi/2 exactly"), c.assumptions[1]);
+  BOOST_REQUIRE(c.warnings.size() == 1u);
+  BOOST_TEST((c.warnings[0].severity == Severity::note));
+  BOOST_TEST(c.warnings[0].format().rfind("s.urdf:8:13: note: joint 'j' <origin> rpy pitch", 0) ==
+             0);
+}
+
 BOOST_AUTO_TEST_CASE(chain_selection) {
   const std::string tree =
       robot("base arm1 arm2 hand finger_l finger_r",
