@@ -2,6 +2,7 @@
 #include "cli/robot_input.hpp"
 
 #include <algorithm>
+#include <iostream>
 #include <sstream>
 
 #include "singscope/manipulators/catalogue.hpp"
@@ -67,6 +68,9 @@ manipulators::Chain load_robot(const RobotOptions& options) {
   manipulators::Chain chain = singscope::manipulators::load_robot(
       options.robot, manipulators::UrdfChainOptions{options.base, options.tip, angles});
   if (!options.task.empty()) chain.task = parse_task(options.task);
+  // Valid input that is likely a mistake, or could be written exactly; the reports list the same
+  // sentences among the assumptions.
+  for (const Diagnostic& d : chain.warnings) std::cerr << d.format() << '\n';
   return chain;
 }
 

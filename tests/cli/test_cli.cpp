@@ -166,6 +166,51 @@ BOOST_AUTO_TEST_CASE(a_malformed_file_gets_file_line_col_and_exit_2) {
              stdin_input.err);
 }
 
+BOOST_AUTO_TEST_CASE(degrees_without_deg_and_near_sixths_warn_on_stderr_and_exit_0) {
+  const std::string path = write_file("units.yaml",
+                                      "name: units\nconvention: standard\njoints:\n"
+                                      "  - {type: R, alpha: 90, d: 0.3}\n"
+                                      "  - {type: R, a: 0.4, alpha: 1.0472}\n"
+                                      "  - {type: R, a: 0.3}\n");
+  const Run r = run("analyze '" + path + "' --no-numeric");
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(
+      r.err.find(path + ":4:22: warning: joint 1 alpha = 90 is read in radians (5156.6 degrees); "
+                        "write 90deg if degrees were meant\n") != std::string::npos,
+      r.err);
+  BOOST_TEST(r.err.find(path + ":5:30: note: joint 2 alpha = 1.0472 is 2.4e-06 from pi/3") !=
+                 std::string::npos,
+             r.err);
+  // The report lists the same sentences where it lists the input's assumptions.
+  BOOST_TEST(r.out.find("  assumed: " + path + ":4:22: joint 1 alpha = 90 is read in radians") !=
+                 std::string::npos,
+             r.out);
+  BOOST_TEST(r.out.find("  assumed: " + path + ":5:30: joint 2 alpha = 1.0472 is 2.4e-06") !=
+                 std::string::npos,
+             r.out);
+  const Run json = run("analyze '" + path + "' --no-numeric --format json");
+  BOOST_TEST(json.out.find("joint 1 alpha = 90 is read in radians") != std::string::npos);
+  // Nothing on stderr for an arm written in radians and degrees as such.
+  const Run clean = run("analyze '" +
+                        write_file("clean.yaml",
+                                   "name: clean\nconvention: standard\njoints:\n"
+                                   "  - {type: R, alpha: pi/2, d: 0.3, limits: [-6.2832, 6.2832]}\n"
+                                   "  - {type: R, a: 0.4, alpha: 90deg}\n") +
+                        "' --no-numeric");
+  BOOST_TEST(clean.code == 0, clean.err);
+  BOOST_TEST(clean.err.empty(), clean.err);
+  // A space before deg.
+  const Run space = run("analyze '" +
+                        write_file("space.yaml",
+                                   "name: s\nconvention: standard\njoints:\n"
+                                   "  - {type: R, theta: 90 deg}\n") +
+                        "'");
+  BOOST_TEST(space.code == 2);
+  BOOST_TEST(space.err.find(":4:25: error: joint 1 theta: 'deg' after a space; write 90deg without "
+                            "a space") != std::string::npos,
+             space.err);
+}
+
 BOOST_AUTO_TEST_CASE(an_unknown_built_in_name_or_missing_file_exits_2) {
   const std::string verb = robot_verb();
   const Run r = run(verb + " puma650");
