@@ -203,7 +203,7 @@ manipulators::Chain load_sweep_arm(const sweep::Plan& plan) {
   }
   if (!plan.options.task.empty()) {
     try {
-      chain = load_robot(RobotOptions{robot, plan.options.task, "", ""});
+      chain.task = parse_task(plan.options.task);  // not a second load: it would warn twice
     } catch (const InputError& e) {
       throw located(e, plan.options.task_where, "options: ");
     }
