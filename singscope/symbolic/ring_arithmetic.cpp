@@ -85,23 +85,31 @@ std::size_t RingPolynomials::Element::terms() const {
 
 std::unique_ptr<RingPolynomials> RingPolynomials::over(const TrigRing& ring,
                                                        const std::vector<ex>& inputs) {
+  std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>> pairs;
+  for (const TrigVariable& t : ring.trig_variables()) pairs.emplace_back(t.cos, t.sin);
+  return over(inputs, pairs);
+}
+
+std::unique_ptr<RingPolynomials> RingPolynomials::over(
+    const std::vector<ex>& inputs,
+    const std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>>& pairs) {
   GiNaC::exset found;
   for (const ex& e : inputs)
     if (!collect_symbols(e, found)) return nullptr;
   // A sine brings its cosine: the reduction s^2 -> 1 - c^2 introduces it.
-  for (const TrigVariable& t : ring.trig_variables())
-    if (found.count(t.sin)) found.insert(t.cos);
+  for (const auto& [c, s] : pairs)
+    if (found.count(s)) found.insert(c);
   std::vector<GiNaC::symbol> symbols;
   for (const ex& s : found) symbols.push_back(GiNaC::ex_to<GiNaC::symbol>(s));
-  std::vector<std::pair<slong, slong>> pairs;
   auto position = [&](const GiNaC::symbol& s) {
     for (std::size_t i = 0; i < symbols.size(); ++i)
       if (symbols[i].is_equal(s)) return static_cast<slong>(i);
     return slong{-1};
   };
-  for (const TrigVariable& t : ring.trig_variables())
-    if (const slong s = position(t.sin); s >= 0) pairs.emplace_back(position(t.cos), s);
-  return std::make_unique<RingPolynomials>(std::move(symbols), std::move(pairs));
+  std::vector<std::pair<slong, slong>> indices;
+  for (const auto& [c, s] : pairs)
+    if (const slong i = position(s); i >= 0) indices.emplace_back(position(c), i);
+  return std::make_unique<RingPolynomials>(std::move(symbols), std::move(indices));
 }
 
 RingPolynomials::RingPolynomials(std::vector<GiNaC::symbol> symbols,
@@ -214,6 +222,33 @@ RingPolynomials::Element RingPolynomials::product(const Element& a, const Elemen
   return out;
 }
 
+RingPolynomials::Element RingPolynomials::generator(slong v) const {
+  Element out(*this);
+  fmpq_mpoly_gen(out.get(), v, ctx_);
+  return out;
+}
+
+RingPolynomials::Element RingPolynomials::substitute(const Element& p, slong x,
+                                                     const Element& value) const {
+  // p = sum_k P_k x^k -> sum_k P_k value^k, with the powers of value reduced as they are built.
+  std::vector<slong> degrees(variables());
+  fmpq_mpoly_degrees_si(degrees.data(), p.get(), ctx_);
+  const slong deg = degrees[static_cast<std::size_t>(x)];
+  if (deg <= 0) return p;
+  Element out(*this), coefficient(*this), step(*this), power(*this);
+  fmpq_mpoly_one(power.get(), ctx_);
+  for (slong k = 0; k <= deg; ++k) {
+    if (k > 0) power = product(power, value);
+    const ulong ku = static_cast<ulong>(k);
+    fmpq_mpoly_get_coeff_vars_ui(coefficient.get(), p.get(), &x, &ku, 1, ctx_);
+    fmpq_mpoly_mul(step.get(), coefficient.get(), power.get(), ctx_);
+    fmpq_mpoly_add(out.get(), out.get(), step.get(), ctx_);
+  }
+  reduce(out);
+  check_size(out, "a substitution");
+  return out;
+}
+
 void RingPolynomials::add_product(Element& out, const Element& a, const Element& b,
                                   int sign) const {
   const Element t = product(a, b);
@@ -285,23 +320,7 @@ ex reduce_sine_squares(const ex& expanded, const GiNaC::symbol& cos, const GiNaC
 ex circle_normal_form(const ex& e,
                       const std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>>& pairs) {
   if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e)) return e;
-  GiNaC::exset found;
-  if (collect_symbols(e, found)) {
-    for (const auto& [c, s] : pairs)
-      if (found.count(s)) found.insert(c);
-    std::vector<GiNaC::symbol> symbols;
-    for (const ex& x : found) symbols.push_back(GiNaC::ex_to<GiNaC::symbol>(x));
-    auto position = [&](const GiNaC::symbol& x) {
-      for (std::size_t i = 0; i < symbols.size(); ++i)
-        if (symbols[i].is_equal(x)) return static_cast<slong>(i);
-      return slong{-1};
-    };
-    std::vector<std::pair<slong, slong>> indices;
-    for (const auto& [c, s] : pairs)
-      if (const slong i = position(s); i >= 0) indices.emplace_back(position(c), i);
-    const RingPolynomials space(std::move(symbols), std::move(indices));
-    return space.to_ex(space.from_ex(e));
-  }
+  if (const auto space = RingPolynomials::over({e}, pairs)) return space->to_ex(space->from_ex(e));
   ex out = e.expand();
   for (const auto& [c, s] : pairs) out = reduce_sine_squares(out, c, s);
   return out;

@@ -43,6 +43,11 @@ class RingPolynomials {
   /// polynomial over Q in symbols (the caller falls back to GiNaC).
   static std::unique_ptr<RingPolynomials> over(const TrigRing& ring,
                                                const std::vector<GiNaC::ex>& inputs);
+  /// The same with the (cos, sin) pairs given as symbols, so that pairs which are not the
+  /// TrigRing's (compound angles) are reduced too; a pair counts when its sine occurs in `inputs`.
+  static std::unique_ptr<RingPolynomials> over(
+      const std::vector<GiNaC::ex>& inputs,
+      const std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>>& pairs);
 
   RingPolynomials(std::vector<GiNaC::symbol> symbols, std::vector<std::pair<slong, slong>> pairs);
   RingPolynomials(const RingPolynomials&) = delete;  // elements point to the context
@@ -55,6 +60,10 @@ class RingPolynomials {
   GiNaC::ex to_ex(const Element& p) const;
 
   Element product(const Element& a, const Element& b) const;  ///< reduced
+  /// The variable of index v as an element.
+  Element generator(slong v) const;
+  /// p with the variable x replaced by `value`, reduced.
+  Element substitute(const Element& p, slong x, const Element& value) const;
   /// out += sign * a * b, reduced (the Laplace step).
   void add_product(Element& out, const Element& a, const Element& b, int sign) const;
 
@@ -62,6 +71,8 @@ class RingPolynomials {
   /// (cos, sin) variable indices of the pairs whose sine occurs.
   const std::vector<std::pair<slong, slong>>& pairs() const { return pairs_; }
   std::size_t variables() const { return symbols_.size(); }
+  /// Index of the variable `s` (one of the ring's symbols).
+  slong variable(const GiNaC::symbol& s) const { return index_.at(s); }
 
  private:
   void reduce(Element& p) const;
