@@ -1,6 +1,24 @@
+// compact_angles() picks the display form of a singularity function: for every run
+// first..last of consecutive revolute joints, e is rewritten over the cumulative angles
+// phi_j = q_first + ... + q_j (q_j = phi_j - phi_{j-1}) and reduced by S^2 -> 1 - C^2; the run
+// giving the fewest terms wins (the first one on ties), e itself when none is shorter.
+// The reduced form is the canonical normal form (degree <= 1 in every sine), so it can be
+// computed in any order. That is done in FLINT polynomials (RingPolynomials): the candidate of
+// first..last is the one of first..last-1 with the single pair of q_last substituted, since the
+// substitution maps c^2 + s^2 - 1 into the ideal of the pairs; terms are counted on the FLINT
+// polynomial, and only a winner is converted to GiNaC. GiNaC's subs + expand + reduction per
+// run took half the analysis of a random 6R (BENCHMARKS.md). Inputs that are not polynomials
+// over Q (sqrt(3), 1/L) keep the GiNaC path.
 #include "singscope/symbolic/compound_angles.hpp"
 
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+
 #include "singscope/manipulators/symbols.hpp"
+#include "singscope/symbolic/detail/ring_polynomials.hpp"
+#include "singscope/symbolic/ring_arithmetic.hpp"
 
 namespace singscope::symbolic {
 
@@ -80,7 +98,69 @@ ex expand_compound_angles(const ex& e, const TrigRing& ring) {
   return ring.normal_form(m.empty() ? e : e.subs(m));
 }
 
+namespace {
+
+/// compact_angles() in FLINT; nullopt when e is not a polynomial over Q.
+std::optional<ex> compact_with_flint(const ex& e, const TrigRing& ring) {
+  if (!polynomial_over_q(e)) return std::nullopt;
+  const int n = ring.joints();
+  // One space for all runs: e's symbols, every joint pair, every cumulative pair.
+  std::vector<ex> inputs{e};
+  std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>> pairs;
+  for (const TrigVariable& t : ring.trig_variables()) {
+    pairs.emplace_back(t.cos, t.sin);
+    if (t.joint >= 0) inputs.insert(inputs.end(), {t.cos, t.sin});
+  }
+  std::vector<std::vector<Pair>> cumulative(static_cast<std::size_t>(n));  // [first][j - first]
+  std::vector<bool> used(static_cast<std::size_t>(n), false);
+  for (int first = 0; first < n; ++first) {
+    const TrigVariable* p = ring.joint_pair(first);
+    if (!p) continue;
+    used[first] = e.has(p->cos) || e.has(p->sin);
+    for (int j = first; j < n && ring.joint_pair(j); ++j) {
+      const Pair c = cumulative_pair(ring, first, j);
+      cumulative[first].push_back(c);
+      if (j == first) continue;
+      inputs.insert(inputs.end(), {c.c, c.s});
+      pairs.emplace_back(GiNaC::ex_to<GiNaC::symbol>(c.c), GiNaC::ex_to<GiNaC::symbol>(c.s));
+    }
+  }
+  const auto space = RingPolynomials::over(inputs, pairs);
+  const RingPolynomials::Element input = space->from_ex(e);
+
+  ex best = e;
+  int best_terms = term_count(e.expand());
+  for (int first = 0; first < n; ++first) {
+    if (!ring.joint_pair(first)) continue;
+    RingPolynomials::Element candidate = input;
+    bool uses = used[first];
+    for (int last = first + 1; last < n && ring.joint_pair(last); ++last) {
+      // c_last = C_last C_before + S_last S_before, s_last = S_last C_before - C_last S_before.
+      const TrigVariable* p = ring.joint_pair(last);
+      const Pair& now = cumulative[first][last - first];
+      const Pair& before = cumulative[first][last - first - 1];
+      if (used[last]) {
+        uses = true;
+        candidate = space->substitute(candidate, space->variable(p->cos),
+                                      space->from_ex(now.c * before.c + now.s * before.s));
+        candidate = space->substitute(candidate, space->variable(p->sin),
+                                      space->from_ex(now.s * before.c - now.c * before.s));
+      }
+      if (!uses) continue;
+      const int t = static_cast<int>(candidate.terms());
+      if (t < best_terms) {
+        best = space->to_ex(candidate);
+        best_terms = t;
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 ex compact_angles(const ex& e, const TrigRing& ring) {
+  if (std::optional<ex> fast = compact_with_flint(e, ring)) return *fast;
   ex best = e;
   int best_terms = term_count(e.expand());
   const int n = ring.joints();

@@ -381,3 +381,45 @@ BOOST_AUTO_TEST_CASE(rational_angles_plus_multiples_of_pi_are_exact_numbers) {
   for (const auto& t : a.ring->trig_variables())
     BOOST_TEST(t.joint >= 0, "constant pair for " << t.angle);
 }
+
+BOOST_AUTO_TEST_CASE(compact_angles_takes_the_same_form_over_flint_and_over_ginac) {
+  // compact_angles works in FLINT on polynomials over Q and with GiNaC's subs and expand on the
+  // rest: e and sqrt(2) e must get the same run and form. The inputs are random sums of
+  // products of compound-angle terms, expanded, so that a rewrite often wins.
+  AnalysedArm a = analyse(manipulators::parse_dh(
+      "name: two runs\nconvention: standard\nparameters: {a2: 0.4, d4: 0.3}\njoints:\n"
+      "  - {type: R, alpha: pi/2}\n  - {type: R, a: a2}\n  - {type: R, alpha: -pi/2}\n"
+      "  - {type: P, alpha: pi/2}\n  - {type: R, d: d4, alpha: -pi/2}\n  - {type: R}\n"
+      "  - {type: R}\n",
+      "test.yaml"));
+  const std::vector<std::pair<int, int>> runs{{1, 3}, {5, 7}};  // revolute q1..q3, q5..q7
+  std::mt19937_64 rng(11);
+  const auto angle = [&] {
+    const auto [lo, hi] = runs[rng() % 2];
+    const int first = lo + static_cast<int>(rng() % static_cast<unsigned>(hi - lo + 1));
+    const int last = first + static_cast<int>(rng() % static_cast<unsigned>(hi - first + 1));
+    std::string out = std::string(rng() % 2 ? "cos(" : "sin(") + "q" + std::to_string(first);
+    for (int j = first + 1; j <= last; ++j) out += "+q" + std::to_string(j);
+    return out + ")";
+  };
+  const GiNaC::ex root2 = GiNaC::sqrt(GiNaC::ex(2));
+  int shortened = 0;
+  for (int k = 0; k < 60; ++k) {
+    std::string text = "0";
+    for (int t = 0, terms = 1 + static_cast<int>(rng() % 4); t < terms; ++t) {
+      text += " + " + std::to_string(static_cast<int>(rng() % 7) - 3) + (rng() % 2 ? "*a2" : "");
+      for (int f = 0, factors = 1 + static_cast<int>(rng() % 3); f < factors; ++f)
+        text += "*" + angle();
+    }
+    const GiNaC::ex e = ring_element(a, text);
+    const GiNaC::ex flint = symbolic::compact_angles(e, *a.ring);
+    const GiNaC::ex ginac = symbolic::compact_angles((root2 * e).expand(), *a.ring);
+    BOOST_TEST_CONTEXT(text << " -> " << flint) {
+      BOOST_TEST((symbolic::expand_compound_angles(flint, *a.ring) - e).is_zero());
+      BOOST_TEST((ginac - root2 * flint).expand().is_zero(), ginac);
+      BOOST_TEST(symbolic::term_count(ginac) == symbolic::term_count(flint));
+    }
+    if (symbolic::term_count(flint) < symbolic::term_count(e)) ++shortened;
+  }
+  BOOST_TEST(shortened >= 20, shortened << " of 60 inputs got a compound form");
+}
