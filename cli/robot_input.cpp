@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/usage_errors.hpp"
 #include "singscope/manipulators/catalogue.hpp"
 #include "singscope/manipulators/suggest.hpp"
 #include "singscope/vocabulary/errors.hpp"
@@ -39,7 +40,8 @@ void add_robot_options(CLI::App& command, RobotOptions& options) {
   command
       .add_option(
           "ROBOT", options.robot,
-          "DH file, .urdf file, '-' for standard input, or a built-in name (singscope list)")
+          "DH file (.yaml), URDF file (.urdf; another extension is read by its content), '-' for "
+          "standard input, or a built-in name (singscope list)")
       ->required();
   command.add_option("--base", options.base,
                      "URDF: the chain's first link (default: the root link)");
@@ -54,7 +56,7 @@ void add_robot_options(CLI::App& command, RobotOptions& options) {
                   "--angle-tolerance of a multiple of pi/4 as that multiple (each listed as an "
                   "assumption); "
                   "'as-written' keeps every angle exactly as written")
-      ->check(CLI::IsMember({"snapped", "as-written"}))
+      ->check(one_of({"snapped", "as-written"}))
       ->default_val("snapped");
   command
       .add_option("--angle-tolerance", options.angle_tolerance,
