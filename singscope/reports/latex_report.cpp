@@ -645,9 +645,9 @@ void singular_set_section(std::string& out, const Analysis& a) {
     for (const auto& e : c.equations) eq.push_back(tt(e));
     out += tex_row(
         {"$F_{" + std::to_string(i + 1) + "}$", join(eq, ", "), std::to_string(c.dimension),
-         std::to_string(c.codimension), std::to_string(c.expected_codimension),
-         std::to_string(c.rank_on_component), escape(detail::component_real_text(c)),
-         escape(detail::component_limits_text(c)), escape(std::string(to_string(c.klass)))});
+         std::to_string(c.codimension), detail::component_expected_text(c),
+         detail::component_rank_text(c), escape(detail::component_real_text(c)),
+         escape(detail::component_limits_text(c)), escape(detail::component_class_text(c))});
   }
   out +=
       "\\bottomrule\n\\end{tabular}\n\\caption{Families where $J$ loses rank; expected codimension "

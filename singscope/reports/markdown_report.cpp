@@ -320,9 +320,9 @@ void singular_set_section(std::string& out, const Analysis& a, const RenderOptio
     const std::string w = detail::component_witness_text(c, a.manipulator.variables);
     out += row({"F" + std::to_string(i + 1), join(codes(c.equations), ", "),
                 std::to_string(c.dimension), std::to_string(c.codimension),
-                std::to_string(c.expected_codimension), std::to_string(c.rank_on_component),
+                detail::component_expected_text(c), detail::component_rank_text(c),
                 detail::component_real_text(c), detail::component_limits_text(c),
-                prose(std::string(to_string(c.klass))),
+                prose(detail::component_class_text(c)),
                 w.empty() ? "—" : code(w) + (c.witness_exact ? " (exact)" : "")});
   }
   out += "\n";

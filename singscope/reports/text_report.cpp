@@ -225,9 +225,9 @@ void singular_set_section(std::string& out, const Analysis& a) {
   for (std::size_t i = 0; i < s.components.size(); ++i) {
     const auto& c = s.components[i];
     rows.push_back({"F" + std::to_string(i + 1), std::to_string(c.dimension),
-                    std::to_string(c.codimension), std::to_string(c.expected_codimension),
-                    std::to_string(c.rank_on_component), detail::component_real_text(c),
-                    detail::component_limits_text(c), std::string(to_string(c.klass))});
+                    std::to_string(c.codimension), detail::component_expected_text(c),
+                    detail::component_rank_text(c), detail::component_real_text(c),
+                    detail::component_limits_text(c), detail::component_class_text(c)});
   }
   out += detail::aligned_table(rows, "  ");
   for (std::size_t i = 0; i < s.components.size(); ++i) {

@@ -79,6 +79,35 @@ BOOST_AUTO_TEST_CASE(singular_set_section_in_text_and_markdown) {
                        "stays in [-1, 1]") != std::string::npos);
 }
 
+BOOST_AUTO_TEST_CASE(a_family_without_real_points_shows_no_rank_or_class) {
+  // 17 sin(q6) + 22 = 0 has no real point: no witness gave a rank (-1), so the table shows "-"
+  // for the rank, the expected codimension and the class rather than -1, 0 and "coupled".
+  reports::Analysis a = redundant7();
+  reports::SingularComponentReport none;
+  none.equations = {"17*sin(q6)+22"};
+  none.dimension = 6;
+  none.codimension = 1;
+  none.expected_codimension = 0;
+  none.rank_on_component = -1;
+  none.real = false;
+  none.klass = FactorClass::coupled;
+  none.meaning = "no real point of this family was found, so its class is not checked";
+  none.within_limits = false;
+  none.limits_method = "the family has no real point";
+  a.singular_set->components.push_back(none);
+  const std::string text = reports::render_text(a);
+  BOOST_TEST(
+      text.find("F3  6    1      -         -     no (proved)  no (proved)  -") != std::string::npos,
+      text);
+  const std::string md = reports::render_markdown(a);
+  BOOST_TEST(md.find("| F3 | `17*sin(q6)+22` | 6 | 1 | - | - | no (proved) | no (proved) | - |") !=
+                 std::string::npos,
+             md);
+  const std::string tex = reports::render_latex(a);
+  BOOST_TEST(tex.find("& 6 & 1 & - & - & no (proved) & no (proved) & - \\\\") != std::string::npos,
+             tex);
+}
+
 BOOST_AUTO_TEST_CASE(family_pictures_in_the_singular_set_section) {
   const reports::Analysis a = redundant7();
   const std::string md = reports::render_markdown(a, reports::RenderOptions{false, "srs"});

@@ -159,6 +159,18 @@ std::string component_real_text(const SingularComponentReport& c) {
   return *c.real ? "yes" : "no (proved)";
 }
 
+std::string component_rank_text(const SingularComponentReport& c) {
+  return c.rank_on_component < 0 ? "-" : std::to_string(c.rank_on_component);
+}
+
+std::string component_expected_text(const SingularComponentReport& c) {
+  return c.rank_on_component < 0 ? "-" : std::to_string(c.expected_codimension);
+}
+
+std::string component_class_text(const SingularComponentReport& c) {
+  return c.real && *c.real ? std::string(to_string(c.klass)) : "-";
+}
+
 std::string component_limits_text(const SingularComponentReport& c) {
   if (c.within_limits) return *c.within_limits ? "yes" : "no (proved)";
   return c.limits_method.empty() ? "not tested" : "not known";

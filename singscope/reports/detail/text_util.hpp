@@ -75,6 +75,12 @@ std::string factor_class_text(const FactorReport& f);
 
 /// "yes", "no (proved)", "not found" for SingularComponentReport::real.
 std::string component_real_text(const SingularComponentReport& c);
+/// The rank of J on a family and the expected codimension it gives, or "-" when no point gave a
+/// rank (rank_on_component < 0: no real point was found).
+std::string component_rank_text(const SingularComponentReport& c);
+std::string component_expected_text(const SingularComponentReport& c);
+/// The family's class, or "-" unless it has a real point (without one its class is not checked).
+std::string component_class_text(const SingularComponentReport& c);
 /// "yes", "no (proved)", "not known", or "not tested" for SingularComponentReport::within_limits.
 std::string component_limits_text(const SingularComponentReport& c);
 /// One sentence on whether a family is irreducible, with its prime components when it is not.
