@@ -6,25 +6,10 @@
 #include <sstream>
 
 #include "singscope/manipulators/chain.hpp"
+#include "singscope/manipulators/decimal_text.hpp"
 #include "singscope/manipulators/to_numeric.hpp"
 
 namespace singscope::manipulators {
-
-namespace {
-
-/// k pi/4 as people write it: "pi/4", "-pi/2", "3*pi/4", "pi".
-std::string quarter_text(long k) {
-  if (k == 0) return "0";
-  long n = k, d = 4;
-  while (d > 1 && n % 2 == 0) {
-    n /= 2;
-    d /= 2;
-  }
-  const std::string num = n == 1 ? "pi" : n == -1 ? "-pi" : std::to_string(n) + "*pi";
-  return d == 1 ? num : num + "/" + std::to_string(d);
-}
-
-}  // namespace
 
 std::optional<SnappedAngle> snap_angle(const GiNaC::ex& written, const AngleReading& reading) {
   if (reading.as_written || !GiNaC::is_a<GiNaC::numeric>(written)) return std::nullopt;
@@ -36,7 +21,7 @@ std::optional<SnappedAngle> snap_angle(const GiNaC::ex& written, const AngleRead
   const double difference =
       std::abs(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(written - exact)).to_double());
   if (!(difference <= reading.tolerance)) return std::nullopt;
-  return SnappedAngle{exact, quarter_text(k), difference};
+  return SnappedAngle{exact, to_angle_string(exact), difference};
 }
 
 std::string snap_assumption(const std::string& what, const std::string& text,
@@ -74,9 +59,7 @@ std::optional<NearSixth> near_sixth(const GiNaC::ex& written, const AngleReading
   const double difference =
       std::abs(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(written - exact)).to_double());
   if (!(difference <= reading.tolerance)) return std::nullopt;
-  const long n = k % 2 == 0 ? k / 2 : k, d = k % 2 == 0 ? 3 : 6;
-  const std::string num = n == 1 ? "pi" : n == -1 ? "-pi" : std::to_string(n) + "*pi";
-  return NearSixth{num + "/" + std::to_string(d), std::to_string(30 * k) + "deg", difference};
+  return NearSixth{to_angle_string(exact), std::to_string(30 * k) + "deg", difference};
 }
 
 std::string near_sixth_sentence(const std::string& what, const std::string& text,

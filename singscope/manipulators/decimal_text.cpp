@@ -34,6 +34,17 @@ std::string to_decimal_string(const GiNaC::ex& e, int max_digits) {
   return (v.is_negative() ? "-" : "") + digits;
 }
 
+std::string to_angle_string(const GiNaC::ex& e) {
+  const GiNaC::ex turns = e / GiNaC::Pi;  // GiNaC folds r*Pi/Pi to r
+  if (e.is_zero() || !GiNaC::is_a<GiNaC::numeric>(turns) ||
+      !GiNaC::ex_to<GiNaC::numeric>(turns).is_rational())
+    return to_decimal_string(e);
+  const GiNaC::numeric r = GiNaC::ex_to<GiNaC::numeric>(turns);
+  const GiNaC::numeric n = r.numer(), d = r.denom();
+  const std::string num = n == 1 ? "pi" : n == -1 ? "-pi" : to_expression_string(n) + "*pi";
+  return d == 1 ? num : num + "/" + to_expression_string(d);
+}
+
 std::string short_number(double v, int significant) {
   std::ostringstream os;
   os.precision(significant);

@@ -25,6 +25,10 @@ std::string to_expression_string(const GiNaC::ex& e);
 /// digits after the point, else to_expression_string(e); reads back to the identical value.
 std::string to_decimal_string(const GiNaC::ex& e, int max_digits = max_decimal_digits);
 
+/// A rational multiple of pi as people write it ("pi/4", "-2*pi/3", "pi"), else
+/// to_decimal_string(e); reads back to the identical value.
+std::string to_angle_string(const GiNaC::ex& e);
+
 /// A double in messages: `significant` digits, shortest form.
 std::string short_number(double v, int significant);
 

@@ -256,8 +256,7 @@ Trajectory parse_trajectory(const std::string& text, const std::string& file, co
           beyond(v, joint.limits.hi, hi_approx[uj], false, chain)) {
         fail(line_number, cells[c].column,
              joint.variable + " = " + cells[c].text + " is outside the joint limits [" +
-                 to_decimal_string(joint.limits.lo) + ", " + to_decimal_string(joint.limits.hi) +
-                 "]");
+                 to_angle_string(joint.limits.lo) + ", " + to_angle_string(joint.limits.hi) + "]");
         ok = false;
       }
       q[static_cast<std::size_t>(j)] = v;

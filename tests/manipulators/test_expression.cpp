@@ -175,3 +175,17 @@ BOOST_AUTO_TEST_CASE(identifiers) {
   BOOST_TEST(!manipulators::is_identifier(""));
   BOOST_TEST(manipulators::is_reserved_name("deg"));
 }
+
+BOOST_AUTO_TEST_CASE(angles_print_as_multiples_of_pi_and_read_back) {
+  // Limits and snapped angles in messages: k*pi/m as people write it, and parse gives it back.
+  for (const auto& [value, text] :
+       std::vector<std::pair<ex, std::string>>{{GiNaC::numeric(-8, 9) * GiNaC::Pi, "-8*pi/9"},
+                                               {GiNaC::Pi, "pi"},
+                                               {-GiNaC::Pi / 2, "-pi/2"},
+                                               {GiNaC::numeric(3, 2) * GiNaC::Pi, "3*pi/2"},
+                                               {ex(0), "0"},
+                                               {GiNaC::numeric(5, 4), "1.25"}}) {
+    BOOST_TEST(manipulators::to_angle_string(value) == text);
+    BOOST_TEST((parse(text) - value).is_zero(), text);
+  }
+}
