@@ -3,6 +3,7 @@
 // conditions under which the family is non-generic (corank_one_system.hpp).
 #include <algorithm>
 #include <map>
+#include <utility>
 
 #include "singscope/symbolic/corank_one_system.hpp"
 #include "singscope/symbolic/expression_text.hpp"
@@ -119,10 +120,9 @@ Verdict decide_family(const CorankOneSystem& s, const std::vector<GenericityJoin
   // zero set of the coefficients of D/h not already inside V(content).
   const std::vector<ex> content_factors =
       content_constant ? std::vector<ex>{} : distinct_factors(content);
-  for (const auto& f : content_factors) {
-    verdict.degenerate_if.push_back(to_text(f) + " = 0");
-    verdict.degenerate_pieces.push_back({f});
-  }
+  // Each alternative as its text and its generators (degenerate_if, degenerate_pieces).
+  std::vector<std::pair<std::string, std::vector<ex>>> degenerate;
+  for (const auto& f : content_factors) degenerate.push_back({to_text(f) + " = 0", {f}});
   std::vector<ex> rest_coefficients;
   for (const auto& c : coefficients)
     rest_coefficients.push_back(GiNaC::normal(c / content).expand());
@@ -131,26 +131,17 @@ Verdict decide_family(const CorankOneSystem& s, const std::vector<GenericityJoin
     bool covered = false;
     for (const auto& f : content_factors)
       covered = covered || in_radical(f, piece, s.free_parameters, options.deadline);
-    if (!covered) {
-      verdict.degenerate_if.push_back(
-          piece_text(piece, s.parameter_circles, s.free_parameters, options.deadline));
-      verdict.degenerate_pieces.push_back(piece);
-    }
+    if (!covered)
+      degenerate.push_back(
+          {piece_text(piece, s.parameter_circles, s.free_parameters, options.deadline), piece});
   }
-  // Sorted by text, as the conditions below, the pieces along.
-  std::vector<std::size_t> order(verdict.degenerate_if.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return verdict.degenerate_if[a] < verdict.degenerate_if[b];
-  });
-  std::vector<std::string> texts;
-  std::vector<std::vector<ex>> pieces;
-  for (std::size_t i : order) {
-    texts.push_back(verdict.degenerate_if[i]);
-    pieces.push_back(verdict.degenerate_pieces[i]);
+  // Sorted by text, as the conditions below.
+  std::stable_sort(degenerate.begin(), degenerate.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& [text, generators] : degenerate) {
+    verdict.degenerate_if.push_back(std::move(text));
+    verdict.degenerate_pieces.push_back(std::move(generators));
   }
-  verdict.degenerate_if = std::move(texts);
-  verdict.degenerate_pieces = std::move(pieces);
   if (const auto too_big = groebner_work_limit(s.d, options)) {
     verdict.kind = VerdictKind::undecided;
     verdict.method = *too_big;
