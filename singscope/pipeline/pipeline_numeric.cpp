@@ -97,6 +97,11 @@ reports::SlicePicture slice(const symbolic::GenericityAnalysis& genericity, int 
   // candidates mix.
   std::vector<std::vector<double>> candidates;
   std::optional<std::pair<double, double>> witness;
+  // Joint j at the fraction t of its range.
+  auto within = [&](int j, double t) {
+    const auto uj = static_cast<std::size_t>(j);
+    return lo[uj] + t * (hi[uj] - lo[uj]);
+  };
   for (const symbolic::PartGenericity& part : genericity.parts) {
     const auto& w = part.design.witness;
     auto has = [&](const std::string& v) {
@@ -105,10 +110,7 @@ reports::SlicePicture slice(const symbolic::GenericityAnalysis& genericity, int 
     };
     if (w.empty() || !has(pic.x_variable) || !has(pic.y_variable)) continue;
     std::vector<double> q(static_cast<std::size_t>(n));
-    for (int j = 0; j < n; ++j)
-      q[static_cast<std::size_t>(j)] =
-          lo[static_cast<std::size_t>(j)] +
-          0.3 * (hi[static_cast<std::size_t>(j)] - lo[static_cast<std::size_t>(j)]);
+    for (int j = 0; j < n; ++j) q[static_cast<std::size_t>(j)] = within(j, 0.3);
     for (const symbolic::WitnessValue& value : w)
       for (int j = 0; j < n; ++j)
         if (chain.joints[static_cast<std::size_t>(j)].variable == value.joint)
@@ -120,13 +122,9 @@ reports::SlicePicture slice(const symbolic::GenericityAnalysis& genericity, int 
   const std::vector<double> fractions{0.3, 0.1, 0.2, 0.4, 0.6, 0.7, 0.8, 0.9};
   for (std::size_t c = 0; c < fractions.size(); ++c) {
     std::vector<double> q(static_cast<std::size_t>(n));
-    for (int j = 0; j < n; ++j) {
-      const double t =
-          fractions[(c + static_cast<std::size_t>(j) * (c == 0 ? 0 : 1)) % fractions.size()];
-      q[static_cast<std::size_t>(j)] =
-          lo[static_cast<std::size_t>(j)] +
-          t * (hi[static_cast<std::size_t>(j)] - lo[static_cast<std::size_t>(j)]);
-    }
+    for (int j = 0; j < n; ++j)
+      q[static_cast<std::size_t>(j)] = within(
+          j, fractions[(c + static_cast<std::size_t>(j) * (c == 0 ? 0 : 1)) % fractions.size()]);
     candidates.push_back(std::move(q));
   }
   // The first candidate whose slice the drawn function crosses and where the product of the
