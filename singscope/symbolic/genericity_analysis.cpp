@@ -160,21 +160,9 @@ bool try_corank_two(Verdict& verdict, const SubManipulator& p, const manipulator
     for (const auto& row : block)
       for (const auto& e : row)
         if (e.has(manipulators::symbol_named(q.name))) return false;
-  std::map<ex, Interval, GiNaC::ex_is_less> constants;
+  // Enclosures of the constant angles' pairs and the roots (those of the parameters go unused).
+  const auto constants = design_values(chain, ring).enclosed;
   try {
-    for (const TrigVariable& t : ring.trig_variables()) {
-      if (t.joint >= 0) continue;
-      const ex angle = t.angle.subs(values);
-      if (t.algebraic) {
-        constants[t.cos] = enclose(t.algebraic->first);
-        constants[t.sin] = enclose(t.algebraic->second);
-      } else if (GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(angle))) {
-        constants[t.cos] = enclose(GiNaC::cos(angle));
-        constants[t.sin] = enclose(GiNaC::sin(angle));
-      }
-    }
-    for (const auto& r : ring.radical_constants())
-      constants[r.symbol] = enclose(r.value.subs(values));
     const CorankTwoWitness w = find_corank_two_witness(block, solved, fixed, constants, options);
     if (!w.found) {
       verdict.method +=
