@@ -80,13 +80,13 @@ std::vector<GenericityParameter> genericity_parameters(const ex& D,
 /// The design's constants by ring symbol: exact values where they are algebraic (parameter values,
 /// the cosine of pi/3, square roots), and an enclosure of every one (the only form of a
 /// transcendental angle's cosine and sine). A parameter without a value is in neither.
-struct DesignValues {
+struct DesignConstants {
   GiNaC::exmap exact;
   std::map<ex, Interval, GiNaC::ex_is_less> enclosed;
 };
 
-DesignValues design_values(const manipulators::Chain& chain, const TrigRing& ring) {
-  DesignValues v;
+DesignConstants design_constants(const manipulators::Chain& chain, const TrigRing& ring) {
+  DesignConstants v;
   const GiNaC::exmap values = chain.parameter_values();
   auto add = [&](const ex& symbol, const ex& value, bool exact) {
     try {
@@ -114,7 +114,7 @@ DesignValues design_values(const manipulators::Chain& chain, const TrigRing& rin
 
 /// Whether the alternative `piece` (all its generators zero) is proved false at the design: some
 /// generator is a nonzero rational after exact substitution, or its enclosure excludes 0.
-bool false_at_design(const std::vector<ex>& piece, const DesignValues& v) {
+bool false_at_design(const std::vector<ex>& piece, const DesignConstants& v) {
   for (const ex& g : piece) {
     const ex e = g.subs(v.exact).expand();
     if (e.info(GiNaC::info_flags::rational)) {
@@ -161,7 +161,7 @@ bool try_corank_two(Verdict& verdict, const SubManipulator& p, const manipulator
       for (const auto& e : row)
         if (e.has(manipulators::symbol_named(q.name))) return false;
   // Enclosures of the constant angles' pairs and the roots (those of the parameters go unused).
-  const auto constants = design_values(chain, ring).enclosed;
+  const auto constants = design_constants(chain, ring).enclosed;
   try {
     const CorankTwoWitness w = find_corank_two_witness(block, solved, fixed, constants, options);
     if (!w.found) {
@@ -251,7 +251,7 @@ PartGenericity decide(const SubManipulator& p, const manipulators::Chain& chain,
         "; the family's conditions (the parameters left free) were not decided: " + family.method;
   out.degenerate_if = family.degenerate_if;
   if (family.degenerate_pieces.size() == family.degenerate_if.size()) {
-    const DesignValues values = design_values(chain, ring);
+    const DesignConstants values = design_constants(chain, ring);
     for (std::size_t i = 0; i < family.degenerate_if.size(); ++i)
       if (false_at_design(family.degenerate_pieces[i], values))
         out.degenerate_if_false.push_back(family.degenerate_if[i]);
